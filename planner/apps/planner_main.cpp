@@ -356,6 +356,8 @@ int run_solve(const std::vector<std::string>& arguments) {
       ("heuristic", po::value<std::string>(), "blind | goalcount | hmax | hadd | ff | lmcut (default ff)")
       ("weight", po::value<double>()->default_value(2.0), "weight of weighted A*")
       ("preferred", "use preferred operators (FF's helpful actions); on by default for the default search")
+      ("exploration", po::value<std::string>(), "lazy-gbf only: type (also alternate with a type-based (h, g) open list) | none")
+      ("seed", po::value<std::uint32_t>()->default_value(1), "seed of the random choices of type-based exploration")
       ("optimal", "optimal plans: A* with LM-cut (unless --search/--heuristic say otherwise)")
       ("plan-file", po::value<std::string>(), "also write the plan to this file")
       ("time-limit", po::value<double>(), "seconds for the whole run; exit 23 when reached")
@@ -412,6 +414,15 @@ int run_solve(const std::vector<std::string>& arguments) {
   search.weight = vm["weight"].as<double>();
   const bool default_configuration = !optimal && !vm.count("search") && !vm.count("heuristic");
   search.preferred_operators = vm.count("preferred") > 0 || default_configuration;
+  if (vm.count("exploration")) {
+    const std::string exploration = vm["exploration"].as<std::string>();
+    if (exploration != "type" && exploration != "none") {
+      std::cerr << "planner solve: unknown exploration '" << exploration << "' (type | none)\n";
+      return finish("usage-error", kUsageError);
+    }
+    search.type_exploration = exploration == "type";
+  }
+  search.random_seed = vm["seed"].as<std::uint32_t>();
 
   std::atomic<bool> searching{false};
   std::optional<Watchdog> watchdog;

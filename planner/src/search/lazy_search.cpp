@@ -6,11 +6,17 @@
 // new best h boosts the preferred list by 1000 picks. No reopening; the goal test is at
 // expansion. Exhausting the open lists proves the task unsolvable (every reachable state
 // was expanded or is a dead end).
+//
+// With type-based exploration (SearchOptions::type_exploration), every pair also goes into a
+// TypeBasedOpenList keyed by (parent's h, successor's g), taking turns with the other lists:
+// the lists are picked by the lowest priority counter (regular, preferred, type-based on
+// ties), each pick raising the counter by one, and a boost lowers only the preferred list's.
 
 #include <algorithm>
 
 #include "open_list.hpp"
 #include "search_context.hpp"
+#include "type_based_open_list.hpp"
 
 namespace lookahead::planner::detail {
 
@@ -20,11 +26,43 @@ struct Pending {
   StateId parent;
   OperatorId op;
 };
+
+// The regular and preferred lists and, optionally, the type-based one, with Fast Downward's
+// alternation rule extended to three lists.
+class LazyOpenLists {
+ public:
+  LazyOpenLists(bool types, std::uint32_t seed) : use_types_(types), types_(seed) {}
+  void push(Cost key, Cost g, bool preferred, const Pending& p) {
+    lists_[0].push(key, 0, p);
+    if (preferred) lists_[1].push(key, 0, p);
+    if (use_types_) types_.push(key, g, p);
+  }
+  bool empty() const { return lists_[0].empty() && lists_[1].empty() && types_.empty(); }
+  void boost_preferred(std::int64_t amount) { priority_[1] -= amount; }
+  Pending pop() {
+    int pick = -1;
+    for (int i = 0; i < 3; ++i)
+      if (!list_empty(i) && (pick < 0 || priority_[i] < priority_[pick])) pick = i;
+    ++priority_[pick];
+    return pick == 2 ? types_.pop() : lists_[pick].pop();
+  }
+  std::size_t memory_bytes() const {
+    return lists_[0].memory_bytes() + lists_[1].memory_bytes() + types_.memory_bytes();
+  }
+
+ private:
+  bool list_empty(int i) const { return i == 2 ? types_.empty() : lists_[i].empty(); }
+
+  bool use_types_;
+  BucketOpenList<Pending> lists_[2];
+  TypeBasedOpenList<Pending> types_;
+  std::int64_t priority_[3] = {0, 0, 0};
+};
 }  // namespace
 
 void lazy_greedy_search(SearchContext& ctx, SearchResult& result) {
   const bool use_preferred = ctx.wants_preferred();
-  AlternationOpenList<Pending> open;
+  LazyOpenLists open(ctx.options.type_exploration, ctx.options.random_seed);
   std::vector<std::uint64_t> state(ctx.words + 1), succ(ctx.words + 1);
   std::vector<OperatorId> ops, preferred;
   std::vector<std::uint32_t> preferred_mark(ctx.task.operators.size(), 0);
@@ -66,11 +104,9 @@ void lazy_greedy_search(SearchContext& ctx, SearchResult& result) {
       for (OperatorId op : preferred) preferred_mark[op] = epoch;
     }
     const Cost key = node.h;
-    for (OperatorId op : ops) {
-      open.regular().push(key, 0, Pending{current, op});
-      if (use_preferred && preferred_mark[op] == epoch)
-        open.preferred().push(key, 0, Pending{current, op});
-    }
+    for (OperatorId op : ops)
+      open.push(key, Cost{node.g} + ctx.effects.cost(op),
+                use_preferred && preferred_mark[op] == epoch, Pending{current, op});
 
     // Fetch the next state to expand.
     bool found = false;

@@ -16,6 +16,7 @@ struct Config {
   SearchAlgorithm algorithm;
   HeuristicKind heuristic;
   bool preferred;
+  bool types = false;  // lazy greedy only: type-based exploration
 };
 
 std::vector<Config> all_configs() {
@@ -26,11 +27,14 @@ std::vector<Config> all_configs() {
     for (auto h : {HeuristicKind::Blind, HeuristicKind::GoalCount, HeuristicKind::HMax,
                    HeuristicKind::HAdd, HeuristicKind::FF, HeuristicKind::LmCut})
       for (bool p : {false, true}) out.push_back({a, h, p});
+  for (auto h : {HeuristicKind::GoalCount, HeuristicKind::HAdd, HeuristicKind::FF})
+    for (bool p : {false, true}) out.push_back({SearchAlgorithm::LazyGreedy, h, p, true});
   return out;
 }
 
 std::string describe(const Config& c) {
-  return to_string(c.algorithm) + "/" + to_string(c.heuristic) + (c.preferred ? "/pref" : "");
+  return to_string(c.algorithm) + "/" + to_string(c.heuristic) + (c.preferred ? "/pref" : "") +
+         (c.types ? "/types" : "");
 }
 
 SearchResult run(const GroundTask& task, const Config& c) {
@@ -38,6 +42,7 @@ SearchResult run(const GroundTask& task, const Config& c) {
   o.algorithm = c.algorithm;
   o.heuristic = c.heuristic;
   o.preferred_operators = c.preferred;
+  o.type_exploration = c.types;
   return search(task, o);
 }
 
@@ -113,6 +118,27 @@ TEST(Search, AStarIsOptimalOnRandomTasks) {
   }
   EXPECT_GT(solved, 20);
   EXPECT_GT(unsolvable, 5);
+}
+
+TEST(Search, TypeBasedExplorationRepeatsWithTheSameSeed) {
+  std::mt19937 rng(99);
+  int differing = 0;
+  for (int round = 0; round < 40; ++round) {
+    const GroundTask task = testing::random_task(rng, 10, 30, 3);
+    SearchOptions o;
+    o.type_exploration = true;
+    o.random_seed = 7;
+    const SearchResult a = search(task, o);
+    const SearchResult b = search(task, o);
+    ASSERT_EQ(a.status, b.status) << "round " << round;
+    EXPECT_EQ(a.plan, b.plan) << "round " << round;
+    EXPECT_EQ(a.statistics.expanded, b.statistics.expanded) << "round " << round;
+    o.random_seed = 8;
+    const SearchResult c = search(task, o);
+    ASSERT_EQ(a.status, c.status) << "round " << round;  // the seed never changes solvability
+    if (c.statistics.expanded != a.statistics.expanded) ++differing;
+  }
+  EXPECT_GT(differing, 0);  // the seed does steer the exploration
 }
 
 TEST(Search, BreadthFirstFindsShortestPlan) {

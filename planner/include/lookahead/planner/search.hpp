@@ -54,6 +54,10 @@ struct SearchOptions {
   HeuristicKind heuristic = HeuristicKind::FF;
   double weight = 2.0;              // weighted A* only
   bool preferred_operators = true;  // greedy searches and EHC, with FF (helpful actions)
+  // Lazy greedy search: also alternate with a type-based open list (random picks among
+  // (h, g) buckets), which gets greedy search out of plateaus; seeded, so runs repeat.
+  bool type_exploration = false;
+  std::uint32_t random_seed = 1;
   std::optional<std::chrono::duration<double>> time_limit;  // wall clock, from search start
   std::optional<std::size_t> memory_limit_mb;  // limit on the search's own data structures
   const SearchObserver* observer = nullptr;
