@@ -264,9 +264,10 @@ class Watchdog {
 
 // ---------------------------------------------------------------------------------------
 
-int run_check(const std::vector<std::string>& arguments) {
-  po::options_description options("check options");
-  options.add_options()("strict", "undeclared requirements are errors")("help,h", "this help");
+// Parses a subcommand's arguments: its `options` plus positional files. Prints the usage and
+// returns nothing for --help.
+std::optional<po::variables_map> parse_arguments(const std::vector<std::string>& arguments,
+                                                 const po::options_description& options) {
   po::options_description hidden;
   hidden.add_options()("files", po::value<std::vector<std::string>>(), "");
   po::options_description all;
@@ -277,10 +278,22 @@ int run_check(const std::vector<std::string>& arguments) {
   po::store(po::command_line_parser(arguments).options(all).positional(positional).run(), vm);
   if (vm.count("help")) {
     std::cout << kUsage << '\n' << options;
-    return kSolved;
+    return std::nullopt;
   }
-  const auto files =
-      vm.count("files") ? vm["files"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  return vm;
+}
+
+std::vector<std::string> positional_files(const po::variables_map& vm) {
+  return vm.count("files") ? vm["files"].as<std::vector<std::string>>() : std::vector<std::string>{};
+}
+
+int run_check(const std::vector<std::string>& arguments) {
+  po::options_description options("check options");
+  options.add_options()("strict", "undeclared requirements are errors")("help,h", "this help");
+  const auto parsed = parse_arguments(arguments, options);
+  if (!parsed) return kSolved;  // --help
+  const po::variables_map& vm = *parsed;
+  const auto files = positional_files(vm);
   if (files.empty() || files.size() > 2) {
     std::cerr << "planner check: expected DOMAIN [PROBLEM]\n" << kUsage;
     return kUsageError;
@@ -310,20 +323,10 @@ int run_check(const std::vector<std::string>& arguments) {
 int run_validate(const std::vector<std::string>& arguments) {
   po::options_description options("validate options");
   options.add_options()("strict", "undeclared requirements are errors")("help,h", "this help");
-  po::options_description hidden;
-  hidden.add_options()("files", po::value<std::vector<std::string>>(), "");
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("files", -1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(arguments).options(all).positional(positional).run(), vm);
-  if (vm.count("help")) {
-    std::cout << kUsage << '\n' << options;
-    return kSolved;
-  }
-  const auto files =
-      vm.count("files") ? vm["files"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  const auto parsed = parse_arguments(arguments, options);
+  if (!parsed) return kSolved;  // --help
+  const po::variables_map& vm = *parsed;
+  const auto files = positional_files(vm);
   if (files.size() != 3) {
     std::cerr << "planner validate: expected DOMAIN PROBLEM PLAN\n" << kUsage;
     return kUsageError;
@@ -366,24 +369,14 @@ int run_solve(const std::vector<std::string>& arguments) {
       ("strict", "undeclared requirements are errors")
       ("quiet,q", "no progress output on stderr")
       ("help,h", "this help");
-  po::options_description hidden;
-  hidden.add_options()("files", po::value<std::vector<std::string>>(), "");
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("files", -1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(arguments).options(all).positional(positional).run(), vm);
-  if (vm.count("help")) {
-    std::cout << kUsage << '\n' << options;
-    return kSolved;
-  }
+  const auto parsed = parse_arguments(arguments, options);
+  if (!parsed) return kSolved;  // --help
+  const po::variables_map& vm = *parsed;
   if (vm.count("stats-json")) {
     std::lock_guard lock(g_stats_mutex);
     g_stats_path = vm["stats-json"].as<std::string>();
   }
-  const auto files =
-      vm.count("files") ? vm["files"].as<std::vector<std::string>>() : std::vector<std::string>{};
+  const auto files = positional_files(vm);
   if (files.size() != 0 && files.size() != 2) {
     std::cerr << "planner solve: expected DOMAIN PROBLEM (or nothing for the embedded task)\n";
     return finish("usage-error", kUsageError);

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "open_list.hpp"
+#include "preferred_marks.hpp"
 #include "search_context.hpp"
 
 namespace lookahead::planner::detail {
@@ -37,8 +38,7 @@ void eager_search(SearchContext& ctx, SearchResult& result) {
   AlternationOpenList<StateId> open;
   std::vector<std::uint64_t> state(ctx.words + 1), succ(ctx.words + 1);
   std::vector<OperatorId> ops, preferred;
-  std::vector<std::uint32_t> preferred_mark(ctx.task.operators.size(), 0);
-  std::uint32_t epoch = 0;
+  PreferredMarks preferred_marks(ctx.task.operators.size());
 
   for (FactId f : ctx.task.initial_state) set_fact(state.data(), f);
   const StateId init = ctx.insert(state.data()).first;
@@ -82,11 +82,7 @@ void eager_search(SearchContext& ctx, SearchResult& result) {
       // Helpful actions of the expanded state (evaluated again: nodes do not store them).
       preferred.clear();
       ctx.evaluate(state.data(), &preferred);
-      if (++epoch == 0) {
-        std::fill(preferred_mark.begin(), preferred_mark.end(), 0);
-        epoch = 1;
-      }
-      for (OperatorId op : preferred) preferred_mark[op] = epoch;
+      preferred_marks.assign(preferred);
     }
     for (OperatorId op : ops) {
       std::copy(state.begin(), state.end(), succ.begin());
@@ -109,7 +105,7 @@ void eager_search(SearchContext& ctx, SearchResult& result) {
         child.set_status(NodeStatus::Open);
         const Keys k = keys(g, child.h);
         open.regular().push(k.primary, k.secondary, sid);
-        if (use_preferred && preferred_mark[op] == epoch)
+        if (use_preferred && preferred_marks.contains(op))
           open.preferred().push(k.primary, k.secondary, sid);
         if (h < best_h) {
           // Progress on h: give the preferred list a run of picks.

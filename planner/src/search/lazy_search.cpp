@@ -15,6 +15,7 @@
 #include <algorithm>
 
 #include "open_list.hpp"
+#include "preferred_marks.hpp"
 #include "search_context.hpp"
 #include "type_based_open_list.hpp"
 
@@ -65,8 +66,7 @@ void lazy_greedy_search(SearchContext& ctx, SearchResult& result) {
   LazyOpenLists open(ctx.options.type_exploration, ctx.options.random_seed);
   std::vector<std::uint64_t> state(ctx.words + 1), succ(ctx.words + 1);
   std::vector<OperatorId> ops, preferred;
-  std::vector<std::uint32_t> preferred_mark(ctx.task.operators.size(), 0);
-  std::uint32_t epoch = 0;
+  PreferredMarks preferred_marks(ctx.task.operators.size());
 
   for (FactId f : ctx.task.initial_state) set_fact(state.data(), f);
   StateId current = ctx.insert(state.data()).first;
@@ -97,16 +97,12 @@ void lazy_greedy_search(SearchContext& ctx, SearchResult& result) {
     ops.clear();
     ctx.successors.applicable(state.data(), ops);
     if (use_preferred) {
-      if (++epoch == 0) {
-        std::fill(preferred_mark.begin(), preferred_mark.end(), 0);
-        epoch = 1;
-      }
-      for (OperatorId op : preferred) preferred_mark[op] = epoch;
+      preferred_marks.assign(preferred);
     }
     const Cost key = node.h;
     for (OperatorId op : ops)
       open.push(key, Cost{node.g} + ctx.effects.cost(op),
-                use_preferred && preferred_mark[op] == epoch, Pending{current, op});
+                use_preferred && preferred_marks.contains(op), Pending{current, op});
 
     // Fetch the next state to expand.
     bool found = false;
