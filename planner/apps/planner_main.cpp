@@ -359,7 +359,7 @@ int run_solve(const std::vector<std::string>& arguments) {
       ("heuristic", po::value<std::string>(), "blind | goalcount | hmax | hadd | ff | lmcut (default ff)")
       ("weight", po::value<double>()->default_value(2.0), "weight of weighted A*")
       ("preferred", "use preferred operators (FF's helpful actions); on by default for the default search")
-      ("exploration", po::value<std::string>(), "lazy-gbf only: type (also alternate with a type-based (h, g) open list) | none")
+      ("exploration", po::value<std::string>(), "lazy-gbf only: type (default; also alternate with a type-based (h, g) open list) | none")
       ("seed", po::value<std::uint32_t>()->default_value(1), "seed of the random choices of type-based exploration")
       ("optimal", "optimal plans: A* with LM-cut (unless --search/--heuristic say otherwise)")
       ("plan-file", po::value<std::string>(), "also write the plan to this file")

@@ -55,8 +55,10 @@ struct SearchOptions {
   double weight = 2.0;              // weighted A* only
   bool preferred_operators = true;  // greedy searches and EHC, with FF (helpful actions)
   // Lazy greedy search: also alternate with a type-based open list (random picks among
-  // (h, g) buckets), which gets greedy search out of plateaus; seeded, so runs repeat.
-  bool type_exploration = false;
+  // (h, g) buckets), which gets greedy search out of plateaus; seeded, so runs repeat. On by
+  // default: over the 506 IPC problems in benchmarks/ipc it solved 3 more within 20 s and
+  // needed 28 % fewer expansions on those both variants solve (benchmarks/RESULTS.md).
+  bool type_exploration = true;
   std::uint32_t random_seed = 1;
   std::optional<std::chrono::duration<double>> time_limit;  // wall clock, from search start
   std::optional<std::size_t> memory_limit_mb;  // limit on the search's own data structures
