@@ -1,5 +1,6 @@
 // Parsing speed: every domain and problem of benchmarks/ipc (read into memory first), parsed
-// and checked (parse_domain / parse_problem). Reports bytes/s over the whole corpus.
+// and checked (parse_domain / parse_problem), reporting bytes/s over the whole corpus; and the
+// three largest domain files one by one.
 
 #include <benchmark/benchmark.h>
 
@@ -90,6 +91,22 @@ void BM_ParseAndCheckIpcCorpus(benchmark::State& state) {
   state.counters["MB"] = static_cast<double>(bytes) / 1e6;
 }
 BENCHMARK(BM_ParseAndCheckIpcCorpus)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The three largest domain files alone (psr-small p25, p40, p31: 3.1 MB, 219 KB, 184 KB),
+// parsed and checked; these are where parsing speed shows.
+void BM_ParseAndCheckLargeDomain(benchmark::State& state) {
+  static const char* const kFiles[] = {"p25-domain.pddl", "p40-domain.pddl", "p31-domain.pddl"};
+  const fs::path path =
+      fs::path(LOOKAHEAD_SOURCE_DIR) / "benchmarks" / "ipc" / "psr-small" / kFiles[state.range(0)];
+  const std::string text = slurp(path);
+  state.SetLabel(kFiles[state.range(0)]);
+  for (auto _ : state) {
+    auto parsed = parse_domain(text, path.string());
+    benchmark::DoNotOptimize(parsed.domain.actions.data());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(text.size()) * state.iterations());
+}
+BENCHMARK(BM_ParseAndCheckLargeDomain)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,12 +1,14 @@
 #include "prepass.hpp"
 
+#include <algorithm>
+#include <array>
 #include <vector>
 
 namespace lookahead::grammar::detail {
 
 namespace {
 
-bool is_binary(unsigned char c) {
+constexpr bool is_binary(unsigned char c) {
   if (c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') return false;
   return c < 0x20 || c == 0x7f;
 }
@@ -16,37 +18,78 @@ std::string hex_byte(unsigned char c) {
   return std::string("0x") + digits[c >> 4] + digits[c & 0xf];
 }
 
+// What the scan does with each byte: most bytes are ordinary token text and take one table
+// look-up and a branch, so the pass runs at memory speed on big files.
+// Token and Space come first: the fast loop tests `<= Space`.
+enum class ByteClass : unsigned char { Token, Space, Open, Close, Comment, Binary };
+
+constexpr std::array<ByteClass, 256> make_byte_classes() {
+  std::array<ByteClass, 256> classes{};
+  for (int c = 0; c < 256; ++c) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u == ' ' || u == '\t' || u == '\n' || u == '\r' || u == '\f' || u == '\v') {
+      classes[u] = ByteClass::Space;
+    } else if (is_binary(u)) {
+      classes[u] = ByteClass::Binary;
+    } else {
+      classes[u] = ByteClass::Token;
+    }
+  }
+  classes['('] = ByteClass::Open;
+  classes[')'] = ByteClass::Close;
+  classes[';'] = ByteClass::Comment;
+  return classes;
+}
+
+constexpr std::array<ByteClass, 256> kByteClasses = make_byte_classes();
+
 }  // namespace
 
 std::optional<LexicalError> lexical_prepass(std::string_view text) {
   // Offsets of the currently open parentheses, to point at the one left unclosed.
   std::vector<std::size_t> open;
+  open.reserve(64);
   bool any_token = false;
   const std::size_t n = text.size();
+  const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
   for (std::size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c == ';') {
-      // Comments may hold any text except NUL, which no text editor writes.
-      while (i < n && text[i] != '\n') {
-        if (text[i] == '\0') return LexicalError{i, "binary data (byte 0x00) in a comment"};
-        ++i;
-      }
-      continue;
+    if (any_token) {
+      // Runs of token text and whitespace are the bulk of a file: a tight loop skips them.
+      while (i < n && kByteClasses[bytes[i]] <= ByteClass::Space) ++i;
+      if (i == n) break;
     }
-    if (is_binary(c)) {
-      return LexicalError{i, "binary data (byte " + hex_byte(c) + "), not a PDDL text file"};
-    }
-    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') continue;
-    any_token = true;
-    if (c == '(') {
-      if (open.size() >= kMaxNestingDepth) {
-        return LexicalError{
-            i, "parentheses nested deeper than " + std::to_string(kMaxNestingDepth) + " levels"};
+    const unsigned char c = bytes[i];
+    switch (kByteClasses[c]) {
+      case ByteClass::Token:
+        any_token = true;
+        break;
+      case ByteClass::Space:
+        break;
+      case ByteClass::Comment: {
+        // Comments may hold any text except NUL, which no text editor writes.
+        const std::size_t end = std::min(n, text.find('\n', i));
+        const std::size_t nul = text.substr(i, end - i).find('\0');
+        if (nul != std::string_view::npos) {
+          return LexicalError{i + nul, "binary data (byte 0x00) in a comment"};
+        }
+        i = end;  // the '\n' itself is whitespace
+        break;
       }
-      open.push_back(i);
-    } else if (c == ')') {
-      if (open.empty()) return LexicalError{i, "unbalanced ')' without a matching '('"};
-      open.pop_back();
+      case ByteClass::Binary:
+        return LexicalError{i, "binary data (byte " + hex_byte(c) + "), not a PDDL text file"};
+      case ByteClass::Open:
+        any_token = true;
+        if (open.size() >= kMaxNestingDepth) {
+          return LexicalError{
+              i, "parentheses nested deeper than " + std::to_string(kMaxNestingDepth) + " levels"};
+        }
+        open.push_back(i);
+        break;
+      case ByteClass::Close:
+        any_token = true;
+        if (open.empty()) return LexicalError{i, "unbalanced ')' without a matching '('"};
+        open.pop_back();
+        break;
     }
   }
   if (!any_token) return LexicalError{0, "empty file: no PDDL definition found"};
