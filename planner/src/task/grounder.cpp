@@ -19,6 +19,10 @@
 #include <chrono>
 #include <numeric>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "atom_table.hpp"
 #include "invariants.hpp"
 #include "lookahead/planner/lifted_task.hpp"
@@ -33,6 +37,23 @@ using grounding::AtomTable;
 using grounding::kNoAtom;
 constexpr ObjectId kUnbound = UINT32_MAX;
 
+// The operator array of a big task is hundreds of megabytes, written once front to back.
+// On this kind of machine (a VM) each 4 KiB page fault costs microseconds, and first-touch
+// faults were a third of grounding time; transparent huge pages make them 512 times fewer.
+// Only advice: where it is unsupported nothing changes.
+void advise_huge_pages(void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  if (bytes < 2 * kHuge) return;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
 // A test on a partial binding, run once all its variables are bound.
 struct Check {
   enum class Kind : std::uint8_t { Equal, NotEqual, StaticAbsent };
@@ -44,10 +65,14 @@ struct Check {
 
 struct CompiledSchema {
   const LiftedSchema* schema = nullptr;
-  std::vector<const LiftedAtom*> slots;             // positive preconditions
-  std::vector<std::vector<char>> allowed;           // [parameter][object]
-  std::vector<std::vector<std::uint32_t>> orders;   // per trigger slot: the other slots
-  std::vector<std::uint32_t> free_parameters;       // in no positive precondition
+  std::vector<const LiftedAtom*> slots;            // positive preconditions
+  std::vector<std::vector<char>> allowed;          // [parameter][object]
+  std::vector<std::vector<std::uint32_t>> orders;  // per trigger slot: the other slots
+  // Without parameters the greedy order is the same for every trigger: orders[0] then holds
+  // all slots and join() skips the trigger (a grounded psr-small domain has 9,400 such
+  // schemas with dozens of slots; n orders of n slots each were most of its grounding time).
+  bool shared_order = false;
+  std::vector<std::uint32_t> free_parameters;  // in no positive precondition
   std::vector<Check> checks;
   bool never_applicable = false;
 };
@@ -161,12 +186,16 @@ class Grounder {
 
   void join(std::size_t depth) {
     const auto& compiled = compiled_[current_];
-    const auto& order = compiled.orders[trigger_slot_];
+    const auto& order = compiled.orders[compiled.shared_order ? 0 : trigger_slot_];
     if (depth == order.size()) {
       enumerate_free(0);
       return;
     }
     const std::uint32_t slot_index = order[depth];
+    if (compiled.shared_order && slot_index == trigger_slot_) {
+      join(depth + 1);
+      return;
+    }
     const LiftedAtom& slot = *compiled.slots[slot_index];
     const AtomId limit = slot_index < trigger_slot_ ? trigger_atom_ : trigger_atom_ + 1;
     // The smallest index list among the bound argument positions.
@@ -206,7 +235,8 @@ class Grounder {
   void emit() {
     const auto& compiled = compiled_[current_];
     const auto arity = compiled.schema->parameters.size();
-    instances_.push_back(Instance{current_, static_cast<std::uint32_t>(instance_arguments_.size())});
+    instances_.push_back(
+        Instance{current_, static_cast<std::uint32_t>(instance_arguments_.size())});
     instance_arguments_.insert(instance_arguments_.end(), binding_.begin(),
                                binding_.begin() + static_cast<std::ptrdiff_t>(arity));
     for (const auto& atom : compiled.schema->add_effects) {
@@ -283,6 +313,30 @@ void Grounder::compile() {
     }
     // Join orders: greedily the slot sharing most bound variables next.
     const auto n = compiled.slots.size();
+    auto static_slot = [&](std::uint32_t slot) {
+      return !task_.predicates[compiled.slots[slot]->predicate].fluent;
+    };
+    if (schema.parameters.empty()) {
+      // Every term is an object: a slot's score (2 per argument, +1 if static) is fixed.
+      compiled.shared_order = true;
+      compiled.orders.resize(n == 0 ? 0 : 1);
+      if (n != 0) {
+        auto& order = compiled.orders[0];
+        order.resize(n);
+        std::iota(order.begin(), order.end(), 0u);
+        auto score = [&](std::uint32_t slot) {
+          return 2 * static_cast<int>(compiled.slots[slot]->arguments.size()) +
+                 (static_slot(slot) ? 1 : 0);
+        };
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return score(a) > score(b); });
+      }
+      for (std::uint32_t trigger = 0; trigger < n && !compiled.never_applicable; ++trigger) {
+        triggers_[compiled.slots[trigger]->predicate].emplace_back(s, trigger);
+      }
+      compiled_.push_back(std::move(compiled));
+      continue;
+    }
     compiled.orders.resize(n);
     for (std::uint32_t trigger = 0; trigger < n; ++trigger) {
       std::vector<char> bound(schema.parameters.size(), 0);
@@ -304,7 +358,7 @@ void Grounder::compile() {
             if (term.kind == LiftedTerm::Kind::Object || bound[term.index]) score += 2;
           }
           // Static slots filter without producing new atoms: prefer them on ties.
-          if (!task_.predicates[compiled.slots[slot]->predicate].fluent) score += 1;
+          if (static_slot(slot)) score += 1;
           if (score > best_score) {
             best_score = score;
             best = static_cast<int>(slot);
@@ -338,54 +392,57 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
   std::vector<char> initially_true(num_atoms, 0);
   for (const auto& atom : task_.init) initially_true[atoms_.find(atom.predicate, atom.arguments)] = 1;
 
-  // Operators over atom ids first, in one flat pool (five offsets per operator: pre, neg,
-  // add, del, end); facts are numbered once the always-true atoms are known.
-  std::vector<AtomId> pool;
-  std::vector<std::uint32_t> bounds;
-  pool.reserve(instances_.size() * 6);
-  bounds.reserve(instances_.size() * 5);
+  // Pass 1: every instance becomes a GroundOperator in place, its fact lists still holding
+  // atom ids (sorted, duplicate-free), with its name and cost. Facts are numbered once the
+  // always-true atoms are known (pass 2); numbering keeps atom order, so lists stay sorted.
+  result.operators.reserve(instances_.size());
+  advise_huge_pages(result.operators.data(), result.operators.capacity() * sizeof(GroundOperator));
   std::vector<char> deleted(num_atoms, 0);
-  auto close_segment = [&](std::size_t begin) {
-    std::sort(pool.begin() + static_cast<std::ptrdiff_t>(begin), pool.end());
-    pool.erase(std::unique(pool.begin() + static_cast<std::ptrdiff_t>(begin), pool.end()),
-               pool.end());
+  auto sort_unique = [](FactList& list) {
+    std::sort(list.begin(), list.end());
+    list.resize(static_cast<std::size_t>(std::unique(list.begin(), list.end()) - list.begin()));
   };
-  for (std::uint32_t i = 0; i < instances_.size(); ++i) {
-    const auto& instance = instances_[i];
+  for (const Instance& instance : instances_) {
     const LiftedSchema& schema = *compiled_[instance.schema].schema;
     const ObjectId* arguments = instance_arguments_.data() + instance.offset;
-    const std::size_t pre = pool.size();
-    bounds.push_back(static_cast<std::uint32_t>(pre));
+    GroundOperator& ground = result.operators.emplace_back();
     for (const auto& atom : schema.precondition.positive) {
-      if (fluent(atom.predicate)) pool.push_back(lookup(atom, arguments));
+      if (fluent(atom.predicate)) ground.preconditions.push_back(lookup(atom, arguments));
     }
-    close_segment(pre);
-    const std::size_t neg = pool.size();
-    bounds.push_back(static_cast<std::uint32_t>(neg));
+    sort_unique(ground.preconditions);
     for (const auto& atom : schema.precondition.negative) {
       if (!fluent(atom.predicate)) continue;  // checked while grounding
       const AtomId id = lookup(atom, arguments);
-      if (id != kNoAtom) pool.push_back(id);  // an unreachable atom is always false
+      if (id != kNoAtom) ground.negative_preconditions.push_back(id);  // unreachable: false
     }
-    close_segment(neg);
-    const std::size_t add = pool.size();
-    bounds.push_back(static_cast<std::uint32_t>(add));
-    for (const auto& atom : schema.add_effects) pool.push_back(lookup(atom, arguments));
-    close_segment(add);
-    const std::size_t del = pool.size();
-    bounds.push_back(static_cast<std::uint32_t>(del));
+    sort_unique(ground.negative_preconditions);
+    for (const auto& atom : schema.add_effects)
+      ground.add_effects.push_back(lookup(atom, arguments));
+    sort_unique(ground.add_effects);
     for (const auto& atom : schema.delete_effects) {
       const AtomId id = lookup(atom, arguments);
       // An atom never reached is never true: deleting it changes nothing. Add wins.
-      if (id != kNoAtom && !std::binary_search(pool.begin() + static_cast<std::ptrdiff_t>(add),
-                                               pool.begin() + static_cast<std::ptrdiff_t>(del), id)) {
-        pool.push_back(id);
+      if (id != kNoAtom &&
+          !std::binary_search(ground.add_effects.begin(), ground.add_effects.end(), id)) {
+        ground.delete_effects.push_back(id);
       }
     }
-    close_segment(del);
-    for (std::size_t k = del; k < pool.size(); ++k) deleted[pool[k]] = 1;
-    bounds.push_back(static_cast<std::uint32_t>(pool.size()));
+    sort_unique(ground.delete_effects);
+    for (AtomId id : ground.delete_effects) deleted[id] = 1;
+    const std::span<const ObjectId> argument_list(arguments, schema.parameters.size());
+    std::size_t length = schema.name.size();
+    for (ObjectId o : argument_list) length += 1 + task_.objects[o].name.size();
+    ground.name.reserve(length);
+    ground.name = schema.name;
+    for (ObjectId o : argument_list) {
+      ground.name += ' ';
+      ground.name += task_.objects[o].name;
+    }
+    ground.cost = instance_cost(task_, schema, argument_list);
   }
+  // The instances are not needed any more; free them before the task grows further.
+  std::vector<Instance>().swap(instances_);
+  std::vector<ObjectId>().swap(instance_arguments_);
 
   std::vector<char> always_true(num_atoms, 0);
   std::vector<FactId> fact_of(num_atoms, UINT32_MAX);
@@ -404,53 +461,37 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
     if (initially_true[id]) result.initial_state.push_back(fact_of[id]);
   }
 
-  auto to_facts = [&](std::uint32_t begin, std::uint32_t end) {
-    std::vector<FactId> facts;
-    std::size_t count = 0;
-    for (std::uint32_t k = begin; k < end; ++k) count += always_true[pool[k]] ? 0 : 1;
-    facts.reserve(count);
-    for (std::uint32_t k = begin; k < end; ++k) {
-      if (!always_true[pool[k]]) facts.push_back(fact_of[pool[k]]);
+  // Pass 2: atom ids to fact ids in place (always-true atoms dropped), useless operators
+  // dropped, the rest moved down to close the gaps.
+  auto to_facts = [&](FactList& list) {
+    std::size_t kept = 0;
+    for (AtomId id : list) {
+      if (!always_true[id]) list[kept++] = fact_of[id];
     }
-    std::sort(facts.begin(), facts.end());
-    return facts;
+    list.resize(kept);
   };
-  result.operators.reserve(instances_.size());
-  for (std::uint32_t i = 0; i < instances_.size(); ++i) {
-    const std::uint32_t* b = bounds.data() + 5 * static_cast<std::size_t>(i);
-    if (std::any_of(pool.begin() + b[1], pool.begin() + b[2],
+  std::size_t kept = 0;
+  for (GroundOperator& ground : result.operators) {
+    if (std::any_of(ground.negative_preconditions.begin(), ground.negative_preconditions.end(),
                     [&](AtomId id) { return always_true[id] != 0; })) {
       continue;  // requires an always-true atom to be false
     }
-    // Built in place: a million operators are moved nowhere (satellite's largest task).
-    GroundOperator& ground = result.operators.emplace_back();
-    ground.preconditions = to_facts(b[0], b[1]);
-    ground.negative_preconditions = to_facts(b[1], b[2]);
-    ground.add_effects = to_facts(b[2], b[3]);
-    ground.delete_effects = to_facts(b[3], b[4]);
-    const bool contradictory = std::find_first_of(
-        ground.preconditions.begin(), ground.preconditions.end(),
-        ground.negative_preconditions.begin(),
-        ground.negative_preconditions.end()) != ground.preconditions.end();  // p and (not p)
+    to_facts(ground.preconditions);
+    to_facts(ground.negative_preconditions);
+    to_facts(ground.add_effects);
+    to_facts(ground.delete_effects);
+    const bool contradictory =
+        std::find_first_of(ground.preconditions.begin(), ground.preconditions.end(),
+                           ground.negative_preconditions.begin(),
+                           ground.negative_preconditions.end()) !=
+        ground.preconditions.end();  // p and (not p)
     const bool no_effect = ground.add_effects.empty() && ground.delete_effects.empty();
-    if (contradictory || no_effect) {
-      result.operators.pop_back();
-      continue;
-    }
-    const auto& instance = instances_[i];
-    const LiftedSchema& schema = *compiled_[instance.schema].schema;
-    const ObjectId* arguments = instance_arguments_.data() + instance.offset;
-    const std::span<const ObjectId> argument_list(arguments, schema.parameters.size());
-    std::size_t length = schema.name.size();
-    for (ObjectId o : argument_list) length += 1 + task_.objects[o].name.size();
-    ground.name.reserve(length);
-    ground.name = schema.name;
-    for (ObjectId o : argument_list) {
-      ground.name += ' ';
-      ground.name += task_.objects[o].name;
-    }
-    ground.cost = instance_cost(task_, schema, argument_list);
+    if (contradictory || no_effect) continue;
+    if (&ground != &result.operators[kept]) result.operators[kept] = std::move(ground);
+    ++kept;
   }
+  result.operators.erase(result.operators.begin() + static_cast<std::ptrdiff_t>(kept),
+                         result.operators.end());
 
   // The goal: atoms known true vanish, atoms that can never (not) hold make it unreachable.
   bool reachable = true;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <span>
 
 #include "ast_builders.hpp"
 #include "lookahead/planner/lifted_task.hpp"
@@ -28,7 +29,7 @@ FactId fact(const GroundTask& task, const std::string& name) {
   return static_cast<FactId>(it - task.fact_names.begin());
 }
 
-bool sorted_unique(const std::vector<FactId>& facts) {
+bool sorted_unique(std::span<const FactId> facts) {
   return std::adjacent_find(facts.begin(), facts.end(), std::greater_equal<>()) == facts.end();
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <span>
 
 #include "lookahead/planner/planner.hpp"
 
@@ -39,7 +40,7 @@ std::vector<fs::path> ipc_problems() {
   return problems;
 }
 
-bool sorted_unique(const std::vector<FactId>& facts, std::size_t num_facts) {
+bool sorted_unique(std::span<const FactId> facts, std::size_t num_facts) {
   for (std::size_t i = 0; i < facts.size(); ++i) {
     if (facts[i] >= num_facts) return false;
     if (i > 0 && facts[i - 1] >= facts[i]) return false;

@@ -5,24 +5,26 @@
 // Only fluent facts appear: static facts were evaluated away during grounding, facts that
 // are always true were dropped from preconditions and goals. Operators carry sorted,
 // duplicate-free fact lists. Costs are non-negative integers (1 for every operator of a
-// unit-cost task).
+// unit-cost task). An operator's fact lists are FactLists (fact_list.hpp): short lists live
+// inside the operator, so a million operators are not four million heap blocks.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "lookahead/planner/fact_list.hpp"
+
 namespace lookahead::planner {
 
-using FactId = std::uint32_t;
 using OperatorId = std::uint32_t;
 using Cost = std::int64_t;
 
 struct GroundOperator {
   std::string name;                         // "pick-up b1 l1": schema name and arguments
-  std::vector<FactId> preconditions;        // must be true
-  std::vector<FactId> negative_preconditions;  // must be false
-  std::vector<FactId> add_effects;
-  std::vector<FactId> delete_effects;       // never overlaps add_effects (add wins)
+  FactList preconditions;                   // must be true
+  FactList negative_preconditions;          // must be false
+  FactList add_effects;
+  FactList delete_effects;                  // never overlaps add_effects (add wins)
   Cost cost = 1;
 };
 
