@@ -96,6 +96,7 @@ class Grounder {
                        std::vector<std::vector<AtomId>>(task_.objects.size()));
     }
     binding_.assign(max_parameters_, kUnbound);
+    bound_.resize(max_slots_ + 2);
     for (AtomId t = 0; t < atoms_.size(); ++t) index_atom(t);  // init atoms
     for (std::uint32_t s = 0; s < compiled_.size(); ++s) {
       if (!compiled_[s].never_applicable && compiled_[s].slots.empty()) {
@@ -109,7 +110,8 @@ class Grounder {
         current_ = s;
         trigger_slot_ = slot;
         trigger_atom_ = t;
-        std::vector<std::uint32_t> bound;
+        auto& bound = bound_[0];
+        bound.clear();
         if (unify(*compiled_[s].slots[slot], t, bound)) {
           if (checks_pass()) join(0);
         }
@@ -206,7 +208,7 @@ class Grounder {
       const auto& list = index_[slot.predicate][k][object];
       if (list.size() < candidates->size()) candidates = &list;
     }
-    std::vector<std::uint32_t> bound;
+    auto& bound = bound_[depth + 1];  // kept per depth: no allocation per call
     // Index lists grow while we iterate (new atoms get appended); only ids below `limit`
     // matter and those are a prefix, so iterate by position and stop at the limit.
     for (std::size_t i = 0; i < candidates->size(); ++i) {
@@ -237,8 +239,7 @@ class Grounder {
     const auto arity = compiled.schema->parameters.size();
     instances_.push_back(
         Instance{current_, static_cast<std::uint32_t>(instance_arguments_.size())});
-    instance_arguments_.insert(instance_arguments_.end(), binding_.begin(),
-                               binding_.begin() + static_cast<std::ptrdiff_t>(arity));
+    for (std::size_t k = 0; k < arity; ++k) instance_arguments_.push_back(binding_[k]);
     for (const auto& atom : compiled.schema->add_effects) {
       scratch_.clear();
       for (const auto& term : atom.arguments) scratch_.push_back(value(term));
@@ -256,6 +257,8 @@ class Grounder {
   std::vector<ObjectId> binding_;
   std::vector<ObjectId> scratch_;
   std::size_t max_parameters_ = 0;
+  std::size_t max_slots_ = 0;
+  std::vector<std::vector<std::uint32_t>> bound_;  // [join depth]: variables bound there
   std::uint32_t current_ = 0;
   std::uint32_t trigger_slot_ = 0;
   AtomId trigger_atom_ = 0;
@@ -272,6 +275,7 @@ void Grounder::compile() {
     CompiledSchema compiled;
     compiled.schema = &schema;
     max_parameters_ = std::max(max_parameters_, schema.parameters.size());
+    max_slots_ = std::max(max_slots_, schema.precondition.positive.size());
     compiled.allowed.resize(schema.parameters.size());
     for (std::size_t p = 0; p < schema.parameters.size(); ++p) {
       compiled.allowed[p].assign(task_.objects.size(), 0);
@@ -390,7 +394,8 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
   };
 
   std::vector<char> initially_true(num_atoms, 0);
-  for (const auto& atom : task_.init) initially_true[atoms_.find(atom.predicate, atom.arguments)] = 1;
+  for (const auto& atom : task_.init)
+    initially_true[atoms_.find(atom.predicate, atom.arguments)] = 1;
 
   // Pass 1: every instance becomes a GroundOperator in place, its fact lists still holding
   // atom ids (sorted, duplicate-free), with its name and cost. Facts are numbered once the
@@ -399,6 +404,7 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
   advise_huge_pages(result.operators.data(), result.operators.capacity() * sizeof(GroundOperator));
   std::vector<char> deleted(num_atoms, 0);
   auto sort_unique = [](FactList& list) {
+    if (list.size() < 2) return;  // the common case
     std::sort(list.begin(), list.end());
     list.resize(static_cast<std::size_t>(std::unique(list.begin(), list.end()) - list.begin()));
   };
@@ -432,11 +438,12 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
     const std::span<const ObjectId> argument_list(arguments, schema.parameters.size());
     std::size_t length = schema.name.size();
     for (ObjectId o : argument_list) length += 1 + task_.objects[o].name.size();
-    ground.name.reserve(length);
-    ground.name = schema.name;
+    ground.name.resize(length);  // one allocation, then plain copies
+    char* out = ground.name.data();
+    out = std::copy(schema.name.begin(), schema.name.end(), out);
     for (ObjectId o : argument_list) {
-      ground.name += ' ';
-      ground.name += task_.objects[o].name;
+      *out++ = ' ';
+      out = std::copy(task_.objects[o].name.begin(), task_.objects[o].name.end(), out);
     }
     ground.cost = instance_cost(task_, schema, argument_list);
   }
@@ -464,9 +471,11 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
   // Pass 2: atom ids to fact ids in place (always-true atoms dropped), useless operators
   // dropped, the rest moved down to close the gaps.
   auto to_facts = [&](FactList& list) {
+    FactId* facts = list.data();
     std::size_t kept = 0;
-    for (AtomId id : list) {
-      if (!always_true[id]) list[kept++] = fact_of[id];
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const AtomId id = facts[k];
+      if (!always_true[id]) facts[kept++] = fact_of[id];
     }
     list.resize(kept);
   };
