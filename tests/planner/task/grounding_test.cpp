@@ -194,5 +194,47 @@ TEST(Grounding, StaticNegativePreconditionAndContradictionPrune) {
   EXPECT_EQ(task.num_facts(), 2u);
 }
 
+
+TEST(Grounding, ParameterlessSchemasJoinInAnyReachOrder) {
+  // Nullary (already grounded) schemas, as in psr-small: they share one join order, and an
+  // operator fires only once all of its preconditions are reached, whichever comes last.
+  // `finish` has six fluent preconditions: its list lives outside the inline FactList.
+  const auto problem = load_strings(R"(
+    (define (domain nullary)
+      (:requirements :strips)
+      (:predicates (s) (a) (b) (c) (d) (e) (f) (done) (never))
+      (:action make-b :parameters () :precondition (and (a) (s)) :effect (b))
+      (:action make-c :parameters () :precondition (and (b) (a) (s)) :effect (c))
+      (:action make-d :parameters () :precondition (c) :effect (and (d) (not (a))))
+      (:action make-e :parameters () :precondition (and (s) (d) (c)) :effect (e))
+      (:action make-f :parameters () :precondition (and (e) (b)) :effect (f))
+      (:action finish :parameters ()
+        :precondition (and (f) (e) (d) (c) (b) (a) (s)) :effect (done))
+      (:action dead :parameters () :precondition (and (a) (never)) :effect (done)))
+  )",
+                                    R"(
+    (define (problem p) (:domain nullary) (:init (s) (a)) (:goal (done)))
+  )");
+  GroundingStatistics stats;
+  const GroundTask task = ground(problem, &stats);
+  EXPECT_EQ(operator_names(task),
+            (std::vector<std::string>{"finish", "make-b", "make-c", "make-d", "make-e", "make-f"}));
+  EXPECT_TRUE(stats.goal_relaxed_reachable);
+  EXPECT_EQ(stats.reachable_atoms, 8u);  // all but (never); (s) is static
+  ASSERT_EQ(task.operators.size(), 6u);
+  auto named = [&](const std::string& name) -> const GroundOperator& {
+    return *std::find_if(task.operators.begin(), task.operators.end(),
+                         [&](const GroundOperator& op) { return op.name == name; });
+  };
+  const GroundOperator& finish = named("finish");
+  EXPECT_EQ(finish.preconditions,
+            (std::vector<FactId>{fact(task, "(a)"), fact(task, "(b)"), fact(task, "(c)"),
+                                 fact(task, "(d)"), fact(task, "(e)"), fact(task, "(f)")}));
+  EXPECT_EQ(finish.add_effects, (std::vector<FactId>{fact(task, "(done)")}));
+  EXPECT_TRUE(sorted_unique(finish.preconditions));
+  const GroundOperator& make_d = named("make-d");
+  EXPECT_EQ(make_d.delete_effects, (std::vector<FactId>{fact(task, "(a)")}));
+}
+
 }  // namespace
 }  // namespace lookahead::planner
