@@ -25,6 +25,10 @@ lookahead_add_test_suite(planner_search DIR ${CMAKE_CURRENT_SOURCE_DIR}/planner/
   LINKS lookahead_planner_search)
 lookahead_add_test_suite(planner_task DIR ${CMAKE_CURRENT_SOURCE_DIR}/planner/task
   LINKS lookahead_planner)
+if(TARGET test_planner_task)
+  # invariants_test checks the synthesis' internal steps (planner/src/task/invariants.hpp).
+  target_include_directories(test_planner_task PRIVATE ${PROJECT_SOURCE_DIR}/planner/src/task)
+endif()
 lookahead_add_test_suite(planner_end_to_end DIR ${CMAKE_CURRENT_SOURCE_DIR}/planner/end_to_end
   LINKS lookahead_planner)
 if(LOOKAHEAD_BUILD_ROBOT)

@@ -501,7 +501,7 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
     }
     return dead;
   }
-  result.mutex_groups = synthesize_mutex_groups(result, fact_atoms);
+  result.mutex_groups = synthesize_mutex_groups(task_, result, fact_atoms);
   if (statistics) {
     statistics->fluent_facts = result.fact_names.size();
     statistics->operators = result.operators.size();

@@ -1,15 +1,18 @@
 #pragma once
-// Mutex groups from a simple invariant synthesis, verified on the ground task.
+// Mutex groups from invariant synthesis, verified on the ground task.
 //
-// Candidates are the monotonicity invariants of single predicates with one counted
-// argument (in the spirit of Helmert 2009): for a fluent predicate p and an argument
-// position i, the facts p(a1..an) that agree on every position but i form a group, e.g.
-// (at-robby ?r) or (at ?truck ?place) counted on the place. A group is accepted when at most
-// one of its facts is true initially and every operator that adds a fact of the group either
-// requires that fact already or requires and deletes another fact of the group (and adds no
-// second one). That argument shows at most one fact of the group is true in every reachable
-// state. Accepted groups are made disjoint greedily, largest first; groups of fewer than two
-// facts are left out.
+// Candidates come from the lifted synthesis of lifted_invariants.hpp (multi-predicate
+// monotonicity invariants in the spirit of Helmert 2009, e.g. in blocks, for each block X
+// {(on X ?y), (ontable X), (holding X)}), plus every single predicate with one counted
+// argument. Each candidate is instantiated into ground groups: the facts of its parts that
+// agree on the invariant's parameters. The lifted check is only a filter; the ground check
+// decides. A ground group is accepted when at most one of its facts is true initially and
+// every operator that adds a fact of the group adds only one, and either requires that fact
+// already or requires and deletes another fact of the group. By induction over any path,
+// at most one fact of an accepted group is true in every reachable state.
+//
+// Accepted groups are made disjoint greedily: repeatedly the group with the most facts not
+// yet taken keeps them; groups left with fewer than two facts are dropped.
 
 #include <vector>
 
@@ -18,8 +21,19 @@
 
 namespace lookahead::planner {
 
-// `fact_atoms[f]` is the lifted atom of fact f.
-std::vector<std::vector<FactId>> synthesize_mutex_groups(const GroundTask& task,
+// Every accepted ground group of at least two facts (sorted facts; groups may overlap).
+std::vector<std::vector<FactId>> verified_mutex_groups(const LiftedTask& lifted,
+                                                       const GroundTask& task,
+                                                       const std::vector<GroundAtom>& fact_atoms);
+
+// Greedy disjoint subsets of `groups`, most facts first; each has at least two facts.
+std::vector<std::vector<FactId>> disjoint_mutex_groups(
+    const std::vector<std::vector<FactId>>& groups, std::size_t num_facts);
+
+// Both steps: the contract of GroundTask::mutex_groups.
+// `fact_atoms[f]` is the lifted atom of fact f of `task`, grounded from `lifted`.
+std::vector<std::vector<FactId>> synthesize_mutex_groups(const LiftedTask& lifted,
+                                                         const GroundTask& task,
                                                          const std::vector<GroundAtom>& fact_atoms);
 
 }  // namespace lookahead::planner
