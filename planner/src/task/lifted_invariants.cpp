@@ -90,6 +90,10 @@ class Unifier {
 // True when some binding of the schema's variables lets it add two distinct facts of one
 // instance that were both false before (the precondition and inequalities permitting).
 bool too_heavy(const LiftedInvariant& invariant, const Schema& schema) {
+  std::size_t matching = 0;
+  for (const auto& atom : schema.add_effects)
+    matching += part_of(invariant, atom.predicate) != nullptr;
+  if (matching < 2) return false;  // the common case, without allocating
   std::vector<std::pair<const Atom*, std::vector<Term>>> adds;
   for (const auto& atom : schema.add_effects) {
     if (const auto* part = part_of(invariant, atom.predicate)) {
@@ -267,20 +271,41 @@ std::vector<LiftedInvariant> synthesize_lifted_invariants(const LiftedTask& task
   }
   for (auto& candidate : single_predicate_candidates(task)) enqueue(canonical(candidate));
 
+  // Only schemas that add an atom of one of its predicates can threaten a candidate.
+  std::vector<std::vector<std::uint32_t>> adders(task.predicates.size());
+  for (std::uint32_t s = 0; s < schemas.size(); ++s) {
+    for (const auto& atom : schemas[s].add_effects) {
+      if (adders[atom.predicate].empty() || adders[atom.predicate].back() != s) {
+        adders[atom.predicate].push_back(s);
+      }
+    }
+  }
+
   std::vector<LiftedInvariant> accepted;
+  std::vector<std::uint32_t> relevant;
   std::size_t examined = 0;
-  while (!queue.empty() && examined < limits.max_candidates) {
+  std::size_t schema_checks = 0;
+  while (!queue.empty() && examined < limits.max_candidates &&
+         schema_checks < limits.max_schema_checks) {
     LiftedInvariant candidate = std::move(queue.front());
     queue.pop_front();
     ++examined;
-    const bool heavy = std::any_of(schemas.begin(), schemas.end(),
-                                   [&](const Schema& s) { return too_heavy(candidate, s); });
+    relevant.clear();
+    for (const auto& part : candidate.parts) {
+      relevant.insert(relevant.end(), adders[part.predicate].begin(), adders[part.predicate].end());
+    }
+    std::sort(relevant.begin(), relevant.end());
+    relevant.erase(std::unique(relevant.begin(), relevant.end()), relevant.end());
+    schema_checks += relevant.size();
+    const bool heavy = std::any_of(relevant.begin(), relevant.end(), [&](std::uint32_t s) {
+      return too_heavy(candidate, schemas[s]);
+    });
     if (heavy) continue;
     bool balanced = true;
-    for (const auto& schema : schemas) {
-      if (auto terms = unbalanced_add(candidate, schema)) {
+    for (std::uint32_t s : relevant) {
+      if (auto terms = unbalanced_add(candidate, schemas[s])) {
         balanced = false;
-        for (auto& refined : refinements(task, candidate, schema, *terms)) {
+        for (auto& refined : refinements(task, candidate, schemas[s], *terms)) {
           enqueue(std::move(refined));
         }
         break;

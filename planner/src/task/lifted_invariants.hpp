@@ -18,8 +18,9 @@
 // list: every ground group is verified on the ground task afterwards (invariants.cpp), so a
 // mistake here costs compression, never soundness.
 //
-// Limits bound the work: at most `max_parts` parts per invariant and `max_candidates`
-// candidates examined, so synthesis always ends quickly.
+// Limits bound the work: at most `max_parts` parts per invariant, `max_candidates`
+// candidates examined and `max_schema_checks` schema checks, so synthesis always ends
+// quickly. Candidates are examined breadth-first: smaller invariants come first.
 
 #include <cstdint>
 #include <vector>
@@ -45,6 +46,9 @@ struct LiftedInvariant {
 struct InvariantSynthesisLimits {
   std::size_t max_parts = 4;
   std::size_t max_candidates = 2000;
+  // Candidate x relevant-schema checks; bounds the cost on tasks given as thousands of
+  // already-ground schemas (psr-small).
+  std::size_t max_schema_checks = 100000;
 };
 
 // The same invariant with its parts sorted and its parameters numbered in order of first
