@@ -43,10 +43,12 @@ class SearchContext {
     ++stats.evaluated;
     return heuristic->evaluate(bits, preferred);
   }
-  // Cheap most of the time: looks at the clock every 128 calls. Returns the status that
-  // ends the search when a limit is hit. open_bytes: the caller's open-list memory.
+  // Cheap most of the time: looks at the clock every 16 calls (a clock read costs ~25 ns,
+  // an expansion at least a microsecond; on huge tasks one expansion can take 20 ms, and the
+  // limit must still be seen well within the CLI watchdog's one-second grace). Returns the
+  // status that ends the search when a limit is hit. open_bytes: the caller's open-list memory.
   std::optional<SearchStatus> check_limits(std::size_t open_bytes) {
-    if ((++ticks_ & 127) != 0) return std::nullopt;
+    if ((++ticks_ & 15) != 0) return std::nullopt;
     return check_limits_now(open_bytes);
   }
   std::optional<SearchStatus> check_limits_now(std::size_t open_bytes);
