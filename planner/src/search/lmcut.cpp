@@ -5,45 +5,44 @@
 
 namespace lookahead::planner::detail {
 
-namespace {
-constexpr std::uint8_t kGoalZone = 1;
-constexpr std::uint8_t kBeforeGoalZone = 2;
-}  // namespace
-
 LmCutHeuristic::LmCutHeuristic(const GroundTask& task, bool incremental)
     : incremental_(incremental),
       relaxed_(task),
       exploration_(relaxed_),
       cost_(relaxed_.num_ops),
-      zone_(relaxed_.num_facts, 0) {}
+      zone_(relaxed_.num_facts, 0),
+      op_zone_(relaxed_.num_ops, 0) {}
 
-void LmCutHeuristic::mark_goal_zone() {
+void LmCutHeuristic::mark_goal_zone(std::uint32_t goal_mark) {
+  const std::uint32_t* eff_of_begin = relaxed_.eff_of_begin.data();
+  const std::uint32_t* eff_of = relaxed_.eff_of.data();
   stack_.clear();
   stack_.push_back(relaxed_.goal_fact);
-  zone_[relaxed_.goal_fact] = kGoalZone;
-  touched_.push_back(relaxed_.goal_fact);
+  zone_[relaxed_.goal_fact] = goal_mark;
   while (!stack_.empty()) {
     const std::uint32_t f = stack_.back();
     stack_.pop_back();
-    for (std::uint32_t k = relaxed_.eff_of_begin[f]; k < relaxed_.eff_of_begin[f + 1]; ++k) {
-      const std::uint32_t op = relaxed_.eff_of[k];
+    for (std::uint32_t k = eff_of_begin[f], ke = eff_of_begin[f + 1]; k < ke; ++k) {
+      const std::uint32_t op = eff_of[k];
+      // Every achiever of a zone fact is seen here: remember it for the cut test.
+      op_zone_[op] = goal_mark;
       if (cost_[op] != 0 || !exploration_.op_fired(op)) continue;
       const std::uint32_t s = exploration_.supporter(op);
-      if (zone_[s] == kGoalZone) continue;
-      zone_[s] = kGoalZone;
-      touched_.push_back(s);
+      if (zone_[s] == goal_mark) continue;
+      zone_[s] = goal_mark;
       stack_.push_back(s);
     }
   }
 }
 
-void LmCutHeuristic::find_cut(const std::uint64_t* fact_bits) {
+void LmCutHeuristic::find_cut(const std::uint64_t* fact_bits, std::uint32_t goal_mark) {
+  const std::uint32_t before_mark = goal_mark + 1;
   cut_.clear();
   stack_.clear();
+  std::uint32_t* zone = zone_.data();
   auto reach = [&](std::uint32_t f) {
-    if (zone_[f] != 0) return;
-    zone_[f] = kBeforeGoalZone;
-    touched_.push_back(f);
+    if (zone[f] >= goal_mark) return;  // in the goal zone, or already reached this round
+    zone[f] = before_mark;
     stack_.push_back(f);
   };
   const std::size_t words = (relaxed_.task_facts + 63) / 64;
@@ -55,38 +54,41 @@ void LmCutHeuristic::find_cut(const std::uint64_t* fact_bits) {
     }
   }
   reach(relaxed_.true_fact);
+  const std::uint32_t* pre_of_begin = relaxed_.pre_of_begin.data();
+  const std::uint32_t* pre_of = relaxed_.pre_of.data();
+  const std::uint32_t* eff_begin = relaxed_.eff_begin.data();
+  const std::uint32_t* eff = relaxed_.eff.data();
+  const std::uint32_t* op_zone = op_zone_.data();
   while (!stack_.empty()) {
     const std::uint32_t f = stack_.back();
     stack_.pop_back();
-    for (std::uint32_t k = relaxed_.pre_of_begin[f]; k < relaxed_.pre_of_begin[f + 1]; ++k) {
-      const std::uint32_t op = relaxed_.pre_of[k];
+    for (std::uint32_t k = pre_of_begin[f], ke = pre_of_begin[f + 1]; k < ke; ++k) {
+      const std::uint32_t op = pre_of[k];
       if (exploration_.supporter(op) != f) continue;
-      bool into_zone = false;
-      for (std::uint32_t e = relaxed_.eff_begin[op]; e < relaxed_.eff_begin[op + 1]; ++e)
-        if (zone_[relaxed_.eff[e]] == kGoalZone) {
-          into_zone = true;
-          break;
-        }
-      if (into_zone) {
+      if (op_zone[op] == goal_mark) {
         cut_.push_back(op);
         continue;
       }
-      for (std::uint32_t e = relaxed_.eff_begin[op]; e < relaxed_.eff_begin[op + 1]; ++e)
-        reach(relaxed_.eff[e]);
+      for (std::uint32_t e = eff_begin[op], ee = eff_begin[op + 1]; e < ee; ++e) reach(eff[e]);
     }
   }
 }
 
 Cost LmCutHeuristic::evaluate(const std::uint64_t* fact_bits, std::vector<OperatorId>*) {
   std::copy(relaxed_.cost.begin(), relaxed_.cost.end(), cost_.begin());
-  exploration_.explore<Combine::Max>(fact_bits, cost_.data(), false);
+  exploration_.explore<Combine::Max, true>(fact_bits, cost_.data(), false);
   if (exploration_.fact_cost(relaxed_.goal_fact) >= kInfiniteCost) return kDeadEnd;
   Cost h = 0;
   while (exploration_.fact_cost(relaxed_.goal_fact) != 0) {
-    mark_goal_zone();
-    find_cut(fact_bits);
-    for (std::uint32_t f : touched_) zone_[f] = 0;
-    touched_.clear();
+    if (epoch_ > 0xfffffff0u) {  // marks about to wrap: start over from clean arrays
+      std::fill(zone_.begin(), zone_.end(), 0);
+      std::fill(op_zone_.begin(), op_zone_.end(), 0);
+      epoch_ = 0;
+    }
+    const std::uint32_t goal_mark = epoch_ + 1;
+    epoch_ += 2;
+    mark_goal_zone(goal_mark);
+    find_cut(fact_bits, goal_mark);
     Cost cut_cost = kInfiniteCost;
     for (std::uint32_t op : cut_) cut_cost = std::min(cut_cost, cost_[op]);
     // A cut always exists and costs > 0 while the goal costs > 0; guard against loops.
@@ -96,7 +98,7 @@ Cost LmCutHeuristic::evaluate(const std::uint64_t* fact_bits, std::vector<Operat
     if (incremental_)
       exploration_.reduce_max(cut_, cost_.data());
     else
-      exploration_.explore<Combine::Max>(fact_bits, cost_.data(), false);
+      exploration_.explore<Combine::Max, true>(fact_bits, cost_.data(), false);
   }
   return h;
 }

@@ -15,23 +15,29 @@ namespace lookahead::planner::detail {
 class LmCutHeuristic final : public Heuristic {
  public:
   // incremental: after each cut, propagate the cost decrease through hmax instead of
-  // recomputing it (same values, much faster; the full recomputation is kept for checks).
+  // recomputing it. Both use the same canonical supporter rule (see relaxed_exploration.hpp),
+  // so they find the same cuts and give the same value; the full recomputation is kept for
+  // checks.
   explicit LmCutHeuristic(const GroundTask& task, bool incremental = true);
   Cost evaluate(const std::uint64_t* fact_bits, std::vector<OperatorId>* preferred) override;
   bool admissible() const override { return true; }
 
  private:
-  void mark_goal_zone();
-  void find_cut(const std::uint64_t* fact_bits);
+  void mark_goal_zone(std::uint32_t goal_mark);
+  void find_cut(const std::uint64_t* fact_bits, std::uint32_t goal_mark);
 
   bool incremental_;
   RelaxedTask relaxed_;
   RelaxedExploration exploration_;
-  std::vector<Cost> cost_;          // reduced operator costs
-  std::vector<std::uint8_t> zone_;  // 1: goal zone, 2: reached before the goal zone
+  std::vector<Cost> cost_;  // reduced operator costs
+  // Round marks instead of per-round resets: in round r (goal_mark = 2r + 1), a fact is in
+  // the goal zone iff zone_[f] == goal_mark and reached before it iff == goal_mark + 1; an
+  // operator has an effect in the goal zone iff op_zone_[op] == goal_mark.
+  std::vector<std::uint32_t> zone_;
+  std::vector<std::uint32_t> op_zone_;
+  std::uint32_t epoch_ = 0;
   std::vector<std::uint32_t> stack_;
   std::vector<std::uint32_t> cut_;
-  std::vector<std::uint32_t> touched_;  // facts whose zone_ entry was set
 };
 
 }  // namespace lookahead::planner::detail

@@ -63,20 +63,27 @@ RelaxedTask::RelaxedTask(const GroundTask& task) {
 RelaxedExploration::RelaxedExploration(const RelaxedTask& task)
     : task_(task),
       facts_(task.num_facts),
-      op_unsat_(task.num_ops),
-      op_acc_(task.num_ops),
-      op_supporter_(task.num_ops) {}
+      ops_(task.num_ops),
+      facts_init_(task.num_facts, FactInfo{kInfiniteCost, kNone, 0}),
+      ops_init_(task.num_ops) {
+  for (std::uint32_t op = 0; op < task.num_ops; ++op)
+    ops_init_[op] = OpState{0, task.num_pre[op], kNone};
+}
 
-template <Combine C>
+std::uint32_t RelaxedExploration::first_of_cost(std::uint32_t op, Cost c) const {
+  const std::uint32_t* pre = task_.pre.data();
+  std::uint32_t i = task_.pre_begin[op];
+  const std::uint32_t ie = task_.pre_begin[op + 1];
+  // Some precondition has cost c (the one just popped), so the loop stops inside the range.
+  while (i + 1 < ie && facts_[pre[i]].cost != c) ++i;
+  return pre[i];
+}
+
+template <Combine C, bool kCanonicalSupporters>
 void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_cost,
                                  bool stop_at_goal) {
-  for (auto& f : facts_) {
-    f.cost = kInfiniteCost;
-    f.reached_by = kNone;
-  }
-  std::copy(task_.num_pre.begin(), task_.num_pre.end(), op_unsat_.begin());
-  std::fill(op_acc_.begin(), op_acc_.end(), 0);
-  std::fill(op_supporter_.begin(), op_supporter_.end(), kNone);
+  std::copy(facts_init_.begin(), facts_init_.end(), facts_.begin());
+  std::copy(ops_init_.begin(), ops_init_.end(), ops_.begin());
   queue_.clear();
 
   const std::size_t words = (task_.task_facts + 63) / 64;
@@ -92,30 +99,34 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
   facts_[task_.true_fact].cost = 0;
   queue_.push(0, task_.true_fact);
 
+  const std::uint32_t* pre_begin = task_.pre_begin.data();
   const std::uint32_t* pre_of_begin = task_.pre_of_begin.data();
   const std::uint32_t* pre_of = task_.pre_of.data();
   const std::uint32_t* eff_begin = task_.eff_begin.data();
   const std::uint32_t* eff = task_.eff.data();
+  FactInfo* facts = facts_.data();
+  OpState* ops = ops_.data();
   while (!queue_.empty()) {
     const auto [c, f] = queue_.pop();
-    if (facts_[f].cost < c) continue;
+    if (facts[f].cost < c) continue;
     for (std::uint32_t k = pre_of_begin[f], ke = pre_of_begin[f + 1]; k < ke; ++k) {
       const std::uint32_t op = pre_of[k];
-      Cost& acc = op_acc_[op];
-      if constexpr (C == Combine::Add)
-        acc += c;
+      OpState& s = ops[op];
+      // Max needs no running maximum: facts pop in cost order, so the last one is it.
+      if constexpr (C == Combine::Add) s.acc += c;
+      if (--s.unsat != 0) continue;
+      if constexpr (kCanonicalSupporters)
+        s.supporter = pre_begin[op + 1] - pre_begin[op] == 1 ? f : first_of_cost(op, c);
       else
-        acc = std::max(acc, c);
-      if (--op_unsat_[op] != 0) continue;
-      op_supporter_[op] = f;
-      const Cost total = acc + op_cost[op];
-      acc = total;
+        s.supporter = f;
+      const Cost total = (C == Combine::Add ? s.acc : c) + op_cost[op];
+      s.acc = total;
       if (stop_at_goal && op == task_.goal_op) {
         queue_.clear();
         return;
       }
       for (std::uint32_t e = eff_begin[op], ee = eff_begin[op + 1]; e < ee; ++e) {
-        FactInfo& info = facts_[eff[e]];
+        FactInfo& info = facts[eff[e]];
         if (total < info.cost) {
           info.cost = total;
           info.reached_by = op;
@@ -130,10 +141,12 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
   queue_.clear();
   const std::uint32_t* eff_begin = task_.eff_begin.data();
   const std::uint32_t* eff = task_.eff.data();
+  FactInfo* facts = facts_.data();
+  OpState* states = ops_.data();
   auto offer = [&](std::uint32_t op, Cost total) {
-    op_acc_[op] = total;
+    states[op].acc = total;
     for (std::uint32_t e = eff_begin[op], ee = eff_begin[op + 1]; e < ee; ++e) {
-      FactInfo& info = facts_[eff[e]];
+      FactInfo& info = facts[eff[e]];
       if (total < info.cost) {
         info.cost = total;
         info.reached_by = op;
@@ -141,32 +154,41 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
       }
     }
   };
-  for (std::uint32_t op : ops) offer(op, facts_[op_supporter_[op]].cost + op_cost[op]);
+  for (std::uint32_t op : ops) offer(op, facts[states[op].supporter].cost + op_cost[op]);
   const std::uint32_t* pre_begin = task_.pre_begin.data();
   const std::uint32_t* pre = task_.pre.data();
   const std::uint32_t* pre_of_begin = task_.pre_of_begin.data();
   const std::uint32_t* pre_of = task_.pre_of.data();
   while (!queue_.empty()) {
     const auto [c, f] = queue_.pop();
-    if (facts_[f].cost < c) continue;
+    if (facts[f].cost < c) continue;
     for (std::uint32_t k = pre_of_begin[f], ke = pre_of_begin[f + 1]; k < ke; ++k) {
       const std::uint32_t op = pre_of[k];
-      if (op_supporter_[op] != f) continue;
+      OpState& s = states[op];
+      if (s.supporter != f) continue;
+      // The supporter got cheaper: the new maximum, first of its cost in the list (the
+      // canonical rule of explore<Max, true>).
       std::uint32_t best = f;
       Cost best_cost = c;
-      for (std::uint32_t i = pre_begin[op], ie = pre_begin[op + 1]; i < ie; ++i)
-        if (facts_[pre[i]].cost > best_cost) {
-          best = pre[i];
-          best_cost = facts_[pre[i]].cost;
-        }
-      op_supporter_[op] = best;
+      const std::uint32_t ib = pre_begin[op], ie = pre_begin[op + 1];
+      if (ie - ib > 1) {
+        best_cost = -1;
+        for (std::uint32_t i = ib; i < ie; ++i)
+          if (facts[pre[i]].cost > best_cost) {
+            best = pre[i];
+            best_cost = facts[pre[i]].cost;
+          }
+      }
+      s.supporter = best;
       const Cost total = best_cost + op_cost[op];
-      if (total < op_acc_[op]) offer(op, total);
+      if (total < s.acc) offer(op, total);
     }
   }
 }
 
 template void RelaxedExploration::explore<Combine::Add>(const std::uint64_t*, const Cost*, bool);
 template void RelaxedExploration::explore<Combine::Max>(const std::uint64_t*, const Cost*, bool);
+template void RelaxedExploration::explore<Combine::Max, true>(const std::uint64_t*, const Cost*,
+                                                              bool);
 
 }  // namespace lookahead::planner::detail

@@ -19,6 +19,16 @@
 // whose pop triggers an operator is its most expensive precondition: that is its hmax
 // supporter, recorded for LM-cut. With `stop_at_goal` the loop ends as soon as the goal
 // operator fires, whose cost is then the heuristic value.
+//
+// Layout: what the loop touches per operator (accumulated cost, unsatisfied count,
+// supporter) sits in one 16-byte OpState, so triggering an operator is one cache line, and
+// the per-evaluation reset is a single memcpy from a prepared initial image.
+//
+// Supporter ties: with `kCanonicalSupporters` (LM-cut) the supporter is the *first*
+// precondition, in the operator's sorted precondition list, among those of maximal cost,
+// not whichever of them happened to be popped last. reduce_max keeps the same rule, so an
+// incremental LM-cut sees exactly the supporters a full recomputation would, and both give
+// the same value.
 
 #include <cstdint>
 #include <vector>
@@ -61,19 +71,20 @@ class RelaxedExploration {
   // stopped early), reached_by(f) the operator that achieved its cost (kNone for facts of
   // the state), op_cost_total(op) the cost at which it fired, supporter(op) its hmax
   // supporter (kNone if it never fired).
-  template <Combine C>
+  template <Combine C, bool kCanonicalSupporters = false>
   void explore(const std::uint64_t* fact_bits, const Cost* op_cost, bool stop_at_goal);
 
   // LM-cut's incremental hmax: after the costs of `ops` (all fired) were lowered in
   // `op_cost`, propagates the decrease (Combine::Max only) instead of exploring again.
   // Costs only fall, so only operators whose supporter got cheaper need a new maximum.
+  // Requires the last explore to have been explore<Combine::Max, true>.
   void reduce_max(const std::vector<std::uint32_t>& ops, const Cost* op_cost);
 
   Cost fact_cost(std::uint32_t f) const { return facts_[f].cost; }
   std::uint32_t reached_by(std::uint32_t f) const { return facts_[f].reached_by; }
-  Cost op_total(std::uint32_t op) const { return op_acc_[op]; }
-  bool op_fired(std::uint32_t op) const { return op_unsat_[op] == 0; }
-  std::uint32_t supporter(std::uint32_t op) const { return op_supporter_[op]; }
+  Cost op_total(std::uint32_t op) const { return ops_[op].acc; }
+  bool op_fired(std::uint32_t op) const { return ops_[op].unsat == 0; }
+  std::uint32_t supporter(std::uint32_t op) const { return ops_[op].supporter; }
   const RelaxedTask& task() const { return task_; }
 
  private:
@@ -83,12 +94,21 @@ class RelaxedExploration {
     std::uint32_t padding;
   };
   static_assert(sizeof(FactInfo) == 16);
+  struct OpState {
+    Cost acc;                 // Add: sum so far, then the total; Max: the total once fired
+    std::int32_t unsat;       // preconditions not yet popped
+    std::uint32_t supporter;  // hmax supporter once fired, else kNone
+  };
+  static_assert(sizeof(OpState) == 16);
+
+  // First precondition of `op` whose cost is `c` (the maximum): the canonical supporter.
+  std::uint32_t first_of_cost(std::uint32_t op, Cost c) const;
 
   const RelaxedTask& task_;
   std::vector<FactInfo> facts_;
-  std::vector<std::int32_t> op_unsat_;
-  std::vector<Cost> op_acc_;
-  std::vector<std::uint32_t> op_supporter_;
+  std::vector<OpState> ops_;
+  std::vector<FactInfo> facts_init_;  // the reset images, copied in at every explore
+  std::vector<OpState> ops_init_;
   BucketQueue queue_;
 };
 

@@ -1,0 +1,90 @@
+// LM-cut's incremental hmax against the full recomputation after every cut, on every
+// reachable state of small random tasks: the same value (both use the canonical supporter
+// rule), admissible against explicit-state Dijkstra, and at least hmax.
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <queue>
+#include <random>
+
+// The heuristic class is internal to the search library; the tests reach it by path.
+#include "../../../planner/src/search/lmcut.hpp"
+#include "task_builder.hpp"
+
+namespace lookahead::planner {
+namespace {
+
+// Reachable explicit states of `task`, breadth-first, at most `limit`.
+std::vector<testing::ExplicitState> reachable_states(const GroundTask& task, std::size_t limit) {
+  std::vector<testing::ExplicitState> states{testing::initial(task)};
+  std::map<testing::ExplicitState, bool> seen{{states[0], true}};
+  for (std::size_t i = 0; i < states.size() && states.size() < limit; ++i)
+    for (const auto& o : task.operators) {
+      if (!testing::applicable(o, states[i])) continue;
+      auto next = testing::apply(o, states[i]);
+      if (seen.emplace(next, true).second) states.push_back(std::move(next));
+    }
+  return states;
+}
+
+TEST(LmCut, IncrementalEqualsFullRecomputationOnRandomTasks) {
+  std::mt19937 rng(2009);
+  int compared = 0, nontrivial = 0;
+  for (int round = 0; round < 200; ++round) {
+    // Unit costs give many hmax ties (where supporter choice matters); costs 0-4 give
+    // zero-cost operators (goal zones larger than one fact).
+    GroundTask task = testing::random_task(rng, 6 + rng() % 6, 8 + rng() % 16, round % 2 ? 4 : 1);
+    detail::LmCutHeuristic incremental(task, true);
+    detail::LmCutHeuristic full(task, false);
+    auto hmax = make_heuristic(HeuristicKind::HMax, task);
+    for (const auto& s : reachable_states(task, 64)) {
+      const auto bits = testing::bits_of(task, s);
+      const Cost vi = incremental.evaluate(bits.data(), nullptr);
+      const Cost vf = full.evaluate(bits.data(), nullptr);
+      const Cost vmax = hmax->evaluate(bits.data());
+      ASSERT_EQ(vi, vf) << "round " << round;
+      ++compared;
+      if (vi == kDeadEnd) {
+        EXPECT_EQ(vmax, kDeadEnd);
+        EXPECT_EQ(testing::optimal_cost(task, s), -1) << "round " << round;
+        continue;
+      }
+      EXPECT_GE(vi, vmax) << "round " << round;
+      if (vi > vmax) ++nontrivial;
+      const Cost opt = testing::optimal_cost(task, s);
+      if (opt >= 0) {
+        EXPECT_LE(vi, opt) << "LM-cut inadmissible in round " << round;
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(nontrivial, 50);  // many states need more than one cut
+}
+
+TEST(LmCut, TiedSupportersGiveTheSameCutsBothWays) {
+  // Two ways to each of two goals, all unit cost, so every operator with two preconditions
+  // has tied candidates for its supporter; the optimal cost is 4 (a->b, a->c, bc->x, bc->y).
+  const GroundTask task = testing::TaskBuilder()
+                              .op("ab", {"a"}, {"b"}, {})
+                              .op("ac", {"a"}, {"c"}, {})
+                              .op("bcx", {"b", "c"}, {"x"}, {})
+                              .op("cby", {"c", "b"}, {"y"}, {})
+                              .op("bx", {"b"}, {"x", "c"}, {}, 3)
+                              .init({"a"})
+                              .goal({"x", "y"})
+                              .build();
+  detail::LmCutHeuristic incremental(task, true);
+  detail::LmCutHeuristic full(task, false);
+  for (const auto& s : reachable_states(task, 100)) {
+    const auto bits = testing::bits_of(task, s);
+    const Cost v = incremental.evaluate(bits.data(), nullptr);
+    EXPECT_EQ(v, full.evaluate(bits.data(), nullptr));
+    EXPECT_LE(v, testing::optimal_cost(task, s));
+  }
+  const auto bits = testing::bits_of(task, testing::initial(task));
+  EXPECT_EQ(incremental.evaluate(bits.data(), nullptr), 4);
+}
+
+}  // namespace
+}  // namespace lookahead::planner
