@@ -54,17 +54,14 @@ void LmCutHeuristic::find_cut(const std::uint64_t* fact_bits, std::uint32_t goal
     }
   }
   reach(relaxed_.true_fact);
-  const std::uint32_t* pre_of_begin = relaxed_.pre_of_begin.data();
-  const std::uint32_t* pre_of = relaxed_.pre_of.data();
   const std::uint32_t* eff_begin = relaxed_.eff_begin.data();
   const std::uint32_t* eff = relaxed_.eff.data();
   const std::uint32_t* op_zone = op_zone_.data();
   while (!stack_.empty()) {
     const std::uint32_t f = stack_.back();
     stack_.pop_back();
-    for (std::uint32_t k = pre_of_begin[f], ke = pre_of_begin[f + 1]; k < ke; ++k) {
-      const std::uint32_t op = pre_of[k];
-      if (exploration_.supporter(op) != f) continue;
+    for (std::uint32_t op = exploration_.first_supported(f); op != kNone;
+         op = exploration_.next_supported(op)) {
       if (op_zone[op] == goal_mark) {
         cut_.push_back(op);
         continue;

@@ -65,7 +65,9 @@ RelaxedExploration::RelaxedExploration(const RelaxedTask& task)
       facts_(task.num_facts),
       ops_(task.num_ops),
       facts_init_(task.num_facts, FactInfo{kInfiniteCost, kNone, 0}),
-      ops_init_(task.num_ops) {
+      ops_init_(task.num_ops),
+      supported_head_(task.num_facts, kNone),
+      links_(task.num_ops) {
   for (std::uint32_t op = 0; op < task.num_ops; ++op)
     ops_init_[op] = OpState{0, task.num_pre[op], kNone};
 }
@@ -79,11 +81,12 @@ std::uint32_t RelaxedExploration::first_of_cost(std::uint32_t op, Cost c) const 
   return pre[i];
 }
 
-template <Combine C, bool kCanonicalSupporters>
+template <Combine C, bool kTrackSupporters>
 void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_cost,
                                  bool stop_at_goal) {
   std::copy(facts_init_.begin(), facts_init_.end(), facts_.begin());
   std::copy(ops_init_.begin(), ops_init_.end(), ops_.begin());
+  if constexpr (kTrackSupporters) std::fill(supported_head_.begin(), supported_head_.end(), kNone);
   queue_.clear();
 
   const std::size_t words = (task_.task_facts + 63) / 64;
@@ -115,10 +118,12 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
       // Max needs no running maximum: facts pop in cost order, so the last one is it.
       if constexpr (C == Combine::Add) s.acc += c;
       if (--s.unsat != 0) continue;
-      if constexpr (kCanonicalSupporters)
+      if constexpr (kTrackSupporters) {
         s.supporter = pre_begin[op + 1] - pre_begin[op] == 1 ? f : first_of_cost(op, c);
-      else
+        link(op, s.supporter);
+      } else {
         s.supporter = f;
+      }
       const Cost total = (C == Combine::Add ? s.acc : c) + op_cost[op];
       s.acc = total;
       if (stop_at_goal && op == task_.goal_op) {
@@ -157,15 +162,12 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
   for (std::uint32_t op : ops) offer(op, facts[states[op].supporter].cost + op_cost[op]);
   const std::uint32_t* pre_begin = task_.pre_begin.data();
   const std::uint32_t* pre = task_.pre.data();
-  const std::uint32_t* pre_of_begin = task_.pre_of_begin.data();
-  const std::uint32_t* pre_of = task_.pre_of.data();
   while (!queue_.empty()) {
     const auto [c, f] = queue_.pop();
     if (facts[f].cost < c) continue;
-    for (std::uint32_t k = pre_of_begin[f], ke = pre_of_begin[f + 1]; k < ke; ++k) {
-      const std::uint32_t op = pre_of[k];
+    for (std::uint32_t op = supported_head_[f], next; op != kNone; op = next) {
+      next = links_[op].next;  // read first: op may move to another list
       OpState& s = states[op];
-      if (s.supporter != f) continue;
       // The supporter got cheaper: the new maximum, first of its cost in the list (the
       // canonical rule of explore<Max, true>).
       std::uint32_t best = f;
@@ -179,7 +181,11 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
             best_cost = facts[pre[i]].cost;
           }
       }
-      s.supporter = best;
+      if (best != f) {
+        unlink(op, f);
+        link(op, best);
+        s.supporter = best;
+      }
       const Cost total = best_cost + op_cost[op];
       if (total < s.acc) offer(op, total);
     }

@@ -24,11 +24,15 @@
 // supporter) sits in one 16-byte OpState, so triggering an operator is one cache line, and
 // the per-evaluation reset is a single memcpy from a prepared initial image.
 //
-// Supporter ties: with `kCanonicalSupporters` (LM-cut) the supporter is the *first*
-// precondition, in the operator's sorted precondition list, among those of maximal cost,
-// not whichever of them happened to be popped last. reduce_max keeps the same rule, so an
-// incremental LM-cut sees exactly the supporters a full recomputation would, and both give
-// the same value.
+// With `kTrackSupporters` (LM-cut), two more things:
+// - Supporter ties: the supporter is the *first* precondition, in the operator's sorted
+//   precondition list, among those of maximal cost, not whichever of them happened to be
+//   popped last. reduce_max keeps the same rule, so an incremental LM-cut sees exactly the
+//   supporters a full recomputation would, and both give the same value.
+// - Each fact keeps an intrusive doubly-linked list of the fired operators it supports, kept
+//   up to date by reduce_max. LM-cut's cut search and reduce_max walk these lists instead of
+//   scanning every operator that has the fact as a precondition and testing its supporter:
+//   one visit per fired operator instead of one per precondition.
 
 #include <cstdint>
 #include <vector>
@@ -71,7 +75,7 @@ class RelaxedExploration {
   // stopped early), reached_by(f) the operator that achieved its cost (kNone for facts of
   // the state), op_cost_total(op) the cost at which it fired, supporter(op) its hmax
   // supporter (kNone if it never fired).
-  template <Combine C, bool kCanonicalSupporters = false>
+  template <Combine C, bool kTrackSupporters = false>
   void explore(const std::uint64_t* fact_bits, const Cost* op_cost, bool stop_at_goal);
 
   // LM-cut's incremental hmax: after the costs of `ops` (all fired) were lowered in
@@ -85,6 +89,10 @@ class RelaxedExploration {
   Cost op_total(std::uint32_t op) const { return ops_[op].acc; }
   bool op_fired(std::uint32_t op) const { return ops_[op].unsat == 0; }
   std::uint32_t supporter(std::uint32_t op) const { return ops_[op].supporter; }
+  // The fired operators whose supporter is f (kTrackSupporters only): a list from
+  // first_supported(f), following next_supported(op) until kNone.
+  std::uint32_t first_supported(std::uint32_t f) const { return supported_head_[f]; }
+  std::uint32_t next_supported(std::uint32_t op) const { return links_[op].next; }
   const RelaxedTask& task() const { return task_; }
 
  private:
@@ -101,14 +109,34 @@ class RelaxedExploration {
   };
   static_assert(sizeof(OpState) == 16);
 
+  struct Links {
+    std::uint32_t next, prev;  // neighbours in the supporter's list, kNone at the ends
+  };
+
   // First precondition of `op` whose cost is `c` (the maximum): the canonical supporter.
   std::uint32_t first_of_cost(std::uint32_t op, Cost c) const;
+  void link(std::uint32_t op, std::uint32_t f) {
+    const std::uint32_t head = supported_head_[f];
+    links_[op] = Links{head, kNone};
+    if (head != kNone) links_[head].prev = op;
+    supported_head_[f] = op;
+  }
+  void unlink(std::uint32_t op, std::uint32_t f) {
+    const Links l = links_[op];
+    if (l.prev != kNone)
+      links_[l.prev].next = l.next;
+    else
+      supported_head_[f] = l.next;
+    if (l.next != kNone) links_[l.next].prev = l.prev;
+  }
 
   const RelaxedTask& task_;
   std::vector<FactInfo> facts_;
   std::vector<OpState> ops_;
   std::vector<FactInfo> facts_init_;  // the reset images, copied in at every explore
   std::vector<OpState> ops_init_;
+  std::vector<std::uint32_t> supported_head_;  // fact -> first operator it supports
+  std::vector<Links> links_;                   // op -> neighbours in its supporter's list
   BucketQueue queue_;
 };
 
