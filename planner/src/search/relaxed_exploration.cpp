@@ -72,12 +72,12 @@ RelaxedExploration::RelaxedExploration(const RelaxedTask& task)
     ops_init_[op] = OpState{0, task.num_pre[op], kNone};
 }
 
-std::uint32_t RelaxedExploration::first_of_cost(std::uint32_t op, Cost c) const {
+std::uint32_t RelaxedExploration::last_of_cost(std::uint32_t op, Cost c) const {
   const std::uint32_t* pre = task_.pre.data();
-  std::uint32_t i = task_.pre_begin[op];
-  const std::uint32_t ie = task_.pre_begin[op + 1];
+  const std::uint32_t ib = task_.pre_begin[op];
+  std::uint32_t i = task_.pre_begin[op + 1] - 1;
   // Some precondition has cost c (the one just popped), so the loop stops inside the range.
-  while (i + 1 < ie && facts_[pre[i]].cost != c) ++i;
+  while (i > ib && facts_[pre[i]].cost != c) --i;
   return pre[i];
 }
 
@@ -119,7 +119,7 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
       if constexpr (C == Combine::Add) s.acc += c;
       if (--s.unsat != 0) continue;
       if constexpr (kTrackSupporters) {
-        s.supporter = pre_begin[op + 1] - pre_begin[op] == 1 ? f : first_of_cost(op, c);
+        s.supporter = pre_begin[op + 1] - pre_begin[op] == 1 ? f : last_of_cost(op, c);
         link(op, s.supporter);
       } else {
         s.supporter = f;
@@ -159,7 +159,12 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
       }
     }
   };
-  for (std::uint32_t op : ops) offer(op, facts[states[op].supporter].cost + op_cost[op]);
+  // All new totals first, then the offers: an offer lowers facts, and a later cut operator's
+  // supporter, lowered so, would no longer be its most expensive precondition (using it
+  // underestimated hmax, and made the incremental LM-cut differ from the full one).
+  totals_.clear();
+  for (std::uint32_t op : ops) totals_.push_back(facts[states[op].supporter].cost + op_cost[op]);
+  for (std::size_t i = 0; i < ops.size(); ++i) offer(ops[i], totals_[i]);
   const std::uint32_t* pre_begin = task_.pre_begin.data();
   const std::uint32_t* pre = task_.pre.data();
   while (!queue_.empty()) {
@@ -168,7 +173,7 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
     for (std::uint32_t op = supported_head_[f], next; op != kNone; op = next) {
       next = links_[op].next;  // read first: op may move to another list
       OpState& s = states[op];
-      // The supporter got cheaper: the new maximum, first of its cost in the list (the
+      // The supporter got cheaper: the new maximum, last of its cost in the list (the
       // canonical rule of explore<Max, true>).
       std::uint32_t best = f;
       Cost best_cost = c;
@@ -176,7 +181,7 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
       if (ie - ib > 1) {
         best_cost = -1;
         for (std::uint32_t i = ib; i < ie; ++i)
-          if (facts[pre[i]].cost > best_cost) {
+          if (facts[pre[i]].cost >= best_cost) {
             best = pre[i];
             best_cost = facts[pre[i]].cost;
           }

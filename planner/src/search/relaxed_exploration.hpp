@@ -25,10 +25,12 @@
 // the per-evaluation reset is a single memcpy from a prepared initial image.
 //
 // With `kTrackSupporters` (LM-cut), two more things:
-// - Supporter ties: the supporter is the *first* precondition, in the operator's sorted
+// - Supporter ties: the supporter is the *last* precondition, in the operator's sorted
 //   precondition list, among those of maximal cost, not whichever of them happened to be
 //   popped last. reduce_max keeps the same rule, so an incremental LM-cut sees exactly the
-//   supporters a full recomputation would, and both give the same value.
+//   supporters a full recomputation would, and both give the same value. (Last rather than
+//   first: on depot p03 and blocks 9-0, A* expanded 28k and 9.8k states instead of 45k and
+//   17k; the old mixed rule expanded 39k and 13k.)
 // - Each fact keeps an intrusive doubly-linked list of the fired operators it supports, kept
 //   up to date by reduce_max. LM-cut's cut search and reduce_max walk these lists instead of
 //   scanning every operator that has the fact as a precondition and testing its supporter:
@@ -113,8 +115,8 @@ class RelaxedExploration {
     std::uint32_t next, prev;  // neighbours in the supporter's list, kNone at the ends
   };
 
-  // First precondition of `op` whose cost is `c` (the maximum): the canonical supporter.
-  std::uint32_t first_of_cost(std::uint32_t op, Cost c) const;
+  // Last precondition of `op` whose cost is `c` (the maximum): the canonical supporter.
+  std::uint32_t last_of_cost(std::uint32_t op, Cost c) const;
   void link(std::uint32_t op, std::uint32_t f) {
     const std::uint32_t head = supported_head_[f];
     links_[op] = Links{head, kNone};
@@ -137,6 +139,7 @@ class RelaxedExploration {
   std::vector<OpState> ops_init_;
   std::vector<std::uint32_t> supported_head_;  // fact -> first operator it supports
   std::vector<Links> links_;                   // op -> neighbours in its supporter's list
+  std::vector<Cost> totals_;                   // reduce_max: new totals of the given ops
   BucketQueue queue_;
 };
 

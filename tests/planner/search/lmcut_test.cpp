@@ -1,6 +1,8 @@
-// LM-cut's incremental hmax against the full recomputation after every cut, on every
-// reachable state of small random tasks: the same value (both use the canonical supporter
-// rule), admissible against explicit-state Dijkstra, and at least hmax.
+// LM-cut's incremental hmax against the full recomputation: reduce_max after random cost
+// reductions leaves the same fact costs and supporters as exploring again, and on every
+// reachable state of small random tasks both LM-cut variants give the same value (they use
+// the same canonical supporter rule), admissible against explicit-state Dijkstra and at
+// least hmax.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +12,7 @@
 
 // The heuristic class is internal to the search library; the tests reach it by path.
 #include "../../../planner/src/search/lmcut.hpp"
+#include "../../../planner/src/search/relaxed_exploration.hpp"
 #include "task_builder.hpp"
 
 namespace lookahead::planner {
@@ -26,6 +29,49 @@ std::vector<testing::ExplicitState> reachable_states(const GroundTask& task, std
       if (seen.emplace(next, true).second) states.push_back(std::move(next));
     }
   return states;
+}
+
+TEST(LmCut, ReduceMaxEqualsExploringAgain) {
+  std::mt19937 rng(7);
+  int reductions = 0;
+  for (int round = 0; round < 600; ++round) {
+    const GroundTask task =
+        testing::random_task(rng, 6 + rng() % 6, 8 + rng() % 16, round % 2 ? 4 : 1);
+    const detail::RelaxedTask relaxed(task);
+    detail::RelaxedExploration incremental(relaxed), full(relaxed);
+    const auto bits = testing::bits_of(task, testing::initial(task));
+    std::vector<Cost> cost = relaxed.cost;
+    incremental.explore<detail::Combine::Max, true>(bits.data(), cost.data(), false);
+    // Three successive reductions of random fired operators, like three LM-cut rounds.
+    for (int step = 0; step < 3; ++step) {
+      std::vector<std::uint32_t> ops;
+      for (std::uint32_t op = 0; op < relaxed.num_ops; ++op)
+        if (incremental.op_fired(op) && cost[op] > 0 && rng() % 3 == 0) ops.push_back(op);
+      for (std::uint32_t op : ops) cost[op] -= 1 + static_cast<Cost>(rng() % cost[op]);
+      incremental.reduce_max(ops, cost.data());
+      full.explore<detail::Combine::Max, true>(bits.data(), cost.data(), false);
+      ++reductions;
+      for (std::uint32_t f = 0; f < relaxed.num_facts; ++f)
+        ASSERT_EQ(incremental.fact_cost(f), full.fact_cost(f)) << "round " << round;
+      for (std::uint32_t op = 0; op < relaxed.num_ops; ++op) {
+        ASSERT_EQ(incremental.op_fired(op), full.op_fired(op));
+        if (!full.op_fired(op)) continue;
+        ASSERT_EQ(incremental.supporter(op), full.supporter(op)) << "round " << round;
+        ASSERT_EQ(incremental.op_total(op), full.op_total(op)) << "round " << round;
+      }
+      // The supported-operator lists hold exactly the operators with that supporter.
+      std::size_t listed = 0, fired = 0;
+      for (std::uint32_t f = 0; f < relaxed.num_facts; ++f)
+        for (std::uint32_t op = incremental.first_supported(f); op != detail::kNone;
+             op = incremental.next_supported(op)) {
+          ASSERT_EQ(incremental.supporter(op), f);
+          ++listed;
+        }
+      for (std::uint32_t op = 0; op < relaxed.num_ops; ++op) fired += incremental.op_fired(op);
+      ASSERT_EQ(listed, fired);
+    }
+  }
+  EXPECT_EQ(reductions, 1800);
 }
 
 TEST(LmCut, IncrementalEqualsFullRecomputationOnRandomTasks) {
