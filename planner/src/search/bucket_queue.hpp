@@ -19,16 +19,16 @@ class BucketQueue {
  public:
   static constexpr Cost kBucketLimit = 1 << 14;
 
+  // The common case (a key with an existing bucket) is kept small so that it inlines into
+  // the exploration loops; growing and the heap are out of line.
   void push(Cost key, std::uint32_t value) {
-    if (key < kBucketLimit) {
-      const auto k = static_cast<std::size_t>(key);
-      if (k >= buckets_.size()) buckets_.resize(k + 1);
+    const auto k = static_cast<std::size_t>(key);
+    if (k < buckets_.size()) {
       buckets_[k].push_back(value);
       if (k > max_used_) max_used_ = k;
       ++bucket_count_;
     } else {
-      heap_.emplace_back(key, value);
-      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      push_slow(key, value);
     }
   }
   bool empty() const { return bucket_count_ == 0 && heap_.empty(); }
@@ -57,6 +57,19 @@ class BucketQueue {
   }
 
  private:
+  [[gnu::noinline]] void push_slow(Cost key, std::uint32_t value) {
+    if (key < kBucketLimit) {
+      const auto k = static_cast<std::size_t>(key);
+      if (k >= buckets_.size()) buckets_.resize(k + 1);
+      buckets_[k].push_back(value);
+      if (k > max_used_) max_used_ = k;
+      ++bucket_count_;
+    } else {
+      heap_.emplace_back(key, value);
+      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+    }
+  }
+
   std::vector<std::vector<std::uint32_t>> buckets_;
   std::size_t current_ = 0;
   std::size_t max_used_ = 0;

@@ -11,17 +11,19 @@ LmCutHeuristic::LmCutHeuristic(const GroundTask& task, bool incremental)
       exploration_(relaxed_),
       cost_(relaxed_.num_ops),
       zone_(relaxed_.num_facts, 0),
-      op_zone_(relaxed_.num_ops, 0) {}
+      op_zone_(relaxed_.num_ops, 0),
+      stack_(relaxed_.num_facts) {}
 
 void LmCutHeuristic::mark_goal_zone(std::uint32_t goal_mark) {
   const std::uint32_t* eff_of_begin = relaxed_.eff_of_begin.data();
   const std::uint32_t* eff_of = relaxed_.eff_of.data();
-  stack_.clear();
-  stack_.push_back(relaxed_.goal_fact);
+  // Each fact is pushed at most once per walk, so the stack (num_facts long) never overflows.
+  std::uint32_t* stack = stack_.data();
+  std::size_t top = 0;
+  stack[top++] = relaxed_.goal_fact;
   zone_[relaxed_.goal_fact] = goal_mark;
-  while (!stack_.empty()) {
-    const std::uint32_t f = stack_.back();
-    stack_.pop_back();
+  while (top != 0) {
+    const std::uint32_t f = stack[--top];
     for (std::uint32_t k = eff_of_begin[f], ke = eff_of_begin[f + 1]; k < ke; ++k) {
       const std::uint32_t op = eff_of[k];
       // Every achiever of a zone fact is seen here: remember it for the cut test.
@@ -30,7 +32,7 @@ void LmCutHeuristic::mark_goal_zone(std::uint32_t goal_mark) {
       const std::uint32_t s = exploration_.supporter(op);
       if (zone_[s] == goal_mark) continue;
       zone_[s] = goal_mark;
-      stack_.push_back(s);
+      stack[top++] = s;
     }
   }
 }
@@ -38,12 +40,13 @@ void LmCutHeuristic::mark_goal_zone(std::uint32_t goal_mark) {
 void LmCutHeuristic::find_cut(const std::uint64_t* fact_bits, std::uint32_t goal_mark) {
   const std::uint32_t before_mark = goal_mark + 1;
   cut_.clear();
-  stack_.clear();
   std::uint32_t* zone = zone_.data();
+  std::uint32_t* stack = stack_.data();  // each fact is pushed at most once
+  std::size_t top = 0;
   auto reach = [&](std::uint32_t f) {
     if (zone[f] >= goal_mark) return;  // in the goal zone, or already reached this round
     zone[f] = before_mark;
-    stack_.push_back(f);
+    stack[top++] = f;
   };
   const std::size_t words = (relaxed_.task_facts + 63) / 64;
   for (std::size_t w = 0; w < words; ++w) {
@@ -57,9 +60,8 @@ void LmCutHeuristic::find_cut(const std::uint64_t* fact_bits, std::uint32_t goal
   const std::uint32_t* eff_begin = relaxed_.eff_begin.data();
   const std::uint32_t* eff = relaxed_.eff.data();
   const std::uint32_t* op_zone = op_zone_.data();
-  while (!stack_.empty()) {
-    const std::uint32_t f = stack_.back();
-    stack_.pop_back();
+  while (top != 0) {
+    const std::uint32_t f = stack[--top];
     for (std::uint32_t op = exploration_.first_supported(f); op != kNone;
          op = exploration_.next_supported(op)) {
       if (op_zone[op] == goal_mark) {

@@ -36,7 +36,7 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<std::uint32_t> zone_;
   std::vector<std::uint32_t> op_zone_;
   std::uint32_t epoch_ = 0;
-  std::vector<std::uint32_t> stack_;
+  std::vector<std::uint32_t> stack_;  // num_facts entries: the walks' explicit stack
   std::vector<std::uint32_t> cut_;
 };
 
