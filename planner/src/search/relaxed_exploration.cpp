@@ -64,13 +64,8 @@ RelaxedExploration::RelaxedExploration(const RelaxedTask& task)
     : task_(task),
       facts_(task.num_facts),
       ops_(task.num_ops),
-      facts_init_(task.num_facts, FactInfo{kInfiniteCost, kNone, 0}),
-      ops_init_(task.num_ops),
       supported_head_(task.num_facts, kNone),
-      links_(task.num_ops) {
-  for (std::uint32_t op = 0; op < task.num_ops; ++op)
-    ops_init_[op] = OpState{0, task.num_pre[op], kNone};
-}
+      links_(task.num_ops) {}
 
 std::uint32_t RelaxedExploration::last_of_cost(std::uint32_t op, Cost c) const {
   const std::uint32_t* pre = task_.pre.data();
@@ -84,8 +79,9 @@ std::uint32_t RelaxedExploration::last_of_cost(std::uint32_t op, Cost c) const {
 template <Combine C, bool kTrackSupporters>
 void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_cost,
                                  bool stop_at_goal) {
-  std::copy(facts_init_.begin(), facts_init_.end(), facts_.begin());
-  std::copy(ops_init_.begin(), ops_init_.end(), ops_.begin());
+  std::fill(facts_.begin(), facts_.end(), FactInfo{kInfiniteCost, kNone, 0});
+  const std::int32_t* num_pre = task_.num_pre.data();
+  for (std::size_t op = 0, n = ops_.size(); op < n; ++op) ops_[op] = OpState{0, num_pre[op], kNone};
   if constexpr (kTrackSupporters) std::fill(supported_head_.begin(), supported_head_.end(), kNone);
   queue_.clear();
 

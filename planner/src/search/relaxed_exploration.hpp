@@ -21,8 +21,8 @@
 // operator fires, whose cost is then the heuristic value.
 //
 // Layout: what the loop touches per operator (accumulated cost, unsatisfied count,
-// supporter) sits in one 16-byte OpState, so triggering an operator is one cache line, and
-// the per-evaluation reset is a single memcpy from a prepared initial image.
+// supporter) sits in one 16-byte OpState, so triggering an operator is one cache line; the
+// per-evaluation reset writes it in one pass, reading only the precondition counts.
 //
 // With `kTrackSupporters` (LM-cut), two more things:
 // - Supporter ties: the supporter is the *last* precondition, in the operator's sorted
@@ -135,8 +135,6 @@ class RelaxedExploration {
   const RelaxedTask& task_;
   std::vector<FactInfo> facts_;
   std::vector<OpState> ops_;
-  std::vector<FactInfo> facts_init_;  // the reset images, copied in at every explore
-  std::vector<OpState> ops_init_;
   std::vector<std::uint32_t> supported_head_;  // fact -> first operator it supports
   std::vector<Links> links_;                   // op -> neighbours in its supporter's list
   std::vector<Cost> totals_;                   // reduce_max: new totals of the given ops
