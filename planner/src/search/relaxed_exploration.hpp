@@ -114,6 +114,7 @@ class RelaxedExploration {
   struct Links {
     std::uint32_t next, prev;  // neighbours in the supporter's list, kNone at the ends
   };
+  static_assert(sizeof(Links) == 8);
 
   // Last precondition of `op` whose cost is `c` (the maximum): the canonical supporter.
   std::uint32_t last_of_cost(std::uint32_t op, Cost c) const;
