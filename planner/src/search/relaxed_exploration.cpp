@@ -63,20 +63,26 @@ RelaxedTask::RelaxedTask(const GroundTask& task) {
 RelaxedExploration::RelaxedExploration(const RelaxedTask& task)
     : task_(task),
       facts_(task.num_facts),
-      op_unsat_(task.num_ops),
-      op_acc_(task.num_ops),
-      op_supporter_(task.num_ops) {}
+      ops_(task.num_ops),
+      supported_head_(task.num_facts, kNone),
+      links_(task.num_ops) {}
 
-template <Combine C>
+std::uint32_t RelaxedExploration::last_of_cost(std::uint32_t op, Cost c) const {
+  const std::uint32_t* pre = task_.pre.data();
+  const std::uint32_t ib = task_.pre_begin[op];
+  std::uint32_t i = task_.pre_begin[op + 1] - 1;
+  // Some precondition has cost c (the one just popped), so the loop stops inside the range.
+  while (i > ib && facts_[pre[i]].cost != c) --i;
+  return pre[i];
+}
+
+template <Combine C, bool kTrackSupporters>
 void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_cost,
                                  bool stop_at_goal) {
-  for (auto& f : facts_) {
-    f.cost = kInfiniteCost;
-    f.reached_by = kNone;
-  }
-  std::copy(task_.num_pre.begin(), task_.num_pre.end(), op_unsat_.begin());
-  std::fill(op_acc_.begin(), op_acc_.end(), 0);
-  std::fill(op_supporter_.begin(), op_supporter_.end(), kNone);
+  std::fill(facts_.begin(), facts_.end(), FactInfo{kInfiniteCost, kNone, 0});
+  const std::int32_t* num_pre = task_.num_pre.data();
+  for (std::size_t op = 0, n = ops_.size(); op < n; ++op) ops_[op] = OpState{0, num_pre[op], kNone};
+  if constexpr (kTrackSupporters) std::fill(supported_head_.begin(), supported_head_.end(), kNone);
   queue_.clear();
 
   const std::size_t words = (task_.task_facts + 63) / 64;
@@ -92,30 +98,36 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
   facts_[task_.true_fact].cost = 0;
   queue_.push(0, task_.true_fact);
 
+  const std::uint32_t* pre_begin = task_.pre_begin.data();
   const std::uint32_t* pre_of_begin = task_.pre_of_begin.data();
   const std::uint32_t* pre_of = task_.pre_of.data();
   const std::uint32_t* eff_begin = task_.eff_begin.data();
   const std::uint32_t* eff = task_.eff.data();
+  FactInfo* facts = facts_.data();
+  OpState* ops = ops_.data();
   while (!queue_.empty()) {
     const auto [c, f] = queue_.pop();
-    if (facts_[f].cost < c) continue;
+    if (facts[f].cost < c) continue;
     for (std::uint32_t k = pre_of_begin[f], ke = pre_of_begin[f + 1]; k < ke; ++k) {
       const std::uint32_t op = pre_of[k];
-      Cost& acc = op_acc_[op];
-      if constexpr (C == Combine::Add)
-        acc += c;
-      else
-        acc = std::max(acc, c);
-      if (--op_unsat_[op] != 0) continue;
-      op_supporter_[op] = f;
-      const Cost total = acc + op_cost[op];
-      acc = total;
+      OpState& s = ops[op];
+      // Max needs no running maximum: facts pop in cost order, so the last one is it.
+      if constexpr (C == Combine::Add) s.acc += c;
+      if (--s.unsat != 0) continue;
+      if constexpr (kTrackSupporters) {
+        s.supporter = pre_begin[op + 1] - pre_begin[op] == 1 ? f : last_of_cost(op, c);
+        link(op, s.supporter);
+      } else {
+        s.supporter = f;
+      }
+      const Cost total = (C == Combine::Add ? s.acc : c) + op_cost[op];
+      s.acc = total;
       if (stop_at_goal && op == task_.goal_op) {
         queue_.clear();
         return;
       }
       for (std::uint32_t e = eff_begin[op], ee = eff_begin[op + 1]; e < ee; ++e) {
-        FactInfo& info = facts_[eff[e]];
+        FactInfo& info = facts[eff[e]];
         if (total < info.cost) {
           info.cost = total;
           info.reached_by = op;
@@ -130,10 +142,12 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
   queue_.clear();
   const std::uint32_t* eff_begin = task_.eff_begin.data();
   const std::uint32_t* eff = task_.eff.data();
+  FactInfo* facts = facts_.data();
+  OpState* states = ops_.data();
   auto offer = [&](std::uint32_t op, Cost total) {
-    op_acc_[op] = total;
+    states[op].acc = total;
     for (std::uint32_t e = eff_begin[op], ee = eff_begin[op + 1]; e < ee; ++e) {
-      FactInfo& info = facts_[eff[e]];
+      FactInfo& info = facts[eff[e]];
       if (total < info.cost) {
         info.cost = total;
         info.reached_by = op;
@@ -141,32 +155,47 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
       }
     }
   };
-  for (std::uint32_t op : ops) offer(op, facts_[op_supporter_[op]].cost + op_cost[op]);
+  // All new totals first, then the offers: an offer lowers facts, and a later cut operator's
+  // supporter, lowered so, would no longer be its most expensive precondition (using it
+  // underestimated hmax, and made the incremental LM-cut differ from the full one).
+  totals_.clear();
+  for (std::uint32_t op : ops) totals_.push_back(facts[states[op].supporter].cost + op_cost[op]);
+  for (std::size_t i = 0; i < ops.size(); ++i) offer(ops[i], totals_[i]);
   const std::uint32_t* pre_begin = task_.pre_begin.data();
   const std::uint32_t* pre = task_.pre.data();
-  const std::uint32_t* pre_of_begin = task_.pre_of_begin.data();
-  const std::uint32_t* pre_of = task_.pre_of.data();
   while (!queue_.empty()) {
     const auto [c, f] = queue_.pop();
-    if (facts_[f].cost < c) continue;
-    for (std::uint32_t k = pre_of_begin[f], ke = pre_of_begin[f + 1]; k < ke; ++k) {
-      const std::uint32_t op = pre_of[k];
-      if (op_supporter_[op] != f) continue;
+    if (facts[f].cost < c) continue;
+    for (std::uint32_t op = supported_head_[f], next; op != kNone; op = next) {
+      next = links_[op].next;  // read first: op may move to another list
+      OpState& s = states[op];
+      // The supporter got cheaper: the new maximum, last of its cost in the list (the
+      // canonical rule of explore<Max, true>).
       std::uint32_t best = f;
       Cost best_cost = c;
-      for (std::uint32_t i = pre_begin[op], ie = pre_begin[op + 1]; i < ie; ++i)
-        if (facts_[pre[i]].cost > best_cost) {
-          best = pre[i];
-          best_cost = facts_[pre[i]].cost;
-        }
-      op_supporter_[op] = best;
+      const std::uint32_t ib = pre_begin[op], ie = pre_begin[op + 1];
+      if (ie - ib > 1) {
+        best_cost = -1;
+        for (std::uint32_t i = ib; i < ie; ++i)
+          if (facts[pre[i]].cost >= best_cost) {
+            best = pre[i];
+            best_cost = facts[pre[i]].cost;
+          }
+      }
+      if (best != f) {
+        unlink(op, f);
+        link(op, best);
+        s.supporter = best;
+      }
       const Cost total = best_cost + op_cost[op];
-      if (total < op_acc_[op]) offer(op, total);
+      if (total < s.acc) offer(op, total);
     }
   }
 }
 
 template void RelaxedExploration::explore<Combine::Add>(const std::uint64_t*, const Cost*, bool);
 template void RelaxedExploration::explore<Combine::Max>(const std::uint64_t*, const Cost*, bool);
+template void RelaxedExploration::explore<Combine::Max, true>(const std::uint64_t*, const Cost*,
+                                                              bool);
 
 }  // namespace lookahead::planner::detail

@@ -19,6 +19,22 @@
 // whose pop triggers an operator is its most expensive precondition: that is its hmax
 // supporter, recorded for LM-cut. With `stop_at_goal` the loop ends as soon as the goal
 // operator fires, whose cost is then the heuristic value.
+//
+// Layout: what the loop touches per operator (accumulated cost, unsatisfied count,
+// supporter) sits in one 16-byte OpState, so triggering an operator is one cache line; the
+// per-evaluation reset writes it in one pass, reading only the precondition counts.
+//
+// With `kTrackSupporters` (LM-cut), two more things:
+// - Supporter ties: the supporter is the *last* precondition, in the operator's sorted
+//   precondition list, among those of maximal cost, not whichever of them happened to be
+//   popped last. reduce_max keeps the same rule, so an incremental LM-cut sees exactly the
+//   supporters a full recomputation would, and both give the same value. (Last rather than
+//   first: on depot p03 and blocks 9-0, A* expanded 28k and 9.8k states instead of 45k and
+//   17k; the old mixed rule expanded 39k and 13k.)
+// - Each fact keeps an intrusive doubly-linked list of the fired operators it supports, kept
+//   up to date by reduce_max. LM-cut's cut search and reduce_max walk these lists instead of
+//   scanning every operator that has the fact as a precondition and testing its supporter:
+//   one visit per fired operator instead of one per precondition.
 
 #include <cstdint>
 #include <vector>
@@ -61,19 +77,24 @@ class RelaxedExploration {
   // stopped early), reached_by(f) the operator that achieved its cost (kNone for facts of
   // the state), op_cost_total(op) the cost at which it fired, supporter(op) its hmax
   // supporter (kNone if it never fired).
-  template <Combine C>
+  template <Combine C, bool kTrackSupporters = false>
   void explore(const std::uint64_t* fact_bits, const Cost* op_cost, bool stop_at_goal);
 
   // LM-cut's incremental hmax: after the costs of `ops` (all fired) were lowered in
   // `op_cost`, propagates the decrease (Combine::Max only) instead of exploring again.
   // Costs only fall, so only operators whose supporter got cheaper need a new maximum.
+  // Requires the last explore to have been explore<Combine::Max, true>.
   void reduce_max(const std::vector<std::uint32_t>& ops, const Cost* op_cost);
 
   Cost fact_cost(std::uint32_t f) const { return facts_[f].cost; }
   std::uint32_t reached_by(std::uint32_t f) const { return facts_[f].reached_by; }
-  Cost op_total(std::uint32_t op) const { return op_acc_[op]; }
-  bool op_fired(std::uint32_t op) const { return op_unsat_[op] == 0; }
-  std::uint32_t supporter(std::uint32_t op) const { return op_supporter_[op]; }
+  Cost op_total(std::uint32_t op) const { return ops_[op].acc; }
+  bool op_fired(std::uint32_t op) const { return ops_[op].unsat == 0; }
+  std::uint32_t supporter(std::uint32_t op) const { return ops_[op].supporter; }
+  // The fired operators whose supporter is f (kTrackSupporters only): a list from
+  // first_supported(f), following next_supported(op) until kNone.
+  std::uint32_t first_supported(std::uint32_t f) const { return supported_head_[f]; }
+  std::uint32_t next_supported(std::uint32_t op) const { return links_[op].next; }
   const RelaxedTask& task() const { return task_; }
 
  private:
@@ -83,12 +104,41 @@ class RelaxedExploration {
     std::uint32_t padding;
   };
   static_assert(sizeof(FactInfo) == 16);
+  struct OpState {
+    Cost acc;                 // Add: sum so far, then the total; Max: the total once fired
+    std::int32_t unsat;       // preconditions not yet popped
+    std::uint32_t supporter;  // hmax supporter once fired, else kNone
+  };
+  static_assert(sizeof(OpState) == 16);
+
+  struct Links {
+    std::uint32_t next, prev;  // neighbours in the supporter's list, kNone at the ends
+  };
+  static_assert(sizeof(Links) == 8);
+
+  // Last precondition of `op` whose cost is `c` (the maximum): the canonical supporter.
+  std::uint32_t last_of_cost(std::uint32_t op, Cost c) const;
+  void link(std::uint32_t op, std::uint32_t f) {
+    const std::uint32_t head = supported_head_[f];
+    links_[op] = Links{head, kNone};
+    if (head != kNone) links_[head].prev = op;
+    supported_head_[f] = op;
+  }
+  void unlink(std::uint32_t op, std::uint32_t f) {
+    const Links l = links_[op];
+    if (l.prev != kNone)
+      links_[l.prev].next = l.next;
+    else
+      supported_head_[f] = l.next;
+    if (l.next != kNone) links_[l.next].prev = l.prev;
+  }
 
   const RelaxedTask& task_;
   std::vector<FactInfo> facts_;
-  std::vector<std::int32_t> op_unsat_;
-  std::vector<Cost> op_acc_;
-  std::vector<std::uint32_t> op_supporter_;
+  std::vector<OpState> ops_;
+  std::vector<std::uint32_t> supported_head_;  // fact -> first operator it supports
+  std::vector<Links> links_;                   // op -> neighbours in its supporter's list
+  std::vector<Cost> totals_;                   // reduce_max: new totals of the given ops
   BucketQueue queue_;
 };
 
