@@ -5,23 +5,6 @@
 
 namespace lookahead::planner::detail {
 
-namespace {
-
-// Builds offset/pool arrays from per-item lists.
-void flatten(const std::vector<std::vector<std::uint32_t>>& lists,
-             std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& pool) {
-  begin.clear();
-  pool.clear();
-  begin.reserve(lists.size() + 1);
-  for (const auto& l : lists) {
-    begin.push_back(static_cast<std::uint32_t>(pool.size()));
-    pool.insert(pool.end(), l.begin(), l.end());
-  }
-  begin.push_back(static_cast<std::uint32_t>(pool.size()));
-}
-
-}  // namespace
-
 RelaxedTask::RelaxedTask(const GroundTask& task) {
   task_facts = static_cast<std::uint32_t>(task.num_facts());
   true_fact = task_facts;
@@ -30,34 +13,61 @@ RelaxedTask::RelaxedTask(const GroundTask& task) {
   goal_op = static_cast<std::uint32_t>(task.operators.size());
   num_ops = goal_op + 1;
 
-  std::vector<std::vector<std::uint32_t>> pres(num_ops), effs(num_ops), negs(num_ops);
-  std::vector<std::vector<std::uint32_t>> pre_ofs(num_facts), eff_ofs(num_facts);
+  // Straight into the flat pools (a task can have a million operators: no vector per operator).
+  std::size_t pre_total = task.goal.size() + 1, eff_total = 1, neg_total = 0;
+  for (const auto& op : task.operators) {
+    pre_total += op.preconditions.size() + 1;
+    eff_total += op.add_effects.size();
+    neg_total += op.negative_preconditions.size();
+  }
+  pre.reserve(pre_total);
+  eff.reserve(eff_total);
+  neg.reserve(neg_total);
+  pre_begin.reserve(num_ops + 1);
+  eff_begin.reserve(num_ops + 1);
+  neg_begin.reserve(num_ops + 1);
   cost.resize(num_ops);
+  num_pre.resize(num_ops);
+  auto add_preconditions = [&](std::uint32_t o, const auto& facts) {
+    pre_begin.push_back(static_cast<std::uint32_t>(pre.size()));
+    const auto first = pre.size();
+    pre.insert(pre.end(), facts.begin(), facts.end());
+    std::sort(pre.begin() + static_cast<std::ptrdiff_t>(first), pre.end());
+    pre.erase(std::unique(pre.begin() + static_cast<std::ptrdiff_t>(first), pre.end()), pre.end());
+    if (pre.size() == first) pre.push_back(true_fact);
+    num_pre[o] = static_cast<std::int32_t>(pre.size() - first);
+  };
   for (std::uint32_t o = 0; o < goal_op; ++o) {
     const auto& op = task.operators[o];
-    pres[o].assign(op.preconditions.begin(), op.preconditions.end());
-    effs[o].assign(op.add_effects.begin(), op.add_effects.end());
-    negs[o].assign(op.negative_preconditions.begin(), op.negative_preconditions.end());
+    add_preconditions(o, op.preconditions);
+    eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
+    eff.insert(eff.end(), op.add_effects.begin(), op.add_effects.end());
+    neg_begin.push_back(static_cast<std::uint32_t>(neg.size()));
+    neg.insert(neg.end(), op.negative_preconditions.begin(), op.negative_preconditions.end());
     cost[o] = op.cost;
   }
-  pres[goal_op].assign(task.goal.begin(), task.goal.end());
-  effs[goal_op].push_back(goal_fact);
+  add_preconditions(goal_op, task.goal);
+  eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
+  eff.push_back(goal_fact);
+  neg_begin.push_back(static_cast<std::uint32_t>(neg.size()));
   cost[goal_op] = 0;
-  num_pre.resize(num_ops);
-  for (std::uint32_t o = 0; o < num_ops; ++o) {
-    auto& p = pres[o];
-    std::sort(p.begin(), p.end());
-    p.erase(std::unique(p.begin(), p.end()), p.end());
-    if (p.empty()) p.push_back(true_fact);
-    num_pre[o] = static_cast<std::int32_t>(p.size());
-    for (auto f : p) pre_ofs[f].push_back(o);
-    for (auto f : effs[o]) eff_ofs[f].push_back(o);
-  }
-  flatten(pres, pre_begin, pre);
-  flatten(effs, eff_begin, eff);
-  flatten(negs, neg_begin, neg);
-  flatten(pre_ofs, pre_of_begin, pre_of);
-  flatten(eff_ofs, eff_of_begin, eff_of);
+  pre_begin.push_back(static_cast<std::uint32_t>(pre.size()));
+  eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
+  neg_begin.push_back(static_cast<std::uint32_t>(neg.size()));
+
+  // The inverse lists by counting sort; operators stay in increasing order within a fact.
+  auto invert = [&](const std::vector<std::uint32_t>& begin, const std::vector<std::uint32_t>& pool,
+                    std::vector<std::uint32_t>& inv_begin, std::vector<std::uint32_t>& inv) {
+    inv_begin.assign(num_facts + 1, 0);
+    for (std::uint32_t f : pool) ++inv_begin[f + 1];
+    for (std::uint32_t f = 0; f < num_facts; ++f) inv_begin[f + 1] += inv_begin[f];
+    inv.resize(pool.size());
+    std::vector<std::uint32_t> next(inv_begin.begin(), inv_begin.end() - 1);
+    for (std::uint32_t o = 0; o < num_ops; ++o)
+      for (std::uint32_t k = begin[o]; k < begin[o + 1]; ++k) inv[next[pool[k]]++] = o;
+  };
+  invert(pre_begin, pre, pre_of_begin, pre_of);
+  invert(eff_begin, eff, eff_of_begin, eff_of);
 }
 
 RelaxedExploration::RelaxedExploration(const RelaxedTask& task)

@@ -9,44 +9,50 @@ namespace lookahead::planner {
 
 SuccessorGenerator::SuccessorGenerator(const GroundTask& task) {
   const std::size_t n = task.operators.size();
-  conditions_.resize(n);
+  auto before = [](const Condition& a, const Condition& b) {
+    return a.fact != b.fact ? a.fact < b.fact : a.value > b.value;
+  };
+  std::size_t total = 0;
+  for (const auto& op : task.operators)
+    total += op.preconditions.size() + op.negative_preconditions.size();
+  cond_.reserve(total);
+  cond_begin_.reserve(n + 1);
   std::vector<std::uint32_t> ops;
+  ops.reserve(n);
   for (std::size_t o = 0; o < n; ++o) {
     const auto& op = task.operators[o];
-    auto& conds = conditions_[o];
-    for (FactId f : op.preconditions) conds.push_back({f, true});
-    for (FactId f : op.negative_preconditions) conds.push_back({f, false});
-    for (const auto& c : conds)
-      if (c.fact >= task.num_facts())
+    const std::size_t first = cond_.size();
+    cond_begin_.push_back(static_cast<std::uint32_t>(first));
+    for (FactId f : op.preconditions) cond_.push_back({f, true});
+    for (FactId f : op.negative_preconditions) cond_.push_back({f, false});
+    const auto conds_begin = cond_.begin() + static_cast<std::ptrdiff_t>(first);
+    for (auto c = conds_begin; c != cond_.end(); ++c)
+      if (c->fact >= task.num_facts())
         throw std::invalid_argument("operator " + op.name + ": precondition out of range");
     // Order: fact ascending, "true" before "false"; this is the order the tree tests them.
-    std::sort(conds.begin(), conds.end(), [](const Condition& a, const Condition& b) {
-      return a.fact != b.fact ? a.fact < b.fact : a.value > b.value;
-    });
-    conds.erase(std::unique(conds.begin(), conds.end(),
+    std::sort(conds_begin, cond_.end(), before);
+    cond_.erase(std::unique(conds_begin, cond_.end(),
                             [](const Condition& a, const Condition& b) {
                               return a.fact == b.fact && a.value == b.value;
                             }),
-                conds.end());
+                cond_.end());
     // A fact required both true and false: never applicable, leave the operator out.
     bool contradictory = false;
-    for (std::size_t i = 1; i < conds.size(); ++i)
-      if (conds[i].fact == conds[i - 1].fact) contradictory = true;
+    for (std::size_t i = first + 1; i < cond_.size(); ++i)
+      if (cond_[i].fact == cond_[i - 1].fact) contradictory = true;
     if (!contradictory) ops.push_back(static_cast<std::uint32_t>(o));
   }
+  cond_begin_.push_back(static_cast<std::uint32_t>(cond_.size()));
   // Sorting the condition sequences lexicographically once makes every subtree a contiguous
   // range whose members share the decided prefix and are sorted by their remaining suffix.
   std::stable_sort(ops.begin(), ops.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const auto& x = conditions_[a];
-    const auto& y = conditions_[b];
-    return std::lexicographical_compare(
-        x.begin(), x.end(), y.begin(), y.end(), [](const Condition& c, const Condition& d) {
-          return c.fact != d.fact ? c.fact < d.fact : c.value > d.value;
-        });
+    const Condition* x = cond_.data() + cond_begin_[a];
+    const Condition* y = cond_.data() + cond_begin_[b];
+    return std::lexicographical_compare(x, x + cond_size(a), y, y + cond_size(b), before);
   });
   root_ = build(ops, 0, ops.size(), 0);
-  conditions_.clear();
-  conditions_.shrink_to_fit();
+  cond_ = {};
+  cond_begin_ = {};
 }
 
 // Builds the subtree for ops[begin, end); every operator there has decided exactly its first
@@ -57,16 +63,16 @@ std::int32_t SuccessorGenerator::build(std::vector<std::uint32_t>& ops, std::siz
   // Sorted order: operators without conditions left come first, then those whose next
   // condition is on the smallest fact (true, then false), then the rest (don't care).
   std::size_t i = begin;
-  while (i < end && conditions_[ops[i]].size() <= depth) ++i;
+  while (i < end && cond_size(ops[i]) <= depth) ++i;
   const std::size_t done_end = i;
   FactId split = 0xffffffffu;
   std::size_t true_end = i, false_end = i;
   if (i < end) {
-    split = conditions_[ops[i]][depth].fact;
-    while (i < end && conditions_[ops[i]][depth].fact == split && conditions_[ops[i]][depth].value)
+    split = cond(ops[i], depth).fact;
+    while (i < end && cond(ops[i], depth).fact == split && cond(ops[i], depth).value)
       ++i;
     true_end = i;
-    while (i < end && conditions_[ops[i]][depth].fact == split) ++i;
+    while (i < end && cond(ops[i], depth).fact == split) ++i;
     false_end = i;
   }
   const auto index = static_cast<std::int32_t>(nodes_.size());

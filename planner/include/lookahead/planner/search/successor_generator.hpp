@@ -42,7 +42,11 @@ class SuccessorGenerator {
   std::int32_t build(std::vector<std::uint32_t>& ops, std::size_t begin, std::size_t end,
                      std::size_t depth);
 
-  std::vector<std::vector<Condition>> conditions_;  // per operator, only during build
+  // Per operator, only during build: its conditions are cond_[cond_begin_[o], cond_begin_[o+1]).
+  std::vector<Condition> cond_;
+  std::vector<std::uint32_t> cond_begin_;
+  std::size_t cond_size(std::uint32_t o) const { return cond_begin_[o + 1] - cond_begin_[o]; }
+  const Condition& cond(std::uint32_t o, std::size_t i) const { return cond_[cond_begin_[o] + i]; }
   std::vector<Node> nodes_;
   std::vector<OperatorId> ops_;
   std::int32_t root_ = -1;
