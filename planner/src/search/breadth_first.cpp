@@ -7,7 +7,7 @@
 namespace lookahead::planner::detail {
 
 void breadth_first_search(SearchContext& ctx, SearchResult& result) {
-  std::vector<std::uint64_t> state(ctx.words + 1), succ(ctx.words + 1);
+  std::vector<std::uint64_t> state(ctx.words + 1), successors;
   std::vector<OperatorId> ops;
   for (FactId f : ctx.task.initial_state) set_fact(state.data(), f);
   const StateId init = ctx.insert(state.data()).first;
@@ -27,18 +27,28 @@ void breadth_first_search(SearchContext& ctx, SearchResult& result) {
     node.set_status(NodeStatus::Closed);
     ops.clear();
     ctx.successors.applicable(state.data(), ops);
-    for (OperatorId op : ops) {
-      std::copy(state.begin(), state.end(), succ.begin());
-      ctx.effects.apply(op, succ.data());
+    // Build and stage all successors first, so that their hash-table lookups overlap.
+    const std::size_t stride = ctx.words + 1;
+    successors.resize(ops.size() * stride);
+    ctx.registry.clear_staged();
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      std::uint64_t* bits = successors.data() + i * stride;
+      std::copy(state.begin(), state.end(), bits);
+      ctx.effects.apply(ops[i], bits);
+      ctx.registry.stage(bits);
+    }
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      const OperatorId op = ops[i];
+      const std::uint64_t* succ = successors.data() + i * stride;
       ++ctx.stats.generated;
-      const auto [id, is_new] = ctx.insert(succ.data());
+      const auto [id, is_new] = ctx.insert_staged(i);
       if (!is_new) continue;
       SearchNode& child = ctx.nodes[id];
       child.parent = next;
       child.op = op;
       child.g = SearchContext::checked_g(Cost{node.g} + ctx.effects.cost(op));
       child.set_status(NodeStatus::Open);
-      if (ctx.goal(succ.data())) {
+      if (ctx.goal(succ)) {
         ctx.extract_plan(id, result);
         return;
       }

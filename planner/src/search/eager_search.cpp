@@ -36,7 +36,7 @@ void eager_search(SearchContext& ctx, SearchResult& result) {
   };
 
   AlternationOpenList<StateId> open;
-  std::vector<std::uint64_t> state(ctx.words + 1), succ(ctx.words + 1);
+  std::vector<std::uint64_t> state(ctx.words + 1), successors;
   std::vector<OperatorId> ops, preferred;
   PreferredMarks preferred_marks(ctx.task.operators.size());
 
@@ -84,16 +84,26 @@ void eager_search(SearchContext& ctx, SearchResult& result) {
       ctx.evaluate(state.data(), &preferred);
       preferred_marks.assign(preferred);
     }
-    for (OperatorId op : ops) {
-      std::copy(state.begin(), state.end(), succ.begin());
-      ctx.effects.apply(op, succ.data());
+    // Build and stage all successors first, so that their hash-table lookups overlap.
+    const std::size_t stride = ctx.words + 1;
+    successors.resize(ops.size() * stride);
+    ctx.registry.clear_staged();
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      std::uint64_t* bits = successors.data() + i * stride;
+      std::copy(state.begin(), state.end(), bits);
+      ctx.effects.apply(ops[i], bits);
+      ctx.registry.stage(bits);
+    }
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      const OperatorId op = ops[i];
+      const std::uint64_t* succ = successors.data() + i * stride;
       ++ctx.stats.generated;
-      const StateId sid = ctx.insert(succ.data()).first;
+      const StateId sid = ctx.insert_staged(i).first;
       SearchNode& child = ctx.nodes[sid];
       const Cost g = Cost{node.g} + ctx.effects.cost(op);
       const NodeStatus status = child.get_status();
       if (status == NodeStatus::New) {
-        const Cost h = ctx.evaluate(succ.data(), nullptr);
+        const Cost h = ctx.evaluate(succ, nullptr);
         if (h == kDeadEnd) {
           child.set_status(NodeStatus::DeadEnd);
           continue;

@@ -38,6 +38,12 @@ class SearchContext {
     if (r.second) nodes.ensure(registry.size());
     return r;
   }
+  // The batched form (see StateRegistry::stage): stage every successor, then insert each.
+  std::pair<StateId, bool> insert_staged(std::size_t i) {
+    auto r = registry.insert_staged(i);
+    if (r.second) nodes.ensure(registry.size());
+    return r;
+  }
   // Evaluates h, counting it; kDeadEnd for dead ends.
   Cost evaluate(const std::uint64_t* bits, std::vector<OperatorId>* preferred) {
     ++stats.evaluated;

@@ -173,16 +173,48 @@ std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* fact_bits) {
     packer_.pack(fact_bits, scratch_.data());
     std::memcpy(target, scratch_.data(), units_ * sizeof(std::uint32_t));
   }
+  return insert_units(target, static_cast<std::uint32_t>(hash_units(target, units_)));
+}
+
+void StateRegistry::stage(const std::uint64_t* fact_bits) {
+  const std::size_t at = staged_.size();
+  staged_.resize(at + units_);
+  std::uint32_t* units = staged_.data() + at;
+  if (packer_.is_identity()) {
+    std::memcpy(units, fact_bits, units_ * sizeof(std::uint32_t));
+  } else {
+    packer_.pack(fact_bits, scratch_.data());
+    std::memcpy(units, scratch_.data(), units_ * sizeof(std::uint32_t));
+  }
+  const auto h = static_cast<std::uint32_t>(hash_units(units, units_));
+  staged_hashes_.push_back(h);
+  __builtin_prefetch(&table_[h & table_mask_]);
+}
+
+std::pair<StateId, bool> StateRegistry::insert_staged(std::size_t i) {
+  if (size_ >= kNoState - 1) throw std::length_error("state registry: too many states");
+  const std::size_t segment = size_ >> kSegmentShift;
+  if (segment == segments_.size())
+    segments_.emplace_back(new std::uint32_t[(std::size_t{1} << kSegmentShift) * units_]);
+  const std::uint32_t* units = staged_.data() + i * units_;
+  std::uint32_t* target = slot_state(static_cast<StateId>(size_));
+  std::memcpy(target, units, units_ * sizeof(std::uint32_t));
+  return insert_units(target, staged_hashes_[i]);
+}
+
+// `target` holds the state's units in the next free pool slot (id size_), `hash` their hash.
+std::pair<StateId, bool> StateRegistry::insert_units(const std::uint32_t* target,
+                                                     std::uint32_t hash) {
+  const auto candidate = static_cast<StateId>(size_);
   // The stored 32-bit hash also gives the position, so growing never rereads states.
-  const auto h = static_cast<std::uint32_t>(hash_units(target, units_));
-  std::size_t pos = h & table_mask_;
+  std::size_t pos = hash & table_mask_;
   while (true) {
     const Slot slot = table_[pos];
     if (slot.id == kNoState) break;
-    if (slot.hash == h && equal_units(packed(slot.id), target, units_)) return {slot.id, false};
+    if (slot.hash == hash && equal_units(packed(slot.id), target, units_)) return {slot.id, false};
     pos = (pos + 1) & table_mask_;
   }
-  table_[pos] = Slot{h, candidate};
+  table_[pos] = Slot{hash, candidate};
   ++size_;
   if (size_ * 4 > table_.size() * 3) grow_table();
   return {candidate, true};

@@ -86,6 +86,14 @@ class StateRegistry {
 
   // Inserts a state given as a fact bitset. Returns its id and true when it was new.
   std::pair<StateId, bool> insert(const std::uint64_t* fact_bits);
+
+  // Batched insertion of an expansion's successors: stage() packs a state, hashes it and starts
+  // loading its hash-table slot; insert_staged(i) then completes the i-th staged insertion
+  // (same result as insert()). On big tables every lookup is a cache miss; staging all
+  // successors first lets those misses overlap instead of paying them one after another.
+  void clear_staged() { staged_.clear(); staged_hashes_.clear(); }
+  void stage(const std::uint64_t* fact_bits);
+  std::pair<StateId, bool> insert_staged(std::size_t i);
   void unpack(StateId id, std::uint64_t* fact_bits) const;
   // The stored units of a state (little-endian 32-bit pieces of the packed words).
   const std::uint32_t* packed(StateId id) const {
@@ -119,6 +127,9 @@ class StateRegistry {
   std::vector<Slot> table_;
   std::size_t table_mask_ = 0;
   mutable std::vector<std::uint64_t> scratch_;  // packed words (non-identity layouts)
+  std::vector<std::uint32_t> staged_;           // units_ per staged state
+  std::vector<std::uint32_t> staged_hashes_;
+  std::pair<StateId, bool> insert_units(const std::uint32_t* units, std::uint32_t hash);
 };
 
 }  // namespace lookahead::planner
