@@ -28,15 +28,8 @@ void breadth_first_search(SearchContext& ctx, SearchResult& result) {
     ops.clear();
     ctx.successors.applicable(state.data(), ops);
     // Build and stage all successors first, so that their hash-table lookups overlap.
+    ctx.stage_successors(state, ops, successors);
     const std::size_t stride = ctx.words + 1;
-    successors.resize(ops.size() * stride);
-    ctx.registry.clear_staged();
-    for (std::size_t i = 0; i < ops.size(); ++i) {
-      std::uint64_t* bits = successors.data() + i * stride;
-      std::copy(state.begin(), state.end(), bits);
-      ctx.effects.apply(ops[i], bits);
-      ctx.registry.stage(bits);
-    }
     for (std::size_t i = 0; i < ops.size(); ++i) {
       const OperatorId op = ops[i];
       const std::uint64_t* succ = successors.data() + i * stride;

@@ -2,6 +2,7 @@
 // What every search algorithm shares: the task's packed-state machinery, the heuristic,
 // statistics, limits and observer, and plan extraction. One SearchContext per search() call.
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -38,7 +39,21 @@ class SearchContext {
     if (r.second) nodes.ensure(registry.size());
     return r;
   }
-  // The batched form (see StateRegistry::stage): stage every successor, then insert each.
+  // The batched form (see StateRegistry::stage): builds the successor of `state` by each of
+  // `ops` into `out` (words + 1 words apiece, so successor i starts at i * (words + 1)) and
+  // stages it; then insert_staged(i) inserts the i-th.
+  void stage_successors(const std::vector<std::uint64_t>& state, const std::vector<OperatorId>& ops,
+                        std::vector<std::uint64_t>& out) {
+    const std::size_t stride = words + 1;
+    out.resize(ops.size() * stride);
+    registry.clear_staged();
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      std::uint64_t* bits = out.data() + i * stride;
+      std::copy(state.begin(), state.end(), bits);
+      effects.apply(ops[i], bits);
+      registry.stage(bits);
+    }
+  }
   std::pair<StateId, bool> insert_staged(std::size_t i) {
     auto r = registry.insert_staged(i);
     if (r.second) nodes.ensure(registry.size());

@@ -158,21 +158,28 @@ inline bool equal_units(const std::uint32_t* a, const std::uint32_t* b, std::siz
 }
 }  // namespace
 
-std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* fact_bits) {
+std::uint32_t* StateRegistry::next_free_slot() {
   if (size_ >= kNoState - 1) throw std::length_error("state registry: too many states");
   const std::size_t segment = size_ >> kSegmentShift;
   if (segment == segments_.size())
     segments_.emplace_back(new std::uint32_t[(std::size_t{1} << kSegmentShift) * units_]);
-  const auto candidate = static_cast<StateId>(size_);
-  // Pack straight into the next free slot of the pool; a duplicate simply leaves it unused.
-  std::uint32_t* target = slot_state(candidate);
+  return slot_state(static_cast<StateId>(size_));
+}
+
+void StateRegistry::pack_units(const std::uint64_t* fact_bits, std::uint32_t* units) const {
   // Bits beyond the used ones are always zero, so the low units are the whole state.
   if (packer_.is_identity()) {
-    std::memcpy(target, fact_bits, units_ * sizeof(std::uint32_t));
+    std::memcpy(units, fact_bits, units_ * sizeof(std::uint32_t));
   } else {
     packer_.pack(fact_bits, scratch_.data());
-    std::memcpy(target, scratch_.data(), units_ * sizeof(std::uint32_t));
+    std::memcpy(units, scratch_.data(), units_ * sizeof(std::uint32_t));
   }
+}
+
+std::pair<StateId, bool> StateRegistry::insert(const std::uint64_t* fact_bits) {
+  // Pack straight into the next free slot of the pool; a duplicate simply leaves it unused.
+  std::uint32_t* target = next_free_slot();
+  pack_units(fact_bits, target);
   return insert_units(target, static_cast<std::uint32_t>(hash_units(target, units_)));
 }
 
@@ -180,25 +187,15 @@ void StateRegistry::stage(const std::uint64_t* fact_bits) {
   const std::size_t at = staged_.size();
   staged_.resize(at + units_);
   std::uint32_t* units = staged_.data() + at;
-  if (packer_.is_identity()) {
-    std::memcpy(units, fact_bits, units_ * sizeof(std::uint32_t));
-  } else {
-    packer_.pack(fact_bits, scratch_.data());
-    std::memcpy(units, scratch_.data(), units_ * sizeof(std::uint32_t));
-  }
+  pack_units(fact_bits, units);
   const auto h = static_cast<std::uint32_t>(hash_units(units, units_));
   staged_hashes_.push_back(h);
   __builtin_prefetch(&table_[h & table_mask_]);
 }
 
 std::pair<StateId, bool> StateRegistry::insert_staged(std::size_t i) {
-  if (size_ >= kNoState - 1) throw std::length_error("state registry: too many states");
-  const std::size_t segment = size_ >> kSegmentShift;
-  if (segment == segments_.size())
-    segments_.emplace_back(new std::uint32_t[(std::size_t{1} << kSegmentShift) * units_]);
-  const std::uint32_t* units = staged_.data() + i * units_;
-  std::uint32_t* target = slot_state(static_cast<StateId>(size_));
-  std::memcpy(target, units, units_ * sizeof(std::uint32_t));
+  std::uint32_t* target = next_free_slot();
+  std::memcpy(target, staged_.data() + i * units_, units_ * sizeof(std::uint32_t));
   return insert_units(target, staged_hashes_[i]);
 }
 

@@ -129,6 +129,8 @@ class StateRegistry {
   mutable std::vector<std::uint64_t> scratch_;  // packed words (non-identity layouts)
   std::vector<std::uint32_t> staged_;           // units_ per staged state
   std::vector<std::uint32_t> staged_hashes_;
+  std::uint32_t* next_free_slot();  // the pool slot of id size_, allocated if needed
+  void pack_units(const std::uint64_t* fact_bits, std::uint32_t* units) const;
   std::pair<StateId, bool> insert_units(const std::uint32_t* units, std::uint32_t hash);
 };
 
