@@ -7,9 +7,9 @@
 namespace lookahead::planner::detail {
 
 FFHeuristic::FFHeuristic(const GroundTask& task)
-    : relaxed_(task),
+    : relaxed_(task, /*merge_equal_preconditions=*/true),
       exploration_(relaxed_),
-      op_mark_(relaxed_.num_ops, 0),
+      op_mark_(relaxed_.num_task_ops, 0),
       fact_mark_(relaxed_.num_facts, 0) {}
 
 Cost FFHeuristic::evaluate(const std::uint64_t* fact_bits, std::vector<OperatorId>* preferred) {
@@ -33,12 +33,13 @@ Cost FFHeuristic::evaluate(const std::uint64_t* fact_bits, std::vector<OperatorI
     stack_.pop_back();
     if (fact_mark_[f] == epoch_) continue;
     fact_mark_[f] = epoch_;
-    const std::uint32_t op = exploration_.reached_by(f);
+    const std::uint32_t op = exploration_.reached_by(f);  // a task operator
     if (op == kNone || op_mark_[op] == epoch_) continue;  // true in the state, or planned
     op_mark_[op] = epoch_;
     plan_.push_back(op);
-    h += relaxed_.cost[op];
-    for (std::uint32_t k = pre_begin[op]; k < pre_begin[op + 1]; ++k)
+    const std::uint32_t r = relaxed_.relaxed_of[op];
+    h += relaxed_.cost[r];
+    for (std::uint32_t k = pre_begin[r]; k < pre_begin[r + 1]; ++k)
       if (fact_mark_[pre[k]] != epoch_) stack_.push_back(pre[k]);
   }
   if (preferred) {
@@ -46,7 +47,8 @@ Cost FFHeuristic::evaluate(const std::uint64_t* fact_bits, std::vector<OperatorI
       // Applicable: every positive precondition has relaxed cost 0 (true now, or the
       // artificial true fact) and no negative precondition holds.
       bool applicable = true;
-      for (std::uint32_t k = pre_begin[op]; k < pre_begin[op + 1] && applicable; ++k)
+      const std::uint32_t r = relaxed_.relaxed_of[op];
+      for (std::uint32_t k = pre_begin[r]; k < pre_begin[r + 1] && applicable; ++k)
         applicable =
             exploration_.reached_by(pre[k]) == kNone && exploration_.fact_cost(pre[k]) == 0;
       for (std::uint32_t k = relaxed_.neg_begin[op]; k < relaxed_.neg_begin[op + 1] && applicable;

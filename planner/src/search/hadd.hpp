@@ -9,7 +9,8 @@ namespace lookahead::planner::detail {
 
 class HAddHeuristic final : public Heuristic {
  public:
-  explicit HAddHeuristic(const GroundTask& task) : relaxed_(task), exploration_(relaxed_) {}
+  explicit HAddHeuristic(const GroundTask& task)
+      : relaxed_(task, /*merge_equal_preconditions=*/true), exploration_(relaxed_) {}
   Cost evaluate(const std::uint64_t* fact_bits, std::vector<OperatorId>* preferred) override;
   bool admissible() const override { return false; }
 

@@ -8,7 +8,8 @@ namespace lookahead::planner::detail {
 
 class HMaxHeuristic final : public Heuristic {
  public:
-  explicit HMaxHeuristic(const GroundTask& task) : relaxed_(task), exploration_(relaxed_) {}
+  explicit HMaxHeuristic(const GroundTask& task)
+      : relaxed_(task, /*merge_equal_preconditions=*/true), exploration_(relaxed_) {}
   Cost evaluate(const std::uint64_t* fact_bits, std::vector<OperatorId>* preferred) override;
   bool admissible() const override { return true; }
 

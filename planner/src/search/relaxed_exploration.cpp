@@ -5,13 +5,13 @@
 
 namespace lookahead::planner::detail {
 
-RelaxedTask::RelaxedTask(const GroundTask& task) {
+RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions) {
   task_facts = static_cast<std::uint32_t>(task.num_facts());
   true_fact = task_facts;
   goal_fact = task_facts + 1;
   num_facts = task_facts + 2;
-  goal_op = static_cast<std::uint32_t>(task.operators.size());
-  num_ops = goal_op + 1;
+  const auto n = static_cast<std::uint32_t>(task.operators.size());
+  num_task_ops = n + 1;
 
   // Straight into the flat pools (a task can have a million operators: no vector per operator).
   std::size_t pre_total = task.goal.size() + 1, eff_total = 1, neg_total = 0;
@@ -22,38 +22,96 @@ RelaxedTask::RelaxedTask(const GroundTask& task) {
   }
   pre.reserve(pre_total);
   eff.reserve(eff_total);
+  eff_op.reserve(eff_total);
   neg.reserve(neg_total);
-  pre_begin.reserve(num_ops + 1);
-  eff_begin.reserve(num_ops + 1);
-  neg_begin.reserve(num_ops + 1);
-  cost.resize(num_ops);
-  num_pre.resize(num_ops);
-  auto add_preconditions = [&](std::uint32_t o, const auto& facts) {
-    pre_begin.push_back(static_cast<std::uint32_t>(pre.size()));
-    const auto first = pre.size();
+  pre_begin.reserve(num_task_ops + 1);
+  eff_begin.reserve(num_task_ops + 1);
+  neg_begin.reserve(num_task_ops + 1);
+  relaxed_of.resize(num_task_ops);
+
+  // Precondition sets: appended tentatively, kept only when new (or when not merging). The
+  // lookup table maps a set and a cost to its relaxed operator; open addressing, at most
+  // half full.
+  std::vector<std::uint32_t> table;
+  std::size_t mask = 0;
+  if (merge_equal_preconditions) {
+    std::size_t size = 16;
+    while (size < 2 * static_cast<std::size_t>(num_task_ops)) size *= 2;
+    table.assign(size, kNone);
+    mask = size - 1;
+  }
+  auto add_relaxed_op = [&](const auto& facts, Cost op_cost, bool may_merge) {
+    const auto first = static_cast<std::uint32_t>(pre.size());
     pre.insert(pre.end(), facts.begin(), facts.end());
-    std::sort(pre.begin() + static_cast<std::ptrdiff_t>(first), pre.end());
-    pre.erase(std::unique(pre.begin() + static_cast<std::ptrdiff_t>(first), pre.end()), pre.end());
+    const auto from = pre.begin() + static_cast<std::ptrdiff_t>(first);
+    std::sort(from, pre.end());
+    pre.erase(std::unique(from, pre.end()), pre.end());
     if (pre.size() == first) pre.push_back(true_fact);
-    num_pre[o] = static_cast<std::int32_t>(pre.size() - first);
+    const auto count = static_cast<std::uint32_t>(pre.size() - first);
+    std::size_t slot = 0;
+    if (may_merge) {
+      std::uint64_t h = static_cast<std::uint64_t>(op_cost) * 0x9e3779b97f4a7c15ull;
+      for (std::uint32_t k = first; k < first + count; ++k)
+        h = (h ^ pre[k]) * 0xff51afd7ed558ccdull;
+      for (slot = (h ^ (h >> 29)) & mask; table[slot] != kNone; slot = (slot + 1) & mask) {
+        const std::uint32_t r = table[slot];
+        if (cost[r] == op_cost && static_cast<std::uint32_t>(num_pre[r]) == count &&
+            std::equal(pre.begin() + static_cast<std::ptrdiff_t>(first), pre.end(),
+                       pre.begin() + static_cast<std::ptrdiff_t>(pre_begin[r]))) {
+          pre.resize(first);
+          return r;
+        }
+      }
+    }
+    const auto r = static_cast<std::uint32_t>(pre_begin.size());
+    pre_begin.push_back(first);
+    num_pre.push_back(static_cast<std::int32_t>(count));
+    cost.push_back(op_cost);
+    if (may_merge) table[slot] = r;
+    return r;
   };
-  for (std::uint32_t o = 0; o < goal_op; ++o) {
+  for (std::uint32_t o = 0; o < n; ++o) {
     const auto& op = task.operators[o];
-    add_preconditions(o, op.preconditions);
-    eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
-    eff.insert(eff.end(), op.add_effects.begin(), op.add_effects.end());
+    relaxed_of[o] = add_relaxed_op(op.preconditions, op.cost, merge_equal_preconditions);
     neg_begin.push_back(static_cast<std::uint32_t>(neg.size()));
     neg.insert(neg.end(), op.negative_preconditions.begin(), op.negative_preconditions.end());
-    cost[o] = op.cost;
   }
-  add_preconditions(goal_op, task.goal);
-  eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
-  eff.push_back(goal_fact);
+  goal_op = add_relaxed_op(task.goal, 0, false);
+  relaxed_of[n] = goal_op;
   neg_begin.push_back(static_cast<std::uint32_t>(neg.size()));
-  cost[goal_op] = 0;
+  neg_begin.push_back(static_cast<std::uint32_t>(neg.size()));
+  num_ops = goal_op + 1;
   pre_begin.push_back(static_cast<std::uint32_t>(pre.size()));
+  table = {};
+
+  // Effects, relaxed operator by relaxed operator: the members in increasing task id (a
+  // counting sort), each fact once, credited to the first member adding it.
+  std::vector<std::uint32_t> member_begin(num_ops + 1, 0), members(num_task_ops);
+  for (std::uint32_t o = 0; o < num_task_ops; ++o) ++member_begin[relaxed_of[o] + 1];
+  for (std::uint32_t r = 0; r < num_ops; ++r) member_begin[r + 1] += member_begin[r];
+  {
+    std::vector<std::uint32_t> next(member_begin.begin(), member_begin.end() - 1);
+    for (std::uint32_t o = 0; o < num_task_ops; ++o) members[next[relaxed_of[o]]++] = o;
+  }
+  std::vector<std::uint32_t> seen(num_facts, kNone);  // == r: already an effect of r
+  for (std::uint32_t r = 0; r < num_ops; ++r) {
+    eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
+    for (std::uint32_t m = member_begin[r]; m < member_begin[r + 1]; ++m) {
+      const std::uint32_t o = members[m];
+      auto add = [&](std::uint32_t f) {
+        if (seen[f] == r) return;
+        seen[f] = r;
+        eff.push_back(f);
+        eff_op.push_back(o);
+      };
+      if (o == n) {
+        add(goal_fact);
+      } else {
+        for (FactId f : task.operators[o].add_effects) add(f);
+      }
+    }
+  }
   eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
-  neg_begin.push_back(static_cast<std::uint32_t>(neg.size()));
 
   // The inverse lists by counting sort; operators stay in increasing order within a fact.
   auto invert = [&](const std::vector<std::uint32_t>& begin, const std::vector<std::uint32_t>& pool,
@@ -113,6 +171,7 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
   const std::uint32_t* pre_of = task_.pre_of.data();
   const std::uint32_t* eff_begin = task_.eff_begin.data();
   const std::uint32_t* eff = task_.eff.data();
+  const std::uint32_t* eff_op = task_.eff_op.data();
   FactInfo* facts = facts_.data();
   OpState* ops = ops_.data();
   while (!queue_.empty()) {
@@ -140,7 +199,7 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
         FactInfo& info = facts[eff[e]];
         if (total < info.cost) {
           info.cost = total;
-          info.reached_by = op;
+          info.reached_by = eff_op[e];
           queue_.push(total, eff[e]);
         }
       }
@@ -152,6 +211,7 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
   queue_.clear();
   const std::uint32_t* eff_begin = task_.eff_begin.data();
   const std::uint32_t* eff = task_.eff.data();
+  const std::uint32_t* eff_op = task_.eff_op.data();
   FactInfo* facts = facts_.data();
   OpState* states = ops_.data();
   auto offer = [&](std::uint32_t op, Cost total) {
@@ -160,7 +220,7 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
       FactInfo& info = facts[eff[e]];
       if (total < info.cost) {
         info.cost = total;
-        info.reached_by = op;
+        info.reached_by = eff_op[e];
         queue_.push(total, eff[e]);
       }
     }

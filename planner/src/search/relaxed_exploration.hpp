@@ -48,20 +48,32 @@ inline constexpr Cost kInfiniteCost = std::int64_t{1} << 60;
 inline constexpr std::uint32_t kNone = 0xffffffffu;
 
 struct RelaxedTask {
-  explicit RelaxedTask(const GroundTask& task);
+  // With `merge_equal_preconditions`, task operators that have the same precondition set and
+  // the same cost become one relaxed operator with the union of their add effects (each
+  // effect remembering the first task operator that adds it). They would fire together at
+  // the same cost anyway, so fact costs are unchanged, but one counter is decremented
+  // instead of many: satellite p33 has 993k operators and 12.8k precondition sets, miconic
+  // s30-0 3,600 and 90. hmax, hadd and FF use it; LM-cut lowers costs per operator and so
+  // needs one relaxed operator per task operator.
+  explicit RelaxedTask(const GroundTask& task, bool merge_equal_preconditions = false);
 
   std::uint32_t num_facts = 0;  // task facts + true_fact + goal_fact
-  std::uint32_t num_ops = 0;    // task operators + goal operator
+  std::uint32_t num_ops = 0;    // relaxed operators, the goal operator included
   std::uint32_t true_fact = 0;
   std::uint32_t goal_fact = 0;
-  std::uint32_t goal_op = 0;
+  std::uint32_t goal_op = 0;  // relaxed id of the goal operator
   std::uint32_t task_facts = 0;
+  std::uint32_t num_task_ops = 0;  // task operators + 1: the goal operator's task id is the last
+  // Indexed by relaxed operator:
   std::vector<std::uint32_t> pre_begin, pre;        // op -> preconditions
   std::vector<std::uint32_t> eff_begin, eff;        // op -> effects
+  std::vector<std::uint32_t> eff_op;                // parallel to eff: the task operator adding it
   std::vector<std::uint32_t> pre_of_begin, pre_of;  // fact -> ops having it as precondition
   std::vector<std::uint32_t> eff_of_begin, eff_of;  // fact -> ops adding it
   std::vector<std::int32_t> num_pre;                // op -> number of preconditions
   std::vector<Cost> cost;                           // op -> cost (goal op: 0)
+  // Indexed by task operator (goal operator included):
+  std::vector<std::uint32_t> relaxed_of;  // the relaxed operator it belongs to
   // For helpful actions: full applicability needs the negative preconditions too.
   std::vector<std::uint32_t> neg_begin, neg;
 };
@@ -74,9 +86,9 @@ class RelaxedExploration {
 
   // Explores from the state with operator costs `op_cost` (size num_ops). Afterwards
   // fact_cost(f) is the relaxed cost (kInfiniteCost if unreached or not yet final when
-  // stopped early), reached_by(f) the operator that achieved its cost (kNone for facts of
-  // the state), op_cost_total(op) the cost at which it fired, supporter(op) its hmax
-  // supporter (kNone if it never fired).
+  // stopped early), reached_by(f) the *task* operator that achieved its cost (kNone for
+  // facts of the state), op_total(op) the cost at which relaxed operator op fired,
+  // supporter(op) its hmax supporter (kNone if it never fired).
   template <Combine C, bool kTrackSupporters = false>
   void explore(const std::uint64_t* fact_bits, const Cost* op_cost, bool stop_at_goal);
 
