@@ -132,8 +132,12 @@ RelaxedExploration::RelaxedExploration(const RelaxedTask& task)
     : task_(task),
       facts_(task.num_facts),
       ops_(task.num_ops),
+      initial_ops_(task.num_ops),
       supported_head_(task.num_facts, kNone),
-      links_(task.num_ops) {}
+      links_(task.num_ops) {
+  for (std::uint32_t op = 0; op < task.num_ops; ++op)
+    initial_ops_[op] = OpState{0, task.num_pre[op], kNone};
+}
 
 std::uint32_t RelaxedExploration::last_of_cost(std::uint32_t op, Cost c) const {
   const std::uint32_t* pre = task_.pre.data();
@@ -148,8 +152,7 @@ template <Combine C, bool kTrackSupporters>
 void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_cost,
                                  bool stop_at_goal) {
   std::fill(facts_.begin(), facts_.end(), FactInfo{kInfiniteCost, kNone, 0});
-  const std::int32_t* num_pre = task_.num_pre.data();
-  for (std::size_t op = 0, n = ops_.size(); op < n; ++op) ops_[op] = OpState{0, num_pre[op], kNone};
+  std::copy(initial_ops_.begin(), initial_ops_.end(), ops_.begin());  // a memcpy
   if constexpr (kTrackSupporters) std::fill(supported_head_.begin(), supported_head_.end(), kNone);
   queue_.clear();
 
@@ -171,9 +174,9 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
   const std::uint32_t* pre_of = task_.pre_of.data();
   const std::uint32_t* eff_begin = task_.eff_begin.data();
   const std::uint32_t* eff = task_.eff.data();
-  const std::uint32_t* eff_op = task_.eff_op.data();
   FactInfo* facts = facts_.data();
   OpState* ops = ops_.data();
+  const std::uint32_t stop_op = stop_at_goal ? task_.goal_op : kNone;
   while (!queue_.empty()) {
     const auto [c, f] = queue_.pop();
     if (facts[f].cost < c) continue;
@@ -186,12 +189,10 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
       if constexpr (kTrackSupporters) {
         s.supporter = pre_begin[op + 1] - pre_begin[op] == 1 ? f : last_of_cost(op, c);
         link(op, s.supporter);
-      } else {
-        s.supporter = f;
       }
       const Cost total = (C == Combine::Add ? s.acc : c) + op_cost[op];
       s.acc = total;
-      if (stop_at_goal && op == task_.goal_op) {
+      if (op == stop_op) {
         queue_.clear();
         return;
       }
@@ -199,7 +200,7 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
         FactInfo& info = facts[eff[e]];
         if (total < info.cost) {
           info.cost = total;
-          info.reached_by = eff_op[e];
+          info.reached_by = e;
           queue_.push(total, eff[e]);
         }
       }
@@ -211,7 +212,6 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
   queue_.clear();
   const std::uint32_t* eff_begin = task_.eff_begin.data();
   const std::uint32_t* eff = task_.eff.data();
-  const std::uint32_t* eff_op = task_.eff_op.data();
   FactInfo* facts = facts_.data();
   OpState* states = ops_.data();
   auto offer = [&](std::uint32_t op, Cost total) {
@@ -220,7 +220,7 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
       FactInfo& info = facts[eff[e]];
       if (total < info.cost) {
         info.cost = total;
-        info.reached_by = eff_op[e];
+        info.reached_by = e;
         queue_.push(total, eff[e]);
       }
     }

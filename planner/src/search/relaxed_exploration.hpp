@@ -88,7 +88,7 @@ class RelaxedExploration {
   // fact_cost(f) is the relaxed cost (kInfiniteCost if unreached or not yet final when
   // stopped early), reached_by(f) the *task* operator that achieved its cost (kNone for
   // facts of the state), op_total(op) the cost at which relaxed operator op fired,
-  // supporter(op) its hmax supporter (kNone if it never fired).
+  // supporter(op) its hmax supporter (kTrackSupporters only; kNone if it never fired).
   template <Combine C, bool kTrackSupporters = false>
   void explore(const std::uint64_t* fact_bits, const Cost* op_cost, bool stop_at_goal);
 
@@ -99,7 +99,10 @@ class RelaxedExploration {
   void reduce_max(const std::vector<std::uint32_t>& ops, const Cost* op_cost);
 
   Cost fact_cost(std::uint32_t f) const { return facts_[f].cost; }
-  std::uint32_t reached_by(std::uint32_t f) const { return facts_[f].reached_by; }
+  std::uint32_t reached_by(std::uint32_t f) const {
+    const std::uint32_t e = facts_[f].reached_by;
+    return e == kNone ? kNone : task_.eff_op[e];
+  }
   Cost op_total(std::uint32_t op) const { return ops_[op].acc; }
   bool op_fired(std::uint32_t op) const { return ops_[op].unsat == 0; }
   std::uint32_t supporter(std::uint32_t op) const { return ops_[op].supporter; }
@@ -112,7 +115,7 @@ class RelaxedExploration {
  private:
   struct FactInfo {
     Cost cost;
-    std::uint32_t reached_by;
+    std::uint32_t reached_by;  // the effect (index into task_.eff) that achieved the cost
     std::uint32_t padding;
   };
   static_assert(sizeof(FactInfo) == 16);
@@ -148,6 +151,7 @@ class RelaxedExploration {
   const RelaxedTask& task_;
   std::vector<FactInfo> facts_;
   std::vector<OpState> ops_;
+  std::vector<OpState> initial_ops_;  // what explore() resets ops_ to
   std::vector<std::uint32_t> supported_head_;  // fact -> first operator it supports
   std::vector<Links> links_;                   // op -> neighbours in its supporter's list
   std::vector<Cost> totals_;                   // reduce_max: new totals of the given ops
