@@ -28,8 +28,8 @@ struct Pending {
   OperatorId op;
 };
 
-// The regular and preferred lists and, optionally, the type-based one, with Fast Downward's
-// alternation rule extended to three lists.
+// The regular and preferred lists and, optionally, the type-based one (never picked when
+// empty, so without type-based exploration this is the two-list alternation).
 class LazyOpenLists {
  public:
   LazyOpenLists(bool types, std::uint32_t seed) : use_types_(types), types_(seed) {}
@@ -39,12 +39,9 @@ class LazyOpenLists {
     if (use_types_) types_.push(key, g, p);
   }
   bool empty() const { return lists_[0].empty() && lists_[1].empty() && types_.empty(); }
-  void boost_preferred(std::int64_t amount) { priority_[1] -= amount; }
+  void boost_preferred(std::int64_t amount) { rule_.boost(1, amount); }
   Pending pop() {
-    int pick = -1;
-    for (int i = 0; i < 3; ++i)
-      if (!list_empty(i) && (pick < 0 || priority_[i] < priority_[pick])) pick = i;
-    ++priority_[pick];
+    const std::size_t pick = rule_.pick([this](std::size_t i) { return !list_empty(i); });
     return pick == 2 ? types_.pop() : lists_[pick].pop();
   }
   std::size_t memory_bytes() const {
@@ -52,12 +49,12 @@ class LazyOpenLists {
   }
 
  private:
-  bool list_empty(int i) const { return i == 2 ? types_.empty() : lists_[i].empty(); }
+  bool list_empty(std::size_t i) const { return i == 2 ? types_.empty() : lists_[i].empty(); }
 
   bool use_types_;
   BucketOpenList<Pending> lists_[2];
   TypeBasedOpenList<Pending> types_;
-  std::int64_t priority_[3] = {0, 0, 0};
+  AlternationRule<3> rule_;
 };
 }  // namespace
 

@@ -7,11 +7,11 @@
 // std::map for keys beyond kLimit so that a task with large action costs cannot blow up
 // the arrays. Every map key is above every array key, so arrays are drained first.
 //
-// AlternationOpenList alternates between a regular and a preferred list, choosing the one
-// with the lower priority counter; boosting (on a new best h) lowers the preferred list's
-// counter by `boost`, giving it that many consecutive picks (Fast Downward's alternation
-// with boost_preferred = 1000).
+// AlternationOpenList alternates between a regular and a preferred list by AlternationRule;
+// boosting (on a new best h) lowers the preferred list's counter by `boost`, giving it that
+// many consecutive picks (Fast Downward's alternation with boost_preferred = 1000).
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <utility>
@@ -108,29 +108,42 @@ class BucketOpenList {
   std::size_t size_ = 0;
 };
 
+// Fast Downward's alternation rule over N sub-lists: pick the non-empty list with the lowest
+// priority counter (the lowest index on ties) and raise its counter by one; a boost lowers
+// one list's counter, giving it that many consecutive picks.
+template <std::size_t N>
+class AlternationRule {
+ public:
+  // Precondition: non_empty(i) holds for some i < N.
+  template <class NonEmpty>
+  std::size_t pick(NonEmpty non_empty) {
+    std::size_t best = N;
+    for (std::size_t i = 0; i < N; ++i)
+      if (non_empty(i) && (best == N || priority_[i] < priority_[best])) best = i;
+    ++priority_[best];
+    return best;
+  }
+  void boost(std::size_t list, std::int64_t amount) { priority_[list] -= amount; }
+
+ private:
+  std::int64_t priority_[N] = {};
+};
+
 template <class Entry>
 class AlternationOpenList {
  public:
   BucketOpenList<Entry>& regular() { return lists_[0]; }
   BucketOpenList<Entry>& preferred() { return lists_[1]; }
   bool empty() const { return lists_[0].empty() && lists_[1].empty(); }
-  void boost_preferred(std::int64_t amount) { priority_[1] -= amount; }
+  void boost_preferred(std::int64_t amount) { rule_.boost(1, amount); }
   Entry pop() {
-    int pick;
-    if (lists_[0].empty())
-      pick = 1;
-    else if (lists_[1].empty())
-      pick = 0;
-    else
-      pick = priority_[1] < priority_[0] ? 1 : 0;
-    ++priority_[pick];
-    return lists_[pick].pop();
+    return lists_[rule_.pick([this](std::size_t i) { return !lists_[i].empty(); })].pop();
   }
   std::size_t memory_bytes() const { return lists_[0].memory_bytes() + lists_[1].memory_bytes(); }
 
  private:
   BucketOpenList<Entry> lists_[2];
-  std::int64_t priority_[2] = {0, 0};
+  AlternationRule<2> rule_;
 };
 
 }  // namespace lookahead::planner::detail

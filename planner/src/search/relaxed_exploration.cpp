@@ -5,6 +5,40 @@
 
 namespace lookahead::planner::detail {
 
+namespace {
+// Interning of fact lists: an open-addressing table of ids (at most half full); the caller
+// supplies the hash and the equality test against an existing id.
+class IdTable {
+ public:
+  explicit IdTable(std::size_t max_ids) {
+    std::size_t size = 16;
+    while (size < 2 * max_ids) size *= 2;
+    slots_.assign(size, kNone);
+    mask_ = size - 1;
+  }
+  // The id equal to the candidate, or kNone; then insert() puts a new id where it belongs.
+  template <class Equal>
+  std::uint32_t find(std::uint64_t hash, Equal equal) {
+    for (slot_ = (hash ^ (hash >> 29)) & mask_; slots_[slot_] != kNone; slot_ = (slot_ + 1) & mask_)
+      if (equal(slots_[slot_])) return slots_[slot_];
+    return kNone;
+  }
+  void insert(std::uint32_t id) { slots_[slot_] = id; }
+
+ private:
+  std::vector<std::uint32_t> slots_;
+  std::size_t mask_ = 0;
+  std::size_t slot_ = 0;
+};
+
+template <class It>
+std::uint64_t hash_facts(std::uint64_t seed, It first, It last) {
+  std::uint64_t h = seed * 0x9e3779b97f4a7c15ull;
+  for (; first != last; ++first) h = (h ^ *first) * 0xff51afd7ed558ccdull;
+  return h;
+}
+}  // namespace
+
 RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions) {
   task_facts = static_cast<std::uint32_t>(task.num_facts());
   true_fact = task_facts;
@@ -29,17 +63,8 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
   neg_begin.reserve(num_task_ops + 1);
   relaxed_of.resize(num_task_ops);
 
-  // Precondition sets: appended tentatively, kept only when new (or when not merging). The
-  // lookup table maps a set and a cost to its relaxed operator; open addressing, at most
-  // half full.
-  std::vector<std::uint32_t> table;
-  std::size_t mask = 0;
-  if (merge_equal_preconditions) {
-    std::size_t size = 16;
-    while (size < 2 * static_cast<std::size_t>(num_task_ops)) size *= 2;
-    table.assign(size, kNone);
-    mask = size - 1;
-  }
+  // Precondition sets: appended tentatively, kept only when new (or when not merging).
+  IdTable pre_sets(merge_equal_preconditions ? num_task_ops : 0);
   auto add_relaxed_op = [&](const auto& facts, Cost op_cost, bool may_merge) {
     const auto first = static_cast<std::uint32_t>(pre.size());
     pre.insert(pre.end(), facts.begin(), facts.end());
@@ -48,26 +73,23 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
     pre.erase(std::unique(from, pre.end()), pre.end());
     if (pre.size() == first) pre.push_back(true_fact);
     const auto count = static_cast<std::uint32_t>(pre.size() - first);
-    std::size_t slot = 0;
     if (may_merge) {
-      std::uint64_t h = static_cast<std::uint64_t>(op_cost) * 0x9e3779b97f4a7c15ull;
-      for (std::uint32_t k = first; k < first + count; ++k)
-        h = (h ^ pre[k]) * 0xff51afd7ed558ccdull;
-      for (slot = (h ^ (h >> 29)) & mask; table[slot] != kNone; slot = (slot + 1) & mask) {
-        const std::uint32_t r = table[slot];
-        if (cost[r] == op_cost && static_cast<std::uint32_t>(num_pre[r]) == count &&
-            std::equal(pre.begin() + static_cast<std::ptrdiff_t>(first), pre.end(),
-                       pre.begin() + static_cast<std::ptrdiff_t>(pre_begin[r]))) {
-          pre.resize(first);
-          return r;
-        }
+      const std::uint32_t found = pre_sets.find(
+          hash_facts(static_cast<std::uint64_t>(op_cost), from, pre.end()), [&](std::uint32_t r) {
+            return cost[r] == op_cost && static_cast<std::uint32_t>(num_pre[r]) == count &&
+                   std::equal(from, pre.end(),
+                              pre.begin() + static_cast<std::ptrdiff_t>(pre_begin[r]));
+          });
+      if (found != kNone) {
+        pre.resize(first);
+        return found;
       }
     }
     const auto r = static_cast<std::uint32_t>(pre_begin.size());
     pre_begin.push_back(first);
     num_pre.push_back(static_cast<std::int32_t>(count));
     cost.push_back(op_cost);
-    if (may_merge) table[slot] = r;
+    if (may_merge) pre_sets.insert(r);
     return r;
   };
   for (std::uint32_t o = 0; o < n; ++o) {
@@ -82,10 +104,10 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
   neg_begin.push_back(static_cast<std::uint32_t>(neg.size()));
   num_ops = goal_op + 1;
   pre_begin.push_back(static_cast<std::uint32_t>(pre.size()));
-  table = {};
 
   // Effects, relaxed operator by relaxed operator: the members in increasing task id (a
-  // counting sort), each fact once, credited to the first member adding it.
+  // counting sort), each fact once, credited to the first member adding it; then sorted by
+  // fact and interned as an effect set.
   std::vector<std::uint32_t> member_begin(num_ops + 1, 0), members(num_task_ops);
   for (std::uint32_t o = 0; o < num_task_ops; ++o) ++member_begin[relaxed_of[o] + 1];
   for (std::uint32_t r = 0; r < num_ops; ++r) member_begin[r + 1] += member_begin[r];
@@ -93,16 +115,19 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
     std::vector<std::uint32_t> next(member_begin.begin(), member_begin.end() - 1);
     for (std::uint32_t o = 0; o < num_task_ops; ++o) members[next[relaxed_of[o]]++] = o;
   }
-  std::vector<std::uint32_t> seen(num_facts, kNone);  // == r: already an effect of r
+  std::vector<std::uint32_t> seen(num_facts, kNone);           // == r: already an effect of r
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> group;  // (fact, task operator)
+  IdTable effect_sets(num_ops);
+  eff_set.reserve(num_ops);
+  set_begin.assign(1, 0);
   for (std::uint32_t r = 0; r < num_ops; ++r) {
-    eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
+    group.clear();
     for (std::uint32_t m = member_begin[r]; m < member_begin[r + 1]; ++m) {
       const std::uint32_t o = members[m];
       auto add = [&](std::uint32_t f) {
         if (seen[f] == r) return;
         seen[f] = r;
-        eff.push_back(f);
-        eff_op.push_back(o);
+        group.emplace_back(f, o);
       };
       if (o == n) {
         add(goal_fact);
@@ -110,8 +135,31 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
         for (FactId f : task.operators[o].add_effects) add(f);
       }
     }
+    std::sort(group.begin(), group.end());
+    const auto first = static_cast<std::uint32_t>(eff.size());
+    eff_begin.push_back(first);
+    for (const auto& [f, o] : group) {
+      eff.push_back(f);
+      eff_op.push_back(o);
+    }
+    const auto from = eff.begin() + static_cast<std::ptrdiff_t>(first);
+    std::uint32_t set =
+        effect_sets.find(hash_facts(group.size(), from, eff.end()), [&](std::uint32_t s) {
+          return set_begin[s + 1] - set_begin[s] == group.size() &&
+                 std::equal(from, eff.end(),
+                            set_fact.begin() + static_cast<std::ptrdiff_t>(set_begin[s]));
+        });
+    if (set == kNone) {
+      set = num_sets++;
+      set_fact.insert(set_fact.end(), from, eff.end());
+      set_begin.push_back(static_cast<std::uint32_t>(set_fact.size()));
+      effect_sets.insert(set);
+    }
+    eff_set.push_back(set);
   }
   eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
+  // Worth a check per offer only if sets are shared enough.
+  use_effect_sets = 4 * set_fact.size() <= 3 * eff.size();
 
   // The inverse lists by counting sort; operators stay in increasing order within a fact.
   auto invert = [&](const std::vector<std::uint32_t>& begin, const std::vector<std::uint32_t>& pool,
@@ -133,6 +181,7 @@ RelaxedExploration::RelaxedExploration(const RelaxedTask& task)
       facts_(task.num_facts),
       ops_(task.num_ops),
       initial_ops_(task.num_ops),
+      offered_(task.num_sets),
       supported_head_(task.num_facts, kNone),
       links_(task.num_ops) {
   for (std::uint32_t op = 0; op < task.num_ops; ++op)
@@ -148,11 +197,70 @@ std::uint32_t RelaxedExploration::last_of_cost(std::uint32_t op, Cost c) const {
   return pre[i];
 }
 
+// Offers a fired relaxed operator's total to its add effects, pushing the facts it makes
+// cheaper; their reached_by becomes the effect slot. With effect sets, an offer no lower than
+// the set's lowest so far cannot improve any of its facts and is skipped (exact: costs only
+// fall, and equal offers never replace).
+template <bool kSets>
+struct RelaxedExploration::EffectOffer {
+  explicit EffectOffer(RelaxedExploration& x)
+      : eff_begin(x.task_.eff_begin.data()),
+        eff(x.task_.eff.data()),
+        eff_set(x.task_.eff_set.data()),
+        set_begin(x.task_.set_begin.data()),
+        set_fact(x.task_.set_fact.data()),
+        offered(x.offered_.data()),
+        facts(x.facts_.data()),
+        queue(x.queue_) {}
+
+  [[gnu::always_inline]] void improve(std::uint32_t f, std::uint32_t slot, Cost total) const {
+    FactInfo& info = facts[f];
+    if (total < info.cost) {
+      info.cost = total;
+      info.reached_by = slot;
+      queue.push(total, f);
+    }
+  }
+  [[gnu::always_inline]] void operator()(std::uint32_t op, Cost total) const {
+    if constexpr (kSets) {
+      const std::uint32_t set = eff_set[op];
+      if (total >= offered[set]) return;
+      offered[set] = total;
+      // The i-th fact of the set is the op's effect slot eff_begin[op] + i.
+      const std::uint32_t slot = eff_begin[op] - set_begin[set];
+      for (std::uint32_t i = set_begin[set], ie = set_begin[set + 1]; i < ie; ++i)
+        improve(set_fact[i], slot + i, total);
+    } else {
+      for (std::uint32_t e = eff_begin[op], ee = eff_begin[op + 1]; e < ee; ++e)
+        improve(eff[e], e, total);
+    }
+  }
+
+  const std::uint32_t* eff_begin;
+  const std::uint32_t* eff;
+  const std::uint32_t* eff_set;
+  const std::uint32_t* set_begin;
+  const std::uint32_t* set_fact;
+  Cost* offered;
+  FactInfo* facts;
+  BucketQueue& queue;
+};
+
 template <Combine C, bool kTrackSupporters>
 void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_cost,
                                  bool stop_at_goal) {
+  if (task_.use_effect_sets)
+    explore_with<C, kTrackSupporters, true>(fact_bits, op_cost, stop_at_goal);
+  else
+    explore_with<C, kTrackSupporters, false>(fact_bits, op_cost, stop_at_goal);
+}
+
+template <Combine C, bool kTrackSupporters, bool kSets>
+void RelaxedExploration::explore_with(const std::uint64_t* fact_bits, const Cost* op_cost,
+                                      bool stop_at_goal) {
   std::fill(facts_.begin(), facts_.end(), FactInfo{kInfiniteCost, kNone, 0});
   std::copy(initial_ops_.begin(), initial_ops_.end(), ops_.begin());  // a memcpy
+  if constexpr (kSets) std::fill(offered_.begin(), offered_.end(), kInfiniteCost);
   if constexpr (kTrackSupporters) std::fill(supported_head_.begin(), supported_head_.end(), kNone);
   queue_.clear();
 
@@ -172,8 +280,7 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
   const std::uint32_t* pre_begin = task_.pre_begin.data();
   const std::uint32_t* pre_of_begin = task_.pre_of_begin.data();
   const std::uint32_t* pre_of = task_.pre_of.data();
-  const std::uint32_t* eff_begin = task_.eff_begin.data();
-  const std::uint32_t* eff = task_.eff.data();
+  const EffectOffer<kSets> offer(*this);
   FactInfo* facts = facts_.data();
   OpState* ops = ops_.data();
   const std::uint32_t stop_op = stop_at_goal ? task_.goal_op : kNone;
@@ -196,41 +303,35 @@ void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_
         queue_.clear();
         return;
       }
-      for (std::uint32_t e = eff_begin[op], ee = eff_begin[op + 1]; e < ee; ++e) {
-        FactInfo& info = facts[eff[e]];
-        if (total < info.cost) {
-          info.cost = total;
-          info.reached_by = e;
-          queue_.push(total, eff[e]);
-        }
-      }
+      offer(op, total);
     }
   }
 }
 
 void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const Cost* op_cost) {
+  if (task_.use_effect_sets)
+    reduce_max_with<true>(ops, op_cost);
+  else
+    reduce_max_with<false>(ops, op_cost);
+}
+
+template <bool kSets>
+void RelaxedExploration::reduce_max_with(const std::vector<std::uint32_t>& ops,
+                                         const Cost* op_cost) {
   queue_.clear();
-  const std::uint32_t* eff_begin = task_.eff_begin.data();
-  const std::uint32_t* eff = task_.eff.data();
+  const EffectOffer<kSets> offer(*this);
   FactInfo* facts = facts_.data();
   OpState* states = ops_.data();
-  auto offer = [&](std::uint32_t op, Cost total) {
+  auto offer_total = [&](std::uint32_t op, Cost total) {
     states[op].acc = total;
-    for (std::uint32_t e = eff_begin[op], ee = eff_begin[op + 1]; e < ee; ++e) {
-      FactInfo& info = facts[eff[e]];
-      if (total < info.cost) {
-        info.cost = total;
-        info.reached_by = e;
-        queue_.push(total, eff[e]);
-      }
-    }
+    offer(op, total);
   };
   // All new totals first, then the offers: an offer lowers facts, and a later cut operator's
   // supporter, lowered so, would no longer be its most expensive precondition (using it
   // underestimated hmax, and made the incremental LM-cut differ from the full one).
   totals_.clear();
   for (std::uint32_t op : ops) totals_.push_back(facts[states[op].supporter].cost + op_cost[op]);
-  for (std::size_t i = 0; i < ops.size(); ++i) offer(ops[i], totals_[i]);
+  for (std::size_t i = 0; i < ops.size(); ++i) offer_total(ops[i], totals_[i]);
   const std::uint32_t* pre_begin = task_.pre_begin.data();
   const std::uint32_t* pre = task_.pre.data();
   while (!queue_.empty()) {
@@ -258,7 +359,7 @@ void RelaxedExploration::reduce_max(const std::vector<std::uint32_t>& ops, const
         s.supporter = best;
       }
       const Cost total = best_cost + op_cost[op];
-      if (total < s.acc) offer(op, total);
+      if (total < s.acc) offer_total(op, total);
     }
   }
 }

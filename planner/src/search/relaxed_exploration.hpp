@@ -68,10 +68,17 @@ struct RelaxedTask {
   std::vector<std::uint32_t> pre_begin, pre;        // op -> preconditions
   std::vector<std::uint32_t> eff_begin, eff;        // op -> effects
   std::vector<std::uint32_t> eff_op;                // parallel to eff: the task operator adding it
+  std::vector<std::uint32_t> eff_set;               // op -> its effect set (eff sorted = the set)
   std::vector<std::uint32_t> pre_of_begin, pre_of;  // fact -> ops having it as precondition
   std::vector<std::uint32_t> eff_of_begin, eff_of;  // fact -> ops adding it
   std::vector<std::int32_t> num_pre;                // op -> number of preconditions
   std::vector<Cost> cost;                           // op -> cost (goal op: 0)
+  // Effect sets: operators with the same add effects share one (logistics98 prob20: 14,949
+  // relaxed operators, 3,458 sets; satellite p33: 12,835 and 4,925). A set's lowest offer in
+  // an exploration bounds the cost of all its facts, so a dearer offer skips the whole set.
+  std::uint32_t num_sets = 0;
+  bool use_effect_sets = false;                    // sets hold at most 3/4 of the effect entries
+  std::vector<std::uint32_t> set_begin, set_fact;  // set -> its facts, sorted
   // Indexed by task operator (goal operator included):
   std::vector<std::uint32_t> relaxed_of;  // the relaxed operator it belongs to
   // For helpful actions: full applicability needs the negative preconditions too.
@@ -152,6 +159,14 @@ class RelaxedExploration {
   std::vector<FactInfo> facts_;
   std::vector<OpState> ops_;
   std::vector<OpState> initial_ops_;  // what explore() resets ops_ to
+  std::vector<Cost> offered_;         // effect set -> lowest cost offered to it so far
+  // Offers an operator's total to its add effects (explore, reduce_max), with or without sets.
+  template <bool kSets>
+  struct EffectOffer;
+  template <Combine C, bool kTrackSupporters, bool kSets>
+  void explore_with(const std::uint64_t* fact_bits, const Cost* op_cost, bool stop_at_goal);
+  template <bool kSets>
+  void reduce_max_with(const std::vector<std::uint32_t>& ops, const Cost* op_cost);
   std::vector<std::uint32_t> supported_head_;  // fact -> first operator it supports
   std::vector<Links> links_;                   // op -> neighbours in its supporter's list
   std::vector<Cost> totals_;                   // reduce_max: new totals of the given ops
