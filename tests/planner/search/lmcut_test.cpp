@@ -18,19 +18,6 @@
 namespace lookahead::planner {
 namespace {
 
-// Reachable explicit states of `task`, breadth-first, at most `limit`.
-std::vector<testing::ExplicitState> reachable_states(const GroundTask& task, std::size_t limit) {
-  std::vector<testing::ExplicitState> states{testing::initial(task)};
-  std::map<testing::ExplicitState, bool> seen{{states[0], true}};
-  for (std::size_t i = 0; i < states.size() && states.size() < limit; ++i)
-    for (const auto& o : task.operators) {
-      if (!testing::applicable(o, states[i])) continue;
-      auto next = testing::apply(o, states[i]);
-      if (seen.emplace(next, true).second) states.push_back(std::move(next));
-    }
-  return states;
-}
-
 TEST(LmCut, ReduceMaxEqualsExploringAgain) {
   std::mt19937 rng(7);
   int reductions = 0;
@@ -84,7 +71,7 @@ TEST(LmCut, IncrementalEqualsFullRecomputationOnRandomTasks) {
     detail::LmCutHeuristic incremental(task, true);
     detail::LmCutHeuristic full(task, false);
     auto hmax = make_heuristic(HeuristicKind::HMax, task);
-    for (const auto& s : reachable_states(task, 64)) {
+    for (const auto& s : testing::reachable_states(task, 64)) {
       const auto bits = testing::bits_of(task, s);
       const Cost vi = incremental.evaluate(bits.data(), nullptr);
       const Cost vf = full.evaluate(bits.data(), nullptr);
@@ -122,7 +109,7 @@ TEST(LmCut, TiedSupportersGiveTheSameCutsBothWays) {
                               .build();
   detail::LmCutHeuristic incremental(task, true);
   detail::LmCutHeuristic full(task, false);
-  for (const auto& s : reachable_states(task, 100)) {
+  for (const auto& s : testing::reachable_states(task, 100)) {
     const auto bits = testing::bits_of(task, s);
     const Cost v = incremental.evaluate(bits.data(), nullptr);
     EXPECT_EQ(v, full.evaluate(bits.data(), nullptr));

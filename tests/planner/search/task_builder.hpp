@@ -173,6 +173,19 @@ inline GroundTask random_task(std::mt19937& rng, std::size_t facts, std::size_t 
   return t;
 }
 
+// Reachable explicit states of `task`, breadth-first, at most `limit`.
+inline std::vector<ExplicitState> reachable_states(const GroundTask& task, std::size_t limit) {
+  std::vector<ExplicitState> states{initial(task)};
+  std::map<ExplicitState, bool> seen{{states[0], true}};
+  for (std::size_t i = 0; i < states.size() && states.size() < limit; ++i)
+    for (const auto& o : task.operators) {
+      if (!applicable(o, states[i])) continue;
+      auto next = apply(o, states[i]);
+      if (seen.emplace(next, true).second) states.push_back(std::move(next));
+    }
+  return states;
+}
+
 inline std::vector<std::uint64_t> bits_of(const GroundTask& t, const ExplicitState& s) {
   std::vector<std::uint64_t> bits((t.num_facts() + 63) / 64 + 1, 0);
   for (std::size_t f = 0; f < s.size(); ++f)

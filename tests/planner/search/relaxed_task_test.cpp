@@ -1,0 +1,240 @@
+// The relaxed task's two compressions are exact. Merging task operators that have the same
+// precondition set and cost into one relaxed operator, and skipping offers to a shared effect
+// set that cannot be cheaper than an earlier one, leave every fact cost (hadd and hmax, full
+// and goal-stopped explorations) as in the plain relaxation; every fact's credited achiever
+// really adds it at that cost; and LM-cut's incremental hmax with effect sets still equals
+// exploring again.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+// The relaxation is internal to the search library; the tests reach it by path.
+#include "../../../planner/src/search/relaxed_exploration.hpp"
+#include "task_builder.hpp"
+
+namespace lookahead::planner {
+namespace {
+
+using detail::Combine;
+using detail::RelaxedExploration;
+using detail::RelaxedTask;
+
+// A random task plus copies of some operators with the same preconditions and cost (so that
+// they merge) and with add effects either fresh or copied from another operator (so that
+// effect sets are shared across different precondition sets).
+GroundTask task_with_shared_structure(std::mt19937& rng, int max_cost) {
+  GroundTask t = testing::random_task(rng, 8 + rng() % 8, 10 + rng() % 14, max_cost);
+  const std::size_t n = t.operators.size();
+  const auto facts = static_cast<FactId>(t.num_facts());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (rng() % 2) continue;
+    GroundOperator copy = t.operators[i];
+    copy.name += "-twin";
+    std::vector<FactId> adds;
+    if (rng() % 2) {
+      const auto& other = t.operators[rng() % n].add_effects;
+      adds.assign(other.begin(), other.end());
+    } else {
+      for (FactId f = 0; f < facts; ++f)
+        if (rng() % 5 == 0) adds.push_back(f);
+    }
+    std::vector<FactId> deletes;
+    for (FactId f : copy.delete_effects)
+      if (!std::binary_search(adds.begin(), adds.end(), f)) deletes.push_back(f);
+    copy.add_effects = adds;
+    copy.delete_effects = deletes;
+    t.operators.push_back(copy);
+    // Sometimes the twin also shares its adds with the original (a duplicate effect set).
+    if (rng() % 4 == 0) {
+      GroundOperator again = t.operators[i];
+      again.name += "-again";
+      t.operators.push_back(again);
+    }
+  }
+  return t;
+}
+
+// The credited achiever of every reached fact adds it, and the fact's cost is the achiever's
+// cost plus the sum (Add) or maximum (Max) of its preconditions' costs.
+template <Combine C>
+void expect_sound_achievers(const GroundTask& task, const RelaxedTask& relaxed,
+                            const RelaxedExploration& x) {
+  for (std::uint32_t f = 0; f < relaxed.task_facts; ++f) {
+    const Cost c = x.fact_cost(f);
+    const std::uint32_t op = x.reached_by(f);
+    if (c >= detail::kInfiniteCost || op == detail::kNone) continue;
+    ASSERT_LT(op, task.operators.size());
+    const auto& o = task.operators[op];
+    ASSERT_TRUE(std::find(o.add_effects.begin(), o.add_effects.end(), f) != o.add_effects.end());
+    Cost pre = 0;
+    for (FactId p : o.preconditions)
+      pre = C == Combine::Add ? pre + x.fact_cost(p) : std::max(pre, x.fact_cost(p));
+    ASSERT_EQ(c, pre + o.cost) << "fact " << f << " achiever " << o.name;
+  }
+}
+
+template <Combine C>
+void compare_variants(const GroundTask& task, bool stop_at_goal, int& compared) {
+  RelaxedTask plain(task, false);
+  plain.use_effect_sets = false;
+  std::vector<RelaxedTask> variants;  // complete before the explorations refer to them
+  for (bool merge : {false, true})
+    for (bool sets : {false, true}) {
+      variants.emplace_back(task, merge);
+      variants.back().use_effect_sets = sets;
+    }
+  RelaxedExploration reference(plain);
+  std::vector<RelaxedExploration> explorations;
+  explorations.reserve(variants.size());
+  for (const auto& v : variants) explorations.emplace_back(v);
+  for (const auto& state : testing::reachable_states(task, 40)) {
+    const auto bits = testing::bits_of(task, state);
+    reference.explore<C>(bits.data(), plain.cost.data(), stop_at_goal);
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      explorations[i].explore<C>(bits.data(), variants[i].cost.data(), stop_at_goal);
+      const bool goal_reached = reference.op_fired(plain.goal_op);
+      ASSERT_EQ(explorations[i].op_fired(variants[i].goal_op), goal_reached);
+      if (goal_reached) {
+        ASSERT_EQ(explorations[i].op_total(variants[i].goal_op), reference.op_total(plain.goal_op));
+      }
+      if (!stop_at_goal) {
+        for (std::uint32_t f = 0; f < plain.num_facts; ++f)
+          ASSERT_EQ(explorations[i].fact_cost(f), reference.fact_cost(f)) << "variant " << i;
+        expect_sound_achievers<C>(task, variants[i], explorations[i]);
+      }
+      ++compared;
+    }
+  }
+}
+
+TEST(RelaxedTask, MergingAndEffectSetsKeepEveryFactCost) {
+  std::mt19937 rng(424242);
+  int compared = 0;
+  for (int round = 0; round < 150; ++round) {
+    const GroundTask task = task_with_shared_structure(rng, round % 3 == 0 ? 1 : 5);
+    compare_variants<Combine::Add>(task, false, compared);
+    compare_variants<Combine::Max>(task, false, compared);
+    compare_variants<Combine::Add>(task, true, compared);
+    compare_variants<Combine::Max>(task, true, compared);
+  }
+  EXPECT_GT(compared, 10000);
+}
+
+TEST(RelaxedTask, MergedOperatorsShareOneRelaxedOperator) {
+  GroundTask t;
+  t.fact_names = {"a", "b", "c", "d"};
+  auto op = [&](std::vector<FactId> pre, std::vector<FactId> add, Cost cost) {
+    GroundOperator o;
+    o.name = testing::numbered("o", static_cast<long long>(t.operators.size()));
+    o.preconditions = pre;
+    o.add_effects = add;
+    o.cost = cost;
+    t.operators.push_back(o);
+  };
+  op({0}, {1}, 1);     // 0
+  op({0}, {2}, 1);     // 1: same preconditions and cost as 0
+  op({0}, {2, 3}, 2);  // 2: same preconditions, other cost
+  op({1}, {2}, 1);     // 3
+  op({0}, {1, 2}, 1);  // 4: merges with 0 and 1
+  t.initial_state = {0};
+  t.goal = {3};
+  const RelaxedTask merged(t, true);
+  EXPECT_EQ(merged.num_ops, 4u);  // {0,1,4}, {2}, {3}, goal
+  EXPECT_EQ(merged.relaxed_of[0], merged.relaxed_of[1]);
+  EXPECT_EQ(merged.relaxed_of[0], merged.relaxed_of[4]);
+  EXPECT_NE(merged.relaxed_of[0], merged.relaxed_of[2]);
+  const std::uint32_t r = merged.relaxed_of[0];
+  // Union of the members' effects, each credited to the first member adding it.
+  ASSERT_EQ(merged.eff_begin[r + 1] - merged.eff_begin[r], 2u);
+  EXPECT_EQ(merged.eff[merged.eff_begin[r]], 1u);
+  EXPECT_EQ(merged.eff_op[merged.eff_begin[r]], 0u);
+  EXPECT_EQ(merged.eff[merged.eff_begin[r] + 1], 2u);
+  EXPECT_EQ(merged.eff_op[merged.eff_begin[r] + 1], 1u);
+  // {2} is the effect set of operator 3 and of no merged operator, {1, 2} of the merged one.
+  EXPECT_NE(merged.eff_set[r], merged.eff_set[merged.relaxed_of[3]]);
+  const RelaxedTask plain(t, false);
+  EXPECT_EQ(plain.num_ops, 6u);
+  EXPECT_EQ(plain.eff_set[1], plain.eff_set[3]);  // both add exactly {c}
+}
+
+TEST(RelaxedTask, SatelliteLikeTurningShrinks) {
+  // turn(to, from): pre pointing(from), add pointing(to), the IPC satellite domain's turn_to
+  // with to == from allowed. D^2 operators, D precondition sets, one effect set.
+  constexpr FactId kDirections = 12;
+  GroundTask t;
+  for (FactId d = 0; d < kDirections; ++d)
+    t.fact_names.push_back(testing::numbered("pointing-d", d));
+  for (FactId from = 0; from < kDirections; ++from)
+    for (FactId to = 0; to < kDirections; ++to) {
+      GroundOperator o;
+      o.name = testing::numbered("turn-", from * kDirections + to);
+      o.preconditions = {from};
+      o.add_effects = {to};
+      if (to != from) o.delete_effects = {from};
+      t.operators.push_back(o);
+    }
+  t.initial_state = {0};
+  t.goal = {kDirections - 1};
+  const RelaxedTask merged(t, true);
+  EXPECT_EQ(merged.num_ops, kDirections + 1);  // one per direction turned from, and the goal
+  EXPECT_EQ(merged.num_sets, 2u);              // all directions, and the goal fact
+  EXPECT_TRUE(merged.use_effect_sets);
+  RelaxedExploration x(merged);
+  const auto bits = testing::bits_of(t, testing::initial(t));
+  x.explore<Combine::Add>(bits.data(), merged.cost.data(), false);
+  for (FactId d = 1; d < kDirections; ++d) {
+    EXPECT_EQ(x.fact_cost(d), 1);
+    EXPECT_EQ(x.reached_by(d), d);  // turn(d, d0): operator 0 * kDirections + d
+  }
+  // Without merging nothing shares preconditions, but each single effect is a shared set.
+  const RelaxedTask plain(t, false);
+  EXPECT_EQ(plain.num_ops, kDirections * kDirections + 1);
+  EXPECT_EQ(plain.num_sets, kDirections + 1);
+  EXPECT_TRUE(plain.use_effect_sets);
+  // A task whose operators share nothing keeps one relaxed operator each and no sets in use.
+  GroundTask chain;
+  for (FactId f = 0; f < 6; ++f) chain.fact_names.push_back(testing::numbered("f", f));
+  for (FactId f = 0; f + 1 < 6; ++f) {
+    GroundOperator o;
+    o.name = testing::numbered("step", f);
+    o.preconditions = {f};
+    o.add_effects = {f + 1};
+    chain.operators.push_back(o);
+  }
+  chain.initial_state = {0};
+  chain.goal = {5};
+  const RelaxedTask unshared(chain, true);
+  EXPECT_EQ(unshared.num_ops, chain.operators.size() + 1);
+  EXPECT_FALSE(unshared.use_effect_sets);
+}
+
+TEST(RelaxedTask, IncrementalHmaxWithEffectSetsEqualsExploringAgain) {
+  std::mt19937 rng(99);
+  int reductions = 0;
+  for (int round = 0; round < 300; ++round) {
+    const GroundTask task = task_with_shared_structure(rng, 4);
+    RelaxedTask relaxed(task, false);
+    relaxed.use_effect_sets = true;
+    RelaxedExploration incremental(relaxed), full(relaxed);
+    const auto bits = testing::bits_of(task, testing::initial(task));
+    std::vector<Cost> cost = relaxed.cost;
+    incremental.explore<Combine::Max, true>(bits.data(), cost.data(), false);
+    for (int step = 0; step < 3; ++step) {
+      std::vector<std::uint32_t> ops;
+      for (std::uint32_t op = 0; op < relaxed.num_ops; ++op)
+        if (incremental.op_fired(op) && cost[op] > 0 && rng() % 3 == 0) ops.push_back(op);
+      for (std::uint32_t op : ops) cost[op] -= 1 + static_cast<Cost>(rng() % cost[op]);
+      incremental.reduce_max(ops, cost.data());
+      full.explore<Combine::Max, true>(bits.data(), cost.data(), false);
+      ++reductions;
+      for (std::uint32_t f = 0; f < relaxed.num_facts; ++f)
+        ASSERT_EQ(incremental.fact_cost(f), full.fact_cost(f)) << "round " << round;
+    }
+  }
+  EXPECT_EQ(reductions, 900);
+}
+
+}  // namespace
+}  // namespace lookahead::planner
