@@ -106,8 +106,10 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
   pre_begin.push_back(static_cast<std::uint32_t>(pre.size()));
 
   // Effects, relaxed operator by relaxed operator: the members in increasing task id (a
-  // counting sort), each fact once, credited to the first member adding it; then sorted by
-  // fact and interned as an effect set.
+  // counting sort), each fact once, credited to the first member adding it; then interned
+  // as an effect set. Sets are sequences, not sorted: offers keep the order they had without
+  // merging, so the exploration pushes facts in the same order and ties (and searches) come
+  // out exactly as with one relaxed operator per task operator.
   std::vector<std::uint32_t> member_begin(num_ops + 1, 0), members(num_task_ops);
   for (std::uint32_t o = 0; o < num_task_ops; ++o) ++member_begin[relaxed_of[o] + 1];
   for (std::uint32_t r = 0; r < num_ops; ++r) member_begin[r + 1] += member_begin[r];
@@ -135,7 +137,6 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
         for (FactId f : task.operators[o].add_effects) add(f);
       }
     }
-    std::sort(group.begin(), group.end());
     const auto first = static_cast<std::uint32_t>(eff.size());
     eff_begin.push_back(first);
     for (const auto& [f, o] : group) {

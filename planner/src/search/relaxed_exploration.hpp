@@ -68,17 +68,18 @@ struct RelaxedTask {
   std::vector<std::uint32_t> pre_begin, pre;        // op -> preconditions
   std::vector<std::uint32_t> eff_begin, eff;        // op -> effects
   std::vector<std::uint32_t> eff_op;                // parallel to eff: the task operator adding it
-  std::vector<std::uint32_t> eff_set;               // op -> its effect set (eff sorted = the set)
+  std::vector<std::uint32_t> eff_set;               // op -> its effect set (= its eff, in order)
   std::vector<std::uint32_t> pre_of_begin, pre_of;  // fact -> ops having it as precondition
   std::vector<std::uint32_t> eff_of_begin, eff_of;  // fact -> ops adding it
   std::vector<std::int32_t> num_pre;                // op -> number of preconditions
   std::vector<Cost> cost;                           // op -> cost (goal op: 0)
-  // Effect sets: operators with the same add effects share one (logistics98 prob20: 14,949
-  // relaxed operators, 3,458 sets; satellite p33: 12,835 and 4,925). A set's lowest offer in
-  // an exploration bounds the cost of all its facts, so a dearer offer skips the whole set.
+  // Effect sets: operators with the same add effects (in the same order) share one
+  // (logistics98 prob20: 14,950 relaxed operators, 3,459 sets; satellite p33: 12,836 and
+  // 4,941). A set's lowest offer in an exploration bounds the cost of all its facts, so a
+  // dearer offer skips the whole set.
   std::uint32_t num_sets = 0;
   bool use_effect_sets = false;                    // sets hold at most 3/4 of the effect entries
-  std::vector<std::uint32_t> set_begin, set_fact;  // set -> its facts, sorted
+  std::vector<std::uint32_t> set_begin, set_fact;  // set -> its facts
   // Indexed by task operator (goal operator included):
   std::vector<std::uint32_t> relaxed_of;  // the relaxed operator it belongs to
   // For helpful actions: full applicability needs the negative preconditions too.
