@@ -180,13 +180,43 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
 RelaxedExploration::RelaxedExploration(const RelaxedTask& task)
     : task_(task),
       facts_(task.num_facts),
-      ops_(task.num_ops),
-      initial_ops_(task.num_ops),
       offered_(task.num_sets),
-      supported_head_(task.num_facts, kNone),
-      links_(task.num_ops) {
-  for (std::uint32_t op = 0; op < task.num_ops; ++op)
-    initial_ops_[op] = OpState{0, task.num_pre[op], kNone};
+      supported_head_(task.num_facts, kNone) {
+  std::int32_t most_pre = 1;
+  for (std::int32_t n : task.num_pre) most_pre = std::max(most_pre, n);
+  packable_ = most_pre <= static_cast<std::int32_t>(kUnsatMask);
+  if (packable_) {
+    packed_cost_cap_ = kPackedLimit / most_pre;
+    initial_packed_.assign(task.num_pre.begin(), task.num_pre.end());
+    packed_ops_.resize(task.num_ops);
+  }
+}
+
+void RelaxedExploration::ensure_wide_states() {
+  if (ops_.size() == task_.num_ops) return;
+  ops_.resize(task_.num_ops);
+  links_.resize(task_.num_ops);
+  initial_ops_.resize(task_.num_ops);
+  for (std::uint32_t op = 0; op < task_.num_ops; ++op)
+    initial_ops_[op] = OpState{0, task_.num_pre[op], kNone};
+}
+
+void RelaxedExploration::start(const std::uint64_t* fact_bits) {
+  std::fill(facts_.begin(), facts_.end(), FactInfo{kInfiniteCost, kNone, 0});
+  if (task_.use_effect_sets) std::fill(offered_.begin(), offered_.end(), kInfiniteCost);
+  queue_.clear();
+  const std::size_t words = (task_.task_facts + 63) / 64;
+  for (std::size_t w = 0; w < words; ++w) {
+    std::uint64_t word = fact_bits[w];
+    while (word) {
+      const auto f = static_cast<std::uint32_t>(w * 64 + std::countr_zero(word));
+      word &= word - 1;
+      facts_[f].cost = 0;
+      queue_.push(0, f);
+    }
+  }
+  facts_[task_.true_fact].cost = 0;
+  queue_.push(0, task_.true_fact);
 }
 
 std::uint32_t RelaxedExploration::last_of_cost(std::uint32_t op, Cost c) const {
@@ -250,34 +280,65 @@ struct RelaxedExploration::EffectOffer {
 template <Combine C, bool kTrackSupporters>
 void RelaxedExploration::explore(const std::uint64_t* fact_bits, const Cost* op_cost,
                                  bool stop_at_goal) {
-  if (task_.use_effect_sets)
+  const bool sets = task_.use_effect_sets;
+  if constexpr (!kTrackSupporters) {
+    if (packable_ && packing_allowed_) {
+      packed_ = true;
+      if (sets ? explore_packed<C, true>(fact_bits, op_cost, stop_at_goal)
+               : explore_packed<C, false>(fact_bits, op_cost, stop_at_goal))
+        return;
+    }
+  }
+  packed_ = false;
+  ensure_wide_states();
+  if (sets)
     explore_with<C, kTrackSupporters, true>(fact_bits, op_cost, stop_at_goal);
   else
     explore_with<C, kTrackSupporters, false>(fact_bits, op_cost, stop_at_goal);
 }
 
+template <Combine C, bool kSets>
+bool RelaxedExploration::explore_packed(const std::uint64_t* fact_bits, const Cost* op_cost,
+                                        bool stop_at_goal) {
+  start(fact_bits);
+  std::copy(initial_packed_.begin(), initial_packed_.end(), packed_ops_.begin());  // a memcpy
+  const std::uint32_t* pre_of_begin = task_.pre_of_begin.data();
+  const std::uint32_t* pre_of = task_.pre_of.data();
+  const EffectOffer<kSets> offer(*this);
+  FactInfo* facts = facts_.data();
+  std::uint64_t* ops = packed_ops_.data();
+  const std::uint32_t stop_op = stop_at_goal ? task_.goal_op : kNone;
+  while (!queue_.empty()) {
+    const auto [c, f] = queue_.pop();
+    if (facts[f].cost < c) continue;
+    if (c > packed_cost_cap_) return false;  // the sums might not fit: explore wide
+    // One add per touch: the cost into the sum (Add only), minus one unsatisfied.
+    const std::uint64_t step =
+        C == Combine::Add ? (static_cast<std::uint64_t>(c) << kUnsatBits) - 1 : ~std::uint64_t{0};
+    for (std::uint32_t k = pre_of_begin[f], ke = pre_of_begin[f + 1]; k < ke; ++k) {
+      const std::uint32_t op = pre_of[k];
+      std::uint64_t& w = ops[op];
+      w += step;
+      if ((w & kUnsatMask) != 0) continue;
+      const Cost total = (C == Combine::Add ? static_cast<Cost>(w >> kUnsatBits) : c) + op_cost[op];
+      if (total > 2 * kPackedLimit) return false;
+      w = static_cast<std::uint64_t>(total) << kUnsatBits;  // fired: unsatisfied 0, the total
+      if (op == stop_op) {
+        queue_.clear();
+        return true;
+      }
+      offer(op, total);
+    }
+  }
+  return true;
+}
+
 template <Combine C, bool kTrackSupporters, bool kSets>
 void RelaxedExploration::explore_with(const std::uint64_t* fact_bits, const Cost* op_cost,
                                       bool stop_at_goal) {
-  std::fill(facts_.begin(), facts_.end(), FactInfo{kInfiniteCost, kNone, 0});
+  start(fact_bits);
   std::copy(initial_ops_.begin(), initial_ops_.end(), ops_.begin());  // a memcpy
-  if constexpr (kSets) std::fill(offered_.begin(), offered_.end(), kInfiniteCost);
   if constexpr (kTrackSupporters) std::fill(supported_head_.begin(), supported_head_.end(), kNone);
-  queue_.clear();
-
-  const std::size_t words = (task_.task_facts + 63) / 64;
-  for (std::size_t w = 0; w < words; ++w) {
-    std::uint64_t word = fact_bits[w];
-    while (word) {
-      const auto f = static_cast<std::uint32_t>(w * 64 + std::countr_zero(word));
-      word &= word - 1;
-      facts_[f].cost = 0;
-      queue_.push(0, f);
-    }
-  }
-  facts_[task_.true_fact].cost = 0;
-  queue_.push(0, task_.true_fact);
-
   const std::uint32_t* pre_begin = task_.pre_begin.data();
   const std::uint32_t* pre_of_begin = task_.pre_of_begin.data();
   const std::uint32_t* pre_of = task_.pre_of.data();

@@ -111,8 +111,14 @@ class RelaxedExploration {
     const std::uint32_t e = facts_[f].reached_by;
     return e == kNone ? kNone : task_.eff_op[e];
   }
-  Cost op_total(std::uint32_t op) const { return ops_[op].acc; }
-  bool op_fired(std::uint32_t op) const { return ops_[op].unsat == 0; }
+  Cost op_total(std::uint32_t op) const {
+    return packed_ ? static_cast<Cost>(packed_ops_[op] >> kUnsatBits) : ops_[op].acc;
+  }
+  bool op_fired(std::uint32_t op) const {
+    return packed_ ? (packed_ops_[op] & kUnsatMask) == 0 : ops_[op].unsat == 0;
+  }
+  // Packed operator states are on by default where they fit; tests compare both layouts.
+  void allow_packing(bool allowed) { packing_allowed_ = allowed; }
   std::uint32_t supporter(std::uint32_t op) const { return ops_[op].supporter; }
   // The fired operators whose supporter is f (kTrackSupporters only): a list from
   // first_supported(f), following next_supported(op) until kNone.
@@ -139,6 +145,21 @@ class RelaxedExploration {
   };
   static_assert(sizeof(Links) == 8);
 
+  // Packed operator state (explorations without supporters): one uint64 per operator, the
+  // sum of popped precondition costs (then the total) above kUnsatBits bits of unsatisfied
+  // preconditions, so a touch is one add (c << kUnsatBits) - 1 on 8 bytes instead of two
+  // updates of a 16-byte OpState: half the memory an exploration walks over (logistics98
+  // prob28: 128k relaxed operators). Exact while the sums fit; a pop above
+  // packed_cost_cap_ or a total above 2 * kPackedLimit (costs near 2^40) makes explore()
+  // start again with OpState.
+  static constexpr int kUnsatBits = 16;
+  static constexpr std::uint64_t kUnsatMask = (std::uint64_t{1} << kUnsatBits) - 1;
+  static constexpr Cost kPackedLimit = Cost{1} << 46;
+  template <Combine C, bool kSets>
+  bool explore_packed(const std::uint64_t* fact_bits, const Cost* op_cost, bool stop_at_goal);
+  void start(const std::uint64_t* fact_bits);  // resets facts and offers, queues the state
+  void ensure_wide_states();                   // OpState arrays, allocated on first use
+
   // Last precondition of `op` whose cost is `c` (the maximum): the canonical supporter.
   std::uint32_t last_of_cost(std::uint32_t op, Cost c) const;
   void link(std::uint32_t op, std::uint32_t f) {
@@ -158,6 +179,11 @@ class RelaxedExploration {
 
   const RelaxedTask& task_;
   std::vector<FactInfo> facts_;
+  std::vector<std::uint64_t> packed_ops_, initial_packed_;
+  Cost packed_cost_cap_ = 0;
+  bool packable_ = false;  // every operator's precondition count fits kUnsatBits
+  bool packing_allowed_ = true;
+  bool packed_ = false;  // the last exploration used packed_ops_
   std::vector<OpState> ops_;
   std::vector<OpState> initial_ops_;  // what explore() resets ops_ to
   std::vector<Cost> offered_;         // effect set -> lowest cost offered to it so far

@@ -1,9 +1,9 @@
-// The relaxed task's two compressions are exact. Merging task operators that have the same
-// precondition set and cost into one relaxed operator, and skipping offers to a shared effect
-// set that cannot be cheaper than an earlier one, leave every fact cost (hadd and hmax, full
-// and goal-stopped explorations) as in the plain relaxation; every fact's credited achiever
-// really adds it at that cost; and LM-cut's incremental hmax with effect sets still equals
-// exploring again.
+// The relaxed task's compressions are exact. Merging task operators that have the same
+// precondition set and cost into one relaxed operator, skipping offers to a shared effect set
+// that cannot be cheaper than an earlier one, and packing operator states into 8 bytes leave
+// every fact cost (hadd and hmax, full and goal-stopped explorations) as in the plain
+// relaxation, huge costs included; every fact's credited achiever really adds it at that
+// cost; and LM-cut's incremental hmax with effect sets still equals exploring again.
 
 #include <gtest/gtest.h>
 
@@ -86,6 +86,7 @@ void compare_variants(const GroundTask& task, bool stop_at_goal, int& compared) 
       variants.back().use_effect_sets = sets;
     }
   RelaxedExploration reference(plain);
+  reference.allow_packing(false);  // the 16-byte operator states; the variants pack
   std::vector<RelaxedExploration> explorations;
   explorations.reserve(variants.size());
   for (const auto& v : variants) explorations.emplace_back(v);
@@ -120,6 +121,33 @@ TEST(RelaxedTask, MergingAndEffectSetsKeepEveryFactCost) {
     compare_variants<Combine::Max>(task, true, compared);
   }
   EXPECT_GT(compared, 10000);
+}
+
+TEST(RelaxedTask, HugeCostsFallBackFromPackedStatesExactly) {
+  // Costs near 2^43: sums leave the packed layout's range, and explore() must redo the
+  // exploration with full-width states, giving the same costs as never packing.
+  std::mt19937 rng(5150);
+  int compared = 0;
+  for (int round = 0; round < 100; ++round) {
+    GroundTask task = task_with_shared_structure(rng, 3);
+    for (auto& o : task.operators) o.cost = (o.cost + 1) * (Cost{1} << 43);
+    const RelaxedTask relaxed(task, true);
+    RelaxedExploration packed(relaxed), wide(relaxed);
+    wide.allow_packing(false);
+    for (const auto& state : testing::reachable_states(task, 20)) {
+      const auto bits = testing::bits_of(task, state);
+      packed.explore<Combine::Add>(bits.data(), relaxed.cost.data(), false);
+      wide.explore<Combine::Add>(bits.data(), relaxed.cost.data(), false);
+      for (std::uint32_t f = 0; f < relaxed.num_facts; ++f)
+        ASSERT_EQ(packed.fact_cost(f), wide.fact_cost(f));
+      ASSERT_EQ(packed.op_fired(relaxed.goal_op), wide.op_fired(relaxed.goal_op));
+      if (wide.op_fired(relaxed.goal_op)) {
+        ASSERT_EQ(packed.op_total(relaxed.goal_op), wide.op_total(relaxed.goal_op));
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 50);
 }
 
 TEST(RelaxedTask, MergedOperatorsShareOneRelaxedOperator) {
