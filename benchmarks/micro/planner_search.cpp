@@ -33,6 +33,8 @@ constexpr Problem kProblems[] = {
     {"logistics00-6-0", "logistics00/domain.pddl", "logistics00/probLOGISTICS-6-0.pddl"},
     {"depot-05", "depot/domain.pddl", "depot/p05.pddl"},
     {"satellite-20", "satellite/domain.pddl", "satellite/p20-pfile20.pddl"},
+    // A large task for the relaxation heuristics: 20,607 operators, 3,877 facts.
+    {"logistics98-20", "logistics98/domain.pddl", "logistics98/prob20.pddl"},
 };
 
 const Problem& problem_by_key(const std::string& key) {

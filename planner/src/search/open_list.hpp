@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
+#include "segmented_array.hpp"
 
 namespace lookahead::planner::detail {
 
@@ -36,7 +37,7 @@ class Fifo {
   }
 
  private:
-  std::vector<Entry> items_;
+  SegmentedArray<Entry> items_;  // pushes never move what is stored
   std::size_t head_ = 0;
 };
 

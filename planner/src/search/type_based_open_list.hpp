@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
+#include "segmented_array.hpp"
 
 namespace lookahead::planner::detail {
 
@@ -25,7 +26,7 @@ class TypeBasedOpenList {
     const std::uint64_t type = (static_cast<std::uint64_t>(h) << 32) | static_cast<std::uint32_t>(g);
     auto [it, inserted] = bucket_of_.try_emplace(type, static_cast<std::uint32_t>(buckets_.size()));
     if (inserted) buckets_.emplace_back();
-    std::vector<Entry>& bucket = buckets_[it->second];
+    SegmentedArray<Entry>& bucket = buckets_[it->second];
     if (bucket.empty()) non_empty_.push_back(it->second);
     bucket.push_back(e);
     ++size_;
@@ -35,7 +36,7 @@ class TypeBasedOpenList {
   // Precondition: !empty().
   Entry pop() {
     const std::size_t b = uniform(non_empty_.size());
-    std::vector<Entry>& bucket = buckets_[non_empty_[b]];
+    SegmentedArray<Entry>& bucket = buckets_[non_empty_[b]];
     const std::size_t i = uniform(bucket.size());
     const Entry e = bucket[i];
     bucket[i] = bucket.back();
@@ -48,7 +49,7 @@ class TypeBasedOpenList {
     return e;
   }
   std::size_t memory_bytes() const {
-    return size_ * sizeof(Entry) * 2 + buckets_.size() * (sizeof(std::vector<Entry>) + 32);
+    return size_ * sizeof(Entry) * 2 + buckets_.size() * (sizeof(SegmentedArray<Entry>) + 32);
   }
 
  private:
@@ -58,7 +59,7 @@ class TypeBasedOpenList {
 
   std::mt19937 rng_;
   std::unordered_map<std::uint64_t, std::uint32_t> bucket_of_;
-  std::vector<std::vector<Entry>> buckets_;
+  std::vector<SegmentedArray<Entry>> buckets_;  // pushes never move what is stored
   std::vector<std::uint32_t> non_empty_;  // bucket indices, in no particular order
   std::size_t size_ = 0;
 };
