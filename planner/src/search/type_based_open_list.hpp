@@ -23,11 +23,18 @@ class TypeBasedOpenList {
 
   void push(Cost h, Cost g, const Entry& e) {
     // h and g fit in 32 bits each (nodes store them as int32).
-    const std::uint64_t type = (static_cast<std::uint64_t>(h) << 32) | static_cast<std::uint32_t>(g);
-    auto [it, inserted] = bucket_of_.try_emplace(type, static_cast<std::uint32_t>(buckets_.size()));
-    if (inserted) buckets_.emplace_back();
-    SegmentedArray<Entry>& bucket = buckets_[it->second];
-    if (bucket.empty()) non_empty_.push_back(it->second);
+    const std::uint64_t type =
+        (static_cast<std::uint64_t>(h) << 32) | static_cast<std::uint32_t>(g);
+    // An expansion pushes all its successors, usually of one type: look the type up once.
+    if (type != last_type_ || buckets_.empty()) {
+      auto [it, inserted] =
+          bucket_of_.try_emplace(type, static_cast<std::uint32_t>(buckets_.size()));
+      if (inserted) buckets_.emplace_back();
+      last_type_ = type;
+      last_bucket_ = it->second;
+    }
+    SegmentedArray<Entry>& bucket = buckets_[last_bucket_];
+    if (bucket.empty()) non_empty_.push_back(last_bucket_);
     bucket.push_back(e);
     ++size_;
   }
@@ -60,7 +67,9 @@ class TypeBasedOpenList {
   std::mt19937 rng_;
   std::unordered_map<std::uint64_t, std::uint32_t> bucket_of_;
   std::vector<SegmentedArray<Entry>> buckets_;  // pushes never move what is stored
-  std::vector<std::uint32_t> non_empty_;  // bucket indices, in no particular order
+  std::vector<std::uint32_t> non_empty_;        // bucket indices, in no particular order
+  std::uint64_t last_type_ = 0;                 // the type of the last push and its bucket
+  std::uint32_t last_bucket_ = 0;
   std::size_t size_ = 0;
 };
 
