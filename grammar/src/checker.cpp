@@ -153,7 +153,19 @@ void Checker::declare_domain(const ast::Domain& domain) {
       continue;
     }
     auto [it, inserted] = types_.emplace(t.name, TypeInfo{t.parents, t.location});
-    if (!inserted) {
+    if (inserted) continue;
+    // A repeated declaration that names a new parent adds that parent: IPC 2006 Storage
+    // declares `area - object` and later `area - surface`. One that adds nothing (`a b a`)
+    // is a duplicate.
+    bool adds_parent = false;
+    for (const auto& p : t.parents) {
+      auto& parents = it->second.parents;
+      if (std::find(parents.begin(), parents.end(), p) == parents.end()) {
+        parents.push_back(p);
+        adds_parent = true;
+      }
+    }
+    if (!adds_parent) {
       error(t.location, "duplicate type '" + t.name + "' (first declared at " +
                             format_location(it->second.location) + ")");
     }

@@ -1,9 +1,11 @@
 // The public parsing entry points: lexical pre-pass, X3 grammar, conversion to the public
 // AST, semantic checks. No Spirit parser code is compiled here (see x3/parser.cpp).
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "line_index.hpp"
@@ -21,6 +23,25 @@ namespace {
   throw ParseError({Diagnostic{Severity::Error, lines.locate(offset, file), std::move(message)}});
 }
 
+// Valid PDDL outside the supported fragment that the grammar has no rule for: a syntax
+// error at one of these tokens is reported as "not supported: ..." instead (the programs
+// map that prefix to their "unsupported" exit code).
+std::optional<std::string> unsupported_construct(std::string_view rest) {
+  std::size_t length = 0;
+  while (length < rest.size() && length < 32 && std::strchr("() \t\r\n;", rest[length]) == nullptr)
+    ++length;
+  std::string token(rest.substr(0, length));
+  for (char& c : token) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (token == ":derived") return "derived predicates (:derived)";
+  if (token == ":durative-action") return "durative actions (:durative-action)";
+  if (token == ":process" || token == ":event") return "PDDL+ processes and events (" + token + ")";
+  if (token == ":constraints") return "constraints (:constraints)";
+  if (token == ">" || token == "<" || token == ">=" || token == "<=") {
+    return "numeric comparison '" + token + "'";
+  }
+  return std::nullopt;
+}
+
 template <typename Tree, typename Parse>
 auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
   const detail::LineIndex lines(text);
@@ -32,6 +53,11 @@ auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
   if (!tree) {
     const auto& failure = handler.failure();
     const std::size_t offset = failure ? static_cast<std::size_t>(failure->where - first) : 0;
+    if (failure) {
+      if (auto construct = unsupported_construct(text.substr(offset))) {
+        fail(lines, offset, file, "not supported: " + *construct);
+      }
+    }
     fail(lines, offset, file, failure ? failure->message : std::string("syntax error"));
   }
   return syntax::convert(*tree, syntax::ConversionContext{handler, first, lines, file});

@@ -123,7 +123,8 @@ grammar::ast::Domain parse_domain(const std::string& text, const std::string& la
   try {
     domain = grammar::parse_domain_syntax(text, label);
   } catch (const grammar::ParseError& error) {
-    throw InputFailure{kSyntaxError, error.diagnostics(), {}};
+    const bool is_unsupported = error.first().message.rfind("not supported", 0) == 0;
+    throw InputFailure{is_unsupported ? kUnsupported : kSyntaxError, error.diagnostics(), {}};
   }
   auto diagnostics = grammar::check_domain(domain, options);
   if (has_error(diagnostics)) throw InputFailure{kSemanticError, diagnostics, {}};
@@ -140,7 +141,8 @@ grammar::ast::Problem parse_problem(const std::string& text, const std::string& 
   try {
     problem = grammar::parse_problem_syntax(text, label);
   } catch (const grammar::ParseError& error) {
-    throw InputFailure{kSyntaxError, error.diagnostics(), {}};
+    const bool is_unsupported = error.first().message.rfind("not supported", 0) == 0;
+    throw InputFailure{is_unsupported ? kUnsupported : kSyntaxError, error.diagnostics(), {}};
   }
   auto diagnostics = grammar::check_problem(problem, domain, options);
   if (has_error(diagnostics)) throw InputFailure{kSemanticError, diagnostics, {}};

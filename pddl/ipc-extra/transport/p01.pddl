@@ -1,0 +1,48 @@
+; transport p01, written by pddl/ipc-extra/generate.py
+(define (problem transport-p01)
+  (:domain transport)
+  (:objects
+    city-loc-1 city-loc-2 city-loc-3 city-loc-4 city-loc-5 - location
+    truck-1 - vehicle
+    package-1 package-2 - package
+    capacity-0 capacity-1 capacity-2 - capacity-number
+  )
+  (:init
+    (road city-loc-1 city-loc-2)
+    (= (road-length city-loc-1 city-loc-2) 26)
+    (road city-loc-2 city-loc-1)
+    (= (road-length city-loc-2 city-loc-1) 26)
+    (road city-loc-1 city-loc-3)
+    (= (road-length city-loc-1 city-loc-3) 15)
+    (road city-loc-3 city-loc-1)
+    (= (road-length city-loc-3 city-loc-1) 15)
+    (road city-loc-1 city-loc-4)
+    (= (road-length city-loc-1 city-loc-4) 14)
+    (road city-loc-4 city-loc-1)
+    (= (road-length city-loc-4 city-loc-1) 14)
+    (road city-loc-1 city-loc-5)
+    (= (road-length city-loc-1 city-loc-5) 11)
+    (road city-loc-5 city-loc-1)
+    (= (road-length city-loc-5 city-loc-1) 11)
+    (road city-loc-3 city-loc-4)
+    (= (road-length city-loc-3 city-loc-4) 22)
+    (road city-loc-4 city-loc-3)
+    (= (road-length city-loc-4 city-loc-3) 22)
+    (road city-loc-4 city-loc-5)
+    (= (road-length city-loc-4 city-loc-5) 10)
+    (road city-loc-5 city-loc-4)
+    (= (road-length city-loc-5 city-loc-4) 10)
+    (capacity-predecessor capacity-0 capacity-1)
+    (capacity-predecessor capacity-1 capacity-2)
+    (at truck-1 city-loc-5)
+    (capacity truck-1 capacity-2)
+    (at package-1 city-loc-1)
+    (at package-2 city-loc-2)
+    (= (total-cost) 0)
+  )
+  (:goal (and
+    (at package-1 city-loc-4)
+    (at package-2 city-loc-4)
+  ))
+  (:metric minimize (total-cost))
+)
