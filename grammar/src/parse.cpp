@@ -54,8 +54,11 @@ auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
     const auto& failure = handler.failure();
     const std::size_t offset = failure ? static_cast<std::size_t>(failure->where - first) : 0;
     if (failure) {
-      if (auto construct = unsupported_construct(text.substr(offset))) {
-        fail(lines, offset, file, "not supported: " + *construct);
+      // A section the grammar does not know fails at its '(' (the problem's end) or just
+      // after it; the message points at the keyword.
+      const std::size_t at = offset < text.size() && text[offset] == '(' ? offset + 1 : offset;
+      if (auto construct = unsupported_construct(text.substr(at))) {
+        fail(lines, at, file, "not supported: " + *construct);
       }
     }
     fail(lines, offset, file, failure ? failure->message : std::string("syntax error"));

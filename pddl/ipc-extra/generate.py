@@ -113,7 +113,7 @@ def zenotravel(seed, n_air, n_people, n_city, n_fuel=7):
     return objects, init, goal
 
 
-def tpp(seed, n_goods, n_markets, n_trucks, n_levels):
+def tpp(seed, n_goods, n_markets, n_trucks, n_levels, junction=False):
     rng = random.Random(seed)
     goods = [f"goods{i}" for i in range(1, n_goods + 1)]
     markets = [f"market{i}" for i in range(1, n_markets + 1)]
@@ -124,7 +124,11 @@ def tpp(seed, n_goods, n_markets, n_trucks, n_levels):
     for a in places:
         for b in places:
             if a != b and (a == "depot1" or b == "depot1" or rng.random() < 0.6):
-                init.append(f"(connected {a} {b})")
+                if not (junction and "depot1" in (a, b)):
+                    init.append(f"(connected {a} {b})")
+    if junction:  # the depot is reached only through a place that is neither depot nor market
+        for p in places:
+            init += [f"(connected junction1 {p})", f"(connected {p} junction1)"]
     for t in trucks:
         init.append(f"(at {t} depot1)")
     goal = []
@@ -142,11 +146,10 @@ def tpp(seed, n_goods, n_markets, n_trucks, n_levels):
             init.remove(f"(on-sale {g} {markets[0]} level0)")
             init.append(f"(on-sale {g} {markets[0]} level1)")
         goal.append(f"(stored {g} {levels[want]})")
-    # The depot is typed by its exact type, one market only by its supertype `place`
-    # would be wrong (buy needs a market); objects typed by a supertype are tested in
-    # transport instead.
     objects = [("market", markets), ("depot", ["depot1"]), ("truck", trucks),
                ("goods", goods), ("level", levels)]
+    if junction:
+        objects.append(("place", ["junction1"]))  # typed by the supertype only
     return objects, init, goal
 
 
@@ -343,8 +346,6 @@ def transport(seed, n_loc, n_trucks, n_packages, capacity):
         init.append(f"(at {p} {a})")
         goal.append(f"(at {p} {b})")
     init.append("(= (total-cost) 0)")
-    # The locations are typed only by their type; capacities by the declared supertype
-    # `object`'s subtype capacity-number, packages and trucks by their leaf types.
     objects = [("location", locs), ("vehicle", trucks), ("package", packages),
                ("capacity-number", caps)]
     return objects, init, goal
@@ -437,7 +438,7 @@ PROBLEMS = {
     "zenotravel": ("zeno-travel", False, [zenotravel(1, 1, 3, 3), zenotravel(2, 2, 5, 4),
                                           zenotravel(3, 3, 8, 6)]),
     "tpp": ("TPP-Propositional", False, [tpp(1, 2, 2, 1, 2), tpp(2, 3, 3, 1, 3),
-                                         tpp(3, 4, 3, 2, 3)]),
+                                         tpp(3, 4, 3, 2, 3, junction=True)]),
     "storage": ("Storage-Propositional", False, [storage(1, 1, 3, 2, 1), storage(2, 2, 2, 3, 1),
                                                  storage(3, 2, 3, 4, 2)]),
     "grid": ("GRID", False, [grid(1, 4, 3, 1), grid(2, 5, 4, 2), grid(3, 6, 5, 2)]),

@@ -147,6 +147,29 @@ std::vector<Case> cases() {
       {"undefined function", Kind::Domain,
        domain_with_action("  (:action a :effect (increase (total-kost) 1))"), false, 7, 32,
        "undefined function 'total-kost'"},
+      {"type declared twice without a new parent", Kind::Domain,
+       "(define (domain x)\n  (:requirements :typing)\n  (:types b a - object c a - object))",
+       false, 3, 26, "duplicate type 'a' (first declared at 3:13)"},
+      // ---- valid PDDL outside the fragment: "not supported", at the construct ----
+      {"derived predicate", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p) (q))\n  (:derived (q) (p)))", false, 3, 4,
+       "not supported: derived predicates (:derived)"},
+      {"derived predicate after an action", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p) (q))\n  (:action a :effect (p))\n"
+       "  (:DERIVED (q) (p)))",
+       false, 4, 4, "not supported: derived predicates (:derived)"},
+      {"durative action", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p))\n  (:durative-action a :parameters ()\n"
+       "   :duration (= ?duration 1) :condition (at start (p)) :effect (at end (p))))",
+       false, 3, 4, "not supported: durative actions"},
+      {"numeric comparison", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p))\n  (:functions (fuel))\n"
+       "  (:action a :precondition (and (p) (>= (fuel) 1)) :effect (p)))",
+       false, 4, 38, "not supported: numeric comparison '>='"},
+      {"problem constraints", Kind::Problem,
+       "(define (problem p1) (:domain shop)\n  (:init (free r))\n  (:goal (free r))\n"
+       "  (:constraints (always (free r))))",
+       false, 4, 4, "not supported: constraints"},
       {"type cycle", Kind::Domain,
        "(define (domain x)\n  (:requirements :typing)\n  (:types a - b b - a))", false, 3, 11,
        "cycle"},
@@ -245,6 +268,22 @@ TEST(Malformed, TableOfInputsPointsAtTheMistake) {
     EXPECT_NE(d.message.find(c.fragment), std::string::npos)
         << "message: " << d.message << "\nwanted: " << c.fragment;
   }
+}
+
+TEST(Malformed, TypeRedeclaredWithANewParentGetsBothParents) {
+  // IPC 2006 Storage declares `area - object` and later `area - surface`.
+  const std::string text =
+      "(define (domain storage)\n  (:requirements :typing)\n"
+      "  (:types hoist surface area - object storearea - area area crate - surface)\n"
+      "  (:predicates (on ?c - crate ?s - surface) (clear ?s - storearea)))";
+  const auto parsed = parse_domain(text, "storage.pddl");
+  EXPECT_TRUE(parsed.warnings.empty());
+  std::vector<std::vector<std::string>> area_parents;
+  for (const auto& t : parsed.domain.types) {
+    if (t.name == "area") area_parents.push_back(t.parents);
+  }
+  EXPECT_EQ(area_parents,
+            (std::vector<std::vector<std::string>>{{"object"}, {"surface"}}));
 }
 
 TEST(Malformed, RequirementIsAWarningUnlessStrict) {

@@ -7,21 +7,24 @@
     truck1 truck2 - truck
     goods1 goods2 goods3 goods4 - goods
     level0 level1 level2 level3 - level
+    junction1 - place
   )
   (:init
     (next level1 level0)
     (next level2 level1)
     (next level3 level2)
-    (connected depot1 market1)
-    (connected depot1 market2)
-    (connected depot1 market3)
-    (connected market1 depot1)
     (connected market1 market2)
     (connected market1 market3)
-    (connected market2 depot1)
     (connected market2 market1)
-    (connected market3 depot1)
     (connected market3 market2)
+    (connected junction1 depot1)
+    (connected depot1 junction1)
+    (connected junction1 market1)
+    (connected market1 junction1)
+    (connected junction1 market2)
+    (connected market2 junction1)
+    (connected junction1 market3)
+    (connected market3 junction1)
     (at truck1 depot1)
     (at truck2 depot1)
     (on-sale goods1 market1 level0)
