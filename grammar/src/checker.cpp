@@ -178,7 +178,7 @@ void Checker::declare_domain(const ast::Domain& domain) {
         error(t.location, "type hierarchy has a cycle through '" + t.name + "'");
         break;
       }
-      if (p == t.name) {
+      if (p == t.name && t.name != "object") {  // `object - object` says nothing new
         error(t.location, "type '" + t.name +
                               "' is declared as its own parent (in a typed list "
                               "the type after '-' applies to every name before it)");

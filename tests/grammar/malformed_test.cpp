@@ -282,8 +282,7 @@ TEST(Malformed, TypeRedeclaredWithANewParentGetsBothParents) {
   for (const auto& t : parsed.domain.types) {
     if (t.name == "area") area_parents.push_back(t.parents);
   }
-  EXPECT_EQ(area_parents,
-            (std::vector<std::vector<std::string>>{{"object"}, {"surface"}}));
+  EXPECT_EQ(area_parents, (std::vector<std::vector<std::string>>{{"object"}, {"surface"}}));
 }
 
 TEST(Malformed, RequirementIsAWarningUnlessStrict) {

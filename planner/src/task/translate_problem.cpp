@@ -2,12 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "translate_context.hpp"
 
 namespace lookahead::planner {
 
 namespace translation {
+
+namespace {
+
+std::string format_number(double value) {
+  std::string text = std::to_string(value);
+  text.erase(text.find_last_not_of('0') + 1);
+  if (!text.empty() && text.back() == '.') text.pop_back();
+  return text;
+}
+
+}  // namespace
 
 void translate_init_goal_metric(const ast::Problem& problem, Context& context) {
   auto& task = context.task;
@@ -21,8 +33,20 @@ void translate_init_goal_metric(const ast::Problem& problem, Context& context) {
     const LiftedFunctionTerm term = translate_function_term(element.atom, context);
     std::vector<ObjectId> arguments;
     for (const auto& argument : term.arguments) arguments.push_back(argument.index);
-    task.numeric_init[{term.function, std::move(arguments)}] =
-        NumericValue{element.value, element.location};
+    // A function has one initial value: a second, different one is a mistake in the file
+    // (taking either silently would change plan costs).
+    auto [it, inserted] = task.numeric_init.try_emplace(
+        {term.function, std::move(arguments)}, NumericValue{element.value, element.location});
+    if (!inserted && it->second.value != element.value) {
+      std::string name = "(" + task.functions[term.function].name;
+      for (ObjectId o : it->first.second) name += " " + task.objects[o].name;
+      const auto& first = it->second;
+      translation::fail(element.location, "two initial values for " + name +
+                                              "): " + format_number(first.value) + " (at " +
+                                              std::to_string(first.location.line) + ":" +
+                                              std::to_string(first.location.column) + ") and " +
+                                              format_number(element.value));
+    }
   }
   std::sort(task.init.begin(), task.init.end());
   task.init.erase(std::unique(task.init.begin(), task.init.end()), task.init.end());

@@ -11,6 +11,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -125,6 +128,94 @@ TEST_F(Cli, InputErrorsAreRenderedWithExitCodes30To39) {
   EXPECT_EQ(run.code, 35);
   run = planner("frobnicate");
   EXPECT_EQ(run.code, 35);
+}
+
+TEST_F(Cli, ConstructsWithoutAGrammarRuleAreUnsupportedNotSyntaxErrors) {
+  // Derived predicates, durative actions and numeric comparisons are valid PDDL the grammar
+  // has no rule for: exit 33 ("not supported"), not 31, from check and from solve.
+  const auto problem = write("problem.pddl",
+                             "(define (problem p) (:domain d) (:objects o)\n"
+                             "  (:init (q o)) (:goal (p o)))\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"(:derived (p ?x) (q ?x))", "not supported: derived predicates (:derived)"},
+      {"(:durative-action a :parameters (?x) :duration (= ?duration 1)\n"
+       "    :condition (at start (q ?x)) :effect (at end (p ?x)))",
+       "not supported: durative actions (:durative-action)"},
+      {"(:action a :parameters (?x) :precondition (and (q ?x) (< (total-cost) 3))\n"
+       "    :effect (p ?x))",
+       "not supported: numeric comparison '<'"},
+  };
+  for (const auto& [section, message] : cases) {
+    SCOPED_TRACE(message);
+    const auto domain = write("domain.pddl",
+                              "(define (domain d)\n  (:requirements :adl :action-costs)\n"
+                              "  (:predicates (p ?x) (q ?x))\n  (:functions (total-cost))\n  " +
+                                  section + ")\n");
+    Outcome run = planner("check " + domain.string());
+    EXPECT_EQ(run.code, 33) << run.err;
+    EXPECT_NE(run.err.find(domain.string() + ":5:"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
+    run = planner("solve " + domain.string() + " " + problem.string() + " --stats-json stats.json");
+    EXPECT_EQ(run.code, 33) << run.err;
+    EXPECT_EQ(stats()["status"], "unsupported");
+  }
+}
+
+TEST_F(Cli, MalformedInputsFailFastWithALocatedMessage) {
+  const std::string domain_text = read(kRoot / "pddl/ipc-extra/zenotravel/domain.pddl");
+  const std::string problem_text = read(kRoot / "pddl/ipc-extra/zenotravel/p01.pddl");
+  auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  };
+  struct Bad {
+    const char* name;
+    bool in_domain;
+    std::string text;
+    int code;
+    const char* fragment;
+  };
+  std::string junk;
+  for (int i = 0; i < 512; ++i) junk += static_cast<char>(i * 37 % 256);
+  const std::vector<Bad> cases = {
+      {"truncated domain", true, domain_text.substr(0, domain_text.size() / 2), 31, "not closed"},
+      {"extra parenthesis", true, domain_text + ")", 31, "unbalanced ')'"},
+      {"empty domain", true, "", 31, "empty file"},
+      {"binary junk", true, junk, 31, "binary data"},
+      {"undeclared type", true, replaced(domain_text, "?p - person ?a", "?p - persn ?a"), 32,
+       "undefined type 'persn'"},
+      {"undeclared predicate", true, replaced(domain_text, "(in ?p ?a)))", "(inside ?p ?a)))"), 32,
+       "undefined predicate 'inside'"},
+      {"wrong arity", true,
+       replaced(domain_text, "(and (at ?p ?c) (at ?a ?c))", "(and (at ?p) (at ?a ?c))"), 32,
+       "takes 2 arguments, 1 given"},
+      {"duplicate action", true, replaced(domain_text, "(:action debark", "(:action board"), 32,
+       "duplicate action 'board'"},
+      {"problem of another domain", false,
+       replaced(problem_text, "(:domain zeno-travel)", "(:domain logistics)"), 32,
+       "is for domain 'logistics'"},
+      {"undeclared object", false,
+       replaced(problem_text, "(:goal (and", "(:goal (and (at person1 paris)"), 32,
+       "undefined object or constant 'paris'"},
+      {"truncated problem", false, problem_text.substr(0, problem_text.size() / 2), 31,
+       "not closed"},
+      {"domain given as problem", false, domain_text, 31, "expected 'problem'"},
+  };
+  for (const Bad& bad : cases) {
+    SCOPED_TRACE(bad.name);
+    const auto file = write("bad.pddl", bad.text);
+    const std::string domain =
+        bad.in_domain ? file.string() : (kRoot / "pddl/ipc-extra/zenotravel/domain.pddl").string();
+    const std::string problem =
+        bad.in_domain ? (kRoot / "pddl/ipc-extra/zenotravel/p01.pddl").string() : file.string();
+    const Outcome run = planner("solve '" + domain + "' '" + problem + "' --time-limit 5");
+    EXPECT_EQ(run.code, bad.code) << run.err;
+    EXPECT_EQ(run.err.rfind(file.string() + ":", 0), 0u) << run.err;  // file:line:column
+    EXPECT_NE(run.err.find(": error: "), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(bad.fragment), std::string::npos) << run.err;
+    EXPECT_LT(run.seconds, 5.0);
+  }
 }
 
 TEST_F(Cli, HelpDocumentsTheExitCodes) {

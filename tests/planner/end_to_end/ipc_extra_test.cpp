@@ -1,0 +1,322 @@
+// IPC domains that are not among benchmarks/ipc (pddl/ipc-extra): one problem of each is
+// solved by the default configuration (lazy GBF + FF + preferred operators) and the plan
+// validated on the lifted task. Then the edges of the supported fragment: ADL constructs
+// are rejected as "not supported" at their location, STRIPS details (equality, constants,
+// zero-parameter actions, costs from static functions) are handled.
+
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lookahead/planner/planner.hpp"
+
+namespace lookahead::planner {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kExtra = fs::path(LOOKAHEAD_SOURCE_DIR) / "pddl" / "ipc-extra";
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Case {
+  std::string folder;
+  std::string domain;  // file in the folder
+  std::string problem;
+  std::size_t min_steps;  // the problems are made to need at least this many steps
+};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.folder << "/" << c.problem;
+}
+
+std::vector<Case> cases() {
+  return {
+      {"barman", "domain.pddl", "p03.pddl", 30},
+      {"childsnack", "domain.pddl", "p03.pddl", 30},
+      {"floortile", "domain.pddl", "p03.pddl", 20},
+      {"grid", "domain.pddl", "p03.pddl", 20},
+      {"nomystery", "domain.pddl", "p03.pddl", 20},
+      {"parking", "domain.pddl", "p03.pddl", 8},
+      {"pegsol", "domain.pddl", "p03.pddl", 12},
+      {"pegsol", "domain-negative.pddl", "p03.pddl", 12},
+      {"rovers", "domain.pddl", "p03.pddl", 20},
+      {"storage", "domain.pddl", "p03.pddl", 20},
+      {"tpp", "domain.pddl", "p03.pddl", 20},
+      {"transport", "domain.pddl", "p03.pddl", 20},
+      {"zenotravel", "domain.pddl", "p03.pddl", 15},
+  };
+}
+
+class IpcExtra : public ::testing::TestWithParam<Case> {};
+
+TEST_P(IpcExtra, DefaultConfigurationSolvesAndThePlanValidates) {
+  const Case& c = GetParam();
+  const PlanningProblem problem =
+      load_files((kExtra / c.folder / c.domain).string(), (kExtra / c.folder / c.problem).string());
+  EXPECT_TRUE(problem.warnings.empty()) << problem.warnings.front().message;
+  SolveOptions options;  // the defaults of `planner solve`
+  options.search.preferred_operators = true;
+  options.search.time_limit = std::chrono::seconds(20);
+  const SolveResult result = solve(problem, options);
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  EXPECT_GE(result.plan.steps.size(), c.min_steps);
+  const ValidationResult validation = validate(problem, result.plan.steps);
+  EXPECT_TRUE(validation.valid) << validation.message;
+  EXPECT_EQ(validation.cost, result.plan.cost);
+}
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  std::string name = info.param.folder + "_" + info.param.domain + "_" + info.param.problem;
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Domains, IpcExtra, ::testing::ValuesIn(cases()), case_name);
+
+TEST(IpcExtraFolder, EveryDomainFolderIsTestedAndListedInTheReadme) {
+  std::set<std::string> tested;
+  for (const Case& c : cases()) tested.insert(c.folder);
+  const std::string readme = read(kExtra / "README.md");
+  std::size_t folders = 0;
+  for (const auto& entry : fs::directory_iterator(kExtra)) {
+    if (!entry.is_directory()) continue;
+    ++folders;
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(tested.count(name), 1u) << name << " has no test case";
+    EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << name << " not in README.md";
+    EXPECT_TRUE(fs::exists(entry.path() / "domain.pddl")) << name;
+    EXPECT_TRUE(fs::exists(entry.path() / "p01.pddl")) << name;
+  }
+  EXPECT_GE(folders, 10u);
+}
+
+TEST(IpcExtraFolder, OptimalCostsOfTheSmallestProblems) {
+  // A* + LM-cut; the values were checked by hand (barman: grasp, fill, pour, clean, fill,
+  // pour, leave, grasp the shaker, shake, pour into the second shot = 1+10+1+1+10+1+1+1+1+1)
+  // and agree with A* + hmax.
+  const std::vector<std::pair<std::string, Cost>> expected = {
+      {"barman", 28}, {"pegsol", 3}, {"transport", 81}, {"floortile", 26}, {"parking", 9}};
+  for (const auto& [folder, cost] : expected) {
+    const PlanningProblem problem = load_files((kExtra / folder / "domain.pddl").string(),
+                                               (kExtra / folder / "p01.pddl").string());
+    SolveOptions options;
+    options.search.algorithm = SearchAlgorithm::AStar;
+    options.search.heuristic = HeuristicKind::LmCut;
+    const SolveResult result = solve(problem, options);
+    ASSERT_EQ(result.status, SearchStatus::Solved) << folder;
+    EXPECT_EQ(result.plan.cost, cost) << folder;
+    EXPECT_TRUE(validate(problem, result.plan.steps).valid) << folder;
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// ADL constructs in an otherwise STRIPS domain: "not supported: ..." at the construct.
+
+const char* const kZenoProblem = R"((define (problem z) (:domain zeno)
+  (:objects plane1 - aircraft person1 - person city0 city1 - city fl0 fl1 - flevel)
+  (:init (at plane1 city0) (at person1 city0) (fuel-level plane1 fl1) (next fl0 fl1))
+  (:goal (at person1 city1))))";
+
+// The zenotravel board action with `precondition` and `effect` put in; everything else
+// STRIPS. Line 5 holds the precondition, line 6 the effect.
+std::string zeno_with(const std::string& requirements, const std::string& precondition,
+                      const std::string& effect, const std::string& extra = "") {
+  return "(define (domain zeno)\n"
+         "  (:requirements :typing " +
+         requirements +
+         ")\n"
+         "  (:types aircraft person city flevel)\n"
+         "  (:predicates (at ?x - (either person aircraft) ?c - city) (in ?p - person ?a - "
+         "aircraft) (fuel-level ?a - aircraft ?l - flevel) (next ?l1 ?l2 - flevel))\n"
+         "  (:action board :parameters (?p - person ?a - aircraft ?c - city) :precondition " +
+         precondition +
+         "\n"
+         "    :effect " +
+         effect +
+         ")\n"
+         "  (:action debark :parameters (?p - person ?a - aircraft ?c - city)\n"
+         "    :precondition (and (in ?p ?a) (at ?a ?c)) :effect (and (not (in ?p ?a)) (at ?p "
+         "?c)))\n"
+         "  (:action fly :parameters (?a - aircraft ?c1 ?c2 - city ?l1 ?l2 - flevel)\n"
+         "    :precondition (and (at ?a ?c1) (fuel-level ?a ?l1) (next ?l2 ?l1))\n"
+         "    :effect (and (not (at ?a ?c1)) (at ?a ?c2) (not (fuel-level ?a ?l1)) (fuel-level ?a "
+         "?l2)))" +
+         extra + ")\n";
+}
+
+const std::string kBoardPre = "(and (at ?p ?c) (at ?a ?c))";
+const std::string kBoardEff = "(and (not (at ?p ?c)) (in ?p ?a))";
+
+grammar::Diagnostic first_error(const std::string& domain) {
+  try {
+    ground(load_strings(domain, kZenoProblem));
+  } catch (const grammar::ParseError& error) {
+    return error.first();
+  }
+  ADD_FAILURE() << "no error";
+  return {};
+}
+
+TEST(IpcExtraErrors, TheStripsVariantSolves) {
+  const PlanningProblem problem = load_strings(zeno_with("", kBoardPre, kBoardEff), kZenoProblem);
+  const SolveResult result = solve(problem);
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  EXPECT_EQ(result.plan.steps.size(), 3u);
+  EXPECT_TRUE(validate(problem, result.plan.steps).valid);
+}
+
+TEST(IpcExtraErrors, AdlConstructsAreNotSupportedAtTheirLocation) {
+  struct Adl {
+    std::string name, precondition, effect, extra, message;
+    std::uint32_t line, column;
+  };
+  const std::vector<Adl> table = {
+      {"forall", "(and (at ?a ?c) (forall (?q - person) (not (in ?q ?a))))", kBoardEff, "",
+       "not supported: forall", 5, 98},
+      {"exists", "(and (at ?a ?c) (exists (?q - person) (at ?q ?c)))", kBoardEff, "",
+       "not supported: exists", 5, 98},
+      {"or", "(or (at ?p ?c) (at ?a ?c))", kBoardEff, "", "not supported: or", 5, 82},
+      {"imply", "(imply (at ?p ?c) (at ?a ?c))", kBoardEff, "", "not supported: imply", 5, 82},
+      {"negated and", "(and (at ?p ?c) (not (and (at ?a ?c) (in ?p ?a))))", kBoardEff, "",
+       "not supported: negated conjunction", 5, 103},
+      {"when", kBoardPre, "(and (in ?p ?a) (when (at ?a ?c) (not (at ?p ?c))))", "",
+       "not supported: when", 6, 29},
+      {"forall effect", kBoardPre, "(and (in ?p ?a) (forall (?q - person) (not (at ?q ?c))))", "",
+       "not supported: forall effect", 6, 29},
+      {"derived predicate", kBoardPre, kBoardEff,
+       "\n  (:derived (at ?p - person ?c - city) (in ?p ?c))", "not supported: derived predicates",
+       12, 4},
+      {"numeric comparison", "(and (at ?p ?c) (> (fuel-level ?a ?c) 0))", kBoardEff, "",
+       "not supported: numeric comparison '>'", 5, 99},
+  };
+  for (const Adl& adl : table) {
+    SCOPED_TRACE(adl.name);
+    const std::string domain = zeno_with(":adl", adl.precondition, adl.effect, adl.extra);
+    const grammar::Diagnostic d = first_error(domain);
+    EXPECT_EQ(d.message.rfind(adl.message, 0), 0u) << d.message;
+    EXPECT_EQ(d.location.line, adl.line) << grammar::render(d, domain);
+    EXPECT_EQ(d.location.column, adl.column) << grammar::render(d, domain);
+  }
+}
+
+TEST(IpcExtraErrors, AdlRequirementWithOnlyStripsUsedIsAccepted) {
+  // Declaring more than is used is not an error (IPC files often say :adl); only what is
+  // used decides.
+  const PlanningProblem problem =
+      load_strings(zeno_with(":adl", kBoardPre, kBoardEff), kZenoProblem, {true});
+  EXPECT_TRUE(problem.warnings.empty());
+  EXPECT_EQ(solve(problem).status, SearchStatus::Solved);
+}
+
+// ---------------------------------------------------------------------------------------
+// STRIPS details that the IPC domains of pddl/ipc-extra rely on, in small form.
+
+TEST(IpcExtraStrips, EqualityConstantsAndZeroParameterActions) {
+  const std::string domain = R"((define (domain details)
+  (:requirements :strips :typing :equality :negative-preconditions)
+  (:types thing)
+  (:constants home - thing)
+  (:predicates (pair ?x ?y - thing) (moved ?x - thing) (armed) (done))
+  (:action pair-self :parameters (?x ?y - thing) :precondition (= ?x ?y) :effect (pair ?x ?y))
+  (:action move :parameters (?x - thing)
+    :precondition (and (not (= ?x home)) (not (moved ?x)) (armed)) :effect (moved ?x))
+  (:action arm :parameters () :precondition (not (armed)) :effect (armed))
+  (:action finish :precondition (armed) :effect (and (done) (not (armed))))))";
+  const PlanningProblem problem = load_strings(domain, R"((define (problem p) (:domain DETAILS)
+  (:objects A b - thing)
+  (:init)
+  (:goal (and (pair a a) (pair home home) (moved b) (done) (not (armed)) (not (moved home))))))");
+  const SolveResult result = solve(problem);
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  EXPECT_TRUE(validate(problem, result.plan.steps).valid);
+  for (const PlanStep& step : result.plan.steps) {
+    if (step.action == "pair-self") {
+      EXPECT_EQ(step.arguments[0], step.arguments[1]);
+    }
+    if (step.action == "move") {
+      EXPECT_NE(step.arguments[0], "home");
+    }
+  }
+  // (pair a b) needs a = b: unreachable already in the relaxation.
+  const PlanningProblem unreachable =
+      load_strings(domain,
+                   "(define (problem q) (:domain details) (:objects a b - thing) (:init)"
+                   " (:goal (pair a b)))");
+  GroundingStatistics statistics;
+  ground(unreachable, &statistics);
+  EXPECT_FALSE(statistics.goal_relaxed_reachable);
+}
+
+TEST(IpcExtraStrips, ObjectObjectIsAcceptedAndTypesRedeclaredWithANewParentMerge) {
+  const PlanningProblem problem = load_strings(R"((define (domain t)
+  (:requirements :typing)
+  (:types object car - object area - object storearea - area area - surface surface)
+  (:predicates (on ?c - car ?s - surface) (parked ?c - car))
+  (:action park :parameters (?c - car ?s - storearea) :precondition (on ?c ?s)
+    :effect (parked ?c))))",
+                                               R"((define (problem p) (:domain t)
+  (:objects c - car s1 - storearea)
+  (:init (on c s1))
+  (:goal (parked c))))");
+  const SolveResult result = solve(problem);
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  EXPECT_EQ(to_ipc_plan(result.plan), "(park c s1)\n; cost = 1 (unit cost)\n");
+}
+
+const char* const kCostDomain = R"((define (domain roads)
+  (:requirements :typing :action-costs)
+  (:types loc)
+  (:predicates (at ?l - loc) (road ?a ?b - loc))
+  (:functions (road-length ?a ?b - loc) - number (total-cost) - number)
+  (:action drive :parameters (?a ?b - loc) :precondition (and (at ?a) (road ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (road-length ?a ?b))))))";
+
+TEST(IpcExtraStrips, CostsFromAStaticFunction) {
+  const PlanningProblem problem = load_strings(kCostDomain, R"((define (problem p) (:domain roads)
+  (:objects x y z - loc)
+  (:init (at x) (road x y) (road y z) (road x z)
+         (= (road-length x y) 2) (= (road-length y z) 3) (= (road-length x z) 9)
+         (= (road-length x y) 2) (= (total-cost) 0))
+  (:goal (at z))
+  (:metric minimize (total-cost))))");
+  SolveOptions options;
+  options.search.algorithm = SearchAlgorithm::AStar;
+  options.search.heuristic = HeuristicKind::LmCut;
+  const SolveResult result = solve(problem, options);
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  EXPECT_EQ(result.plan.cost, 5);
+  EXPECT_EQ(validate(problem, result.plan.steps).cost, 5);
+}
+
+TEST(IpcExtraStrips, TwoDifferentInitialValuesOfAFunctionAreAnError) {
+  const std::string problem_text = R"((define (problem p) (:domain roads)
+  (:objects x y - loc)
+  (:init (at x) (road x y) (= (road-length x y) 2)
+         (= (road-length x y) 4) (= (total-cost) 0))
+  (:goal (at y))
+  (:metric minimize (total-cost))))";
+  try {
+    ground(load_strings(kCostDomain, problem_text));
+    FAIL() << "no error";
+  } catch (const grammar::ParseError& error) {
+    const auto& d = error.first();
+    EXPECT_EQ(d.location.line, 4u);
+    EXPECT_EQ(d.location.column, 10u);
+    EXPECT_EQ(d.message, "two initial values for (road-length x y): 2 (at 3:28) and 4");
+  }
+}
+
+}  // namespace
+}  // namespace lookahead::planner
