@@ -432,6 +432,78 @@ def nomystery(seed, n_loc, n_packages, fuel):
     return objects, init, goal
 
 
+def openstacks_domain(seed, n_orders, n_products):
+    """IPC 2008 openstacks, sequenced STRIPS version: the instance (which order includes
+    which product) lives in the domain, as one parameterless make-product-pN action per
+    product and one ship-order-oN action per order over domain constants."""
+    rng = random.Random(seed)
+    orders = [f"o{i}" for i in range(1, n_orders + 1)]
+    products = [f"p{i}" for i in range(1, n_products + 1)]
+    includes = {o: sorted(rng.sample(products, rng.randrange(1, 3)), key=lambda p: int(p[1:]))
+                for o in orders}
+    for p in products:  # every product is ordered by someone
+        if not any(p in ps for ps in includes.values()):
+            includes[rng.choice(orders)].append(p)
+    lines = [
+        "; Openstacks (IPC 2008, sequential tracks), the sequenced STRIPS version",
+        "; (openstacks-sequencedstrips-nonADL-nonNegated): the instance is compiled into the",
+        "; domain. make-product-pN has no parameters and names domain constants only; opening",
+        "; a stack costs 1, everything else is free. Written by generate.py.",
+        "(define (domain openstacks-sequencedstrips)",
+        "  (:requirements :typing :action-costs)",
+        "  (:types order product count)",
+        "  (:constants " + " ".join(products) + " - product " + " ".join(orders) + " - order)",
+        "  (:predicates (includes ?o - order ?p - product) (waiting ?o - order)",
+        "               (started ?o - order) (shipped ?o - order) (made ?p - product)",
+        "               (not-made ?p - product) (stacks-avail ?s - count)",
+        "               (next-count ?s ?ns - count))",
+        "  (:functions (total-cost) - number)",
+        "",
+        "  (:action open-new-stack",
+        "    :parameters (?open ?new-open - count)",
+        "    :precondition (and (stacks-avail ?open) (next-count ?open ?new-open))",
+        "    :effect (and (not (stacks-avail ?open)) (stacks-avail ?new-open)",
+        "                 (increase (total-cost) 1)))",
+        "",
+        "  (:action start-order",
+        "    :parameters (?o - order ?avail ?new-avail - count)",
+        "    :precondition (and (waiting ?o) (stacks-avail ?avail) (next-count ?new-avail ?avail))",
+        "    :effect (and (not (waiting ?o)) (started ?o) (not (stacks-avail ?avail))",
+        "                 (stacks-avail ?new-avail)))",
+    ]
+    for p in products:
+        needed = " ".join(f"(started {o})" for o in orders if p in includes[o])
+        lines += ["", f"  (:action make-product-{p}", "    :parameters ()",
+                  f"    :precondition (and (not-made {p}) {needed})",
+                  f"    :effect (and (not (not-made {p})) (made {p})))"]
+    for o in orders:
+        made = " ".join(f"(made {p})" for p in includes[o])
+        lines += ["", f"  (:action ship-order-{o}", "    :parameters (?avail ?new-avail - count)",
+                  f"    :precondition (and (started {o}) {made} (stacks-avail ?avail)",
+                  "                       (next-count ?avail ?new-avail))",
+                  f"    :effect (and (not (started {o})) (shipped {o}) (not (stacks-avail ?avail))",
+                  "                 (stacks-avail ?new-avail)))"]
+    lines.append(")")
+    return "\n".join(lines) + "\n", orders, products, includes
+
+
+OPENSTACKS = openstacks_domain(7, 8, 8)
+
+
+def openstacks(n_counts, only_some_orders):
+    _, orders, products, includes = OPENSTACKS
+    counts = [f"n{i}" for i in range(n_counts + 1)]
+    wanted = orders[: len(orders) // 2] if only_some_orders else orders
+    init = [f"(next-count {counts[i]} {counts[i + 1]})" for i in range(n_counts)]
+    init.append("(stacks-avail n0)")
+    init += [f"(waiting {o})" for o in orders]
+    init += [f"(includes {o} {p})" for o in orders for p in includes[o]]
+    init += [f"(not-made {p})" for p in products]
+    init.append("(= (total-cost) 0)")
+    goal = [f"(shipped {o})" for o in wanted]
+    return [("count", counts)], init, goal
+
+
 PROBLEMS = {
     "rovers": ("Rover", False, [rovers(1, 1, 5, 2, 1, 1, 1), rovers(2, 2, 8, 3, 2, 2, 2),
                                 rovers(3, 3, 12, 4, 3, 3, 3)]),
@@ -454,11 +526,15 @@ PROBLEMS = {
                                           childsnack(3, 8, 2, 3, 3, True)]),
     "nomystery": ("transport-strips", False, [nomystery(1, 4, 2, 12), nomystery(2, 6, 4, 20),
                                               nomystery(3, 8, 6, 30)]),
+    "openstacks": ("openstacks-sequencedstrips", True, [openstacks(8, True), openstacks(8, False),
+                                                        openstacks(5, False)]),
 }
 
 
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
+    with open(os.path.join(root, "openstacks", "domain.pddl"), "w") as out:
+        out.write(OPENSTACKS[0])
     for folder, (domain, metric, problems) in PROBLEMS.items():
         for k, (objects, init, goal) in enumerate(problems, start=1):
             text = fmt(f"{folder}-p{k:02d}", domain, objects, init, goal, metric)

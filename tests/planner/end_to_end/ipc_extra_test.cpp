@@ -47,6 +47,7 @@ std::vector<Case> cases() {
       {"floortile", "domain.pddl", "p03.pddl", 20},
       {"grid", "domain.pddl", "p03.pddl", 20},
       {"nomystery", "domain.pddl", "p03.pddl", 20},
+      {"openstacks", "domain.pddl", "p01.pddl", 15},
       {"parking", "domain.pddl", "p03.pddl", 8},
       {"pegsol", "domain.pddl", "p03.pddl", 12},
       {"pegsol", "domain-negative.pddl", "p03.pddl", 12},
