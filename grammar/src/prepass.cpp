@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace lookahead::grammar::detail {
@@ -49,6 +52,10 @@ std::optional<LexicalError> lexical_prepass(std::string_view text) {
   // Offsets of the currently open parentheses, to point at the one left unclosed.
   std::vector<std::size_t> open;
   open.reserve(64);
+  // The first section, `(:name`, that opens inside another one (sections are children of
+  // `define`, at depth 1): when the file ends unbalanced, the form that section sits in is
+  // the one missing its ')', not `define`, which is all the count at the end can tell.
+  std::optional<std::pair<std::size_t, std::size_t>> nested_section;  // (unclosed, section)
   bool any_token = false;
   const std::size_t n = text.size();
   const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
@@ -83,6 +90,9 @@ std::optional<LexicalError> lexical_prepass(std::string_view text) {
           return LexicalError{
               i, "parentheses nested deeper than " + std::to_string(kMaxNestingDepth) + " levels"};
         }
+        if (open.size() >= 2 && !nested_section && i + 1 < n && bytes[i + 1] == ':') {
+          nested_section.emplace(open[1], i);
+        }
         open.push_back(i);
         break;
       case ByteClass::Close:
@@ -94,6 +104,15 @@ std::optional<LexicalError> lexical_prepass(std::string_view text) {
   }
   if (!any_token) return LexicalError{0, "empty file: no PDDL definition found"};
   if (!open.empty()) {
+    if (nested_section && open.size() == 1) {
+      std::size_t end = nested_section->second + 1;
+      while (end < n && kByteClasses[bytes[end]] == ByteClass::Token) ++end;
+      const std::string_view section =
+          text.substr(nested_section->second, end - nested_section->second);
+      return LexicalError{
+          nested_section->first,
+          "unbalanced '(': not closed before the next section '" + std::string(section) + "'"};
+    }
     return LexicalError{open.back(), "unbalanced '(': not closed before the end of the file"};
   }
   return std::nullopt;

@@ -77,6 +77,13 @@ std::vector<Case> cases() {
        1, "unbalanced ')'"},
       {"unclosed paren", Kind::Domain, "(define (domain x)\n  (:predicates (p)\n", false, 2, 3,
        "not closed"},
+      {"missing ')' inside an action", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p) (q))\n  (:action a :precondition (and (p) :effect "
+       "(q))\n  (:action b :effect (p)))",
+       false, 3, 3, "not closed before the next section '(:action'"},
+      {"missing ')' in the init", Kind::Domain,
+       "(define (problem p) (:domain x)\n  (:init (p)\n  (:goal (p)))", false, 2, 3,
+       "not closed before the next section '(:goal'"},
       {"truncated in an atom", Kind::Domain,
        "(define (domain x)\n  (:predicates (p ?x))\n  (:action a :effect (p", false, 3, 22,
        "not closed"},
