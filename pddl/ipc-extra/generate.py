@@ -504,6 +504,30 @@ def openstacks(n_counts, only_some_orders):
     return [("count", counts)], init, goal
 
 
+def scanalyzer(n_belts):
+    """Belt i has an in and an out segment with one car each; belt 1 is where the analysis
+    happens. The cars must all be analysed and end where they started."""
+    ins = [f"seg-in-{i}" for i in range(1, n_belts + 1)]
+    outs = [f"seg-out-{i}" for i in range(1, n_belts + 1)]
+    cars = [f"car-in-{i}" for i in range(1, n_belts + 1)] + \
+        [f"car-out-{i}" for i in range(1, n_belts + 1)]
+    init = []
+    for i in range(n_belts):
+        init += [f"(CYCLE-2 {ins[i]} {outs[i]})", f"(on car-in-{i + 1} {ins[i]})",
+                 f"(on car-out-{i + 1} {outs[i]})"]
+        for j in range(n_belts):
+            if i != j:
+                init.append(f"(CYCLE-4 {ins[i]} {ins[j]} {outs[j]} {outs[i]})")
+    init.append(f"(CYCLE-2-WITH-ANALYSIS {ins[0]} {outs[0]})")
+    for j in range(1, n_belts):
+        init.append(f"(CYCLE-4-WITH-ANALYSIS {ins[0]} {ins[j]} {outs[j]} {outs[0]})")
+    init.append("(= (total-cost) 0)")
+    goal = [f"(analyzed {c})" for c in cars]
+    goal += [f"(on car-in-{i + 1} {ins[i]})" for i in range(n_belts)]
+    goal += [f"(on car-out-{i + 1} {outs[i]})" for i in range(n_belts)]
+    return [("segment", ins + outs), ("car", cars)], init, goal
+
+
 PROBLEMS = {
     "rovers": ("Rover", False, [rovers(1, 1, 5, 2, 1, 1, 1), rovers(2, 2, 8, 3, 2, 2, 2),
                                 rovers(3, 3, 12, 4, 3, 3, 3)]),
@@ -526,6 +550,7 @@ PROBLEMS = {
                                           childsnack(3, 8, 2, 3, 3, True)]),
     "nomystery": ("transport-strips", False, [nomystery(1, 4, 2, 12), nomystery(2, 6, 4, 20),
                                               nomystery(3, 8, 6, 30)]),
+    "scanalyzer": ("scanalyzer3d", True, [scanalyzer(2), scanalyzer(3), scanalyzer(4)]),
     "openstacks": ("openstacks-sequencedstrips", True, [openstacks(8, True), openstacks(8, False),
                                                         openstacks(5, False)]),
 }

@@ -52,6 +52,7 @@ std::vector<Case> cases() {
       {"pegsol", "domain.pddl", "p03.pddl", 12},
       {"pegsol", "domain-negative.pddl", "p03.pddl", 12},
       {"rovers", "domain.pddl", "p03.pddl", 20},
+      {"scanalyzer", "domain.pddl", "p01.pddl", 8},
       {"storage", "domain.pddl", "p03.pddl", 20},
       {"tpp", "domain.pddl", "p03.pddl", 20},
       {"transport", "domain.pddl", "p03.pddl", 20},
