@@ -141,7 +141,14 @@ bool Checker::compatible(const std::vector<std::string>& types,
                          const std::vector<std::string>& supers) const {
   // A variable may be declared with a wider type than the argument needs (the atom then
   // restricts it); only types that can never share an object are an error.
-  return any_subtype(types, supers) || any_subtype(supers, types);
+  if (any_subtype(types, supers) || any_subtype(supers, types)) return true;
+  // A type with several parents (`area - object` and `area - surface`, `a - (either b c)`)
+  // makes two types that are not subtypes of each other share its objects.
+  for (const auto& entry : types_) {
+    const std::vector<std::string> common = {entry.first};
+    if (any_subtype(common, types) && any_subtype(common, supers)) return true;
+  }
+  return false;
 }
 
 void Checker::declare_domain(const ast::Domain& domain) {

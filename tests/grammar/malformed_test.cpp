@@ -292,6 +292,24 @@ TEST(Malformed, TypeRedeclaredWithANewParentGetsBothParents) {
   EXPECT_EQ(area_parents, (std::vector<std::vector<std::string>>{{"object"}, {"surface"}}));
 }
 
+TEST(Malformed, TypesWithACommonSubtypeAreCompatible) {
+  // `a` is both a `b` and a `c`, so a `?x - b` may be an argument of type `c`; `d` shares no
+  // object with `b`.
+  const std::string domain =
+      "(define (domain t)\n  (:requirements :typing)\n"
+      "  (:types b c d - object a - (either b c))\n"
+      "  (:predicates (p ?x - b) (q ?x - c) (r ?x - d))\n"
+      "  (:action act :parameters (?x - b) :precondition (p ?x) :effect (q ?x))";
+  EXPECT_TRUE(parse_domain(domain + ")", "t.pddl").warnings.empty());
+  try {
+    parse_domain(domain + "\n  (:action bad :parameters (?x - b) :effect (r ?x)))", "t.pddl");
+    FAIL() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.first().location.line, 6u);
+    EXPECT_NE(e.first().message.find("must be of type d"), std::string::npos) << e.first().message;
+  }
+}
+
 TEST(Malformed, RequirementIsAWarningUnlessStrict) {
   const std::string text = "(define (domain x)\n  (:types a b)\n  (:predicates (p ?x - a)))";
   const auto parsed = parse_domain(text, "w.pddl");
