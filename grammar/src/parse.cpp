@@ -42,6 +42,27 @@ std::optional<std::string> unsupported_construct(std::string_view rest) {
   return std::nullopt;
 }
 
+// A syntax error in the middle of a word is a character that names cannot hold (`o.3`,
+// `café`): say so instead of "expected ')', found '.3'".
+std::optional<std::string> bad_name_character(std::string_view text, std::size_t offset) {
+  if (offset == 0 || offset >= text.size()) return std::nullopt;
+  const auto c = static_cast<unsigned char>(text[offset]);
+  const auto before = static_cast<unsigned char>(text[offset - 1]);
+  const bool before_is_word = std::isalnum(before) != 0 || before == '-' || before == '_';
+  // Delimiters end a word; ':' and '?' start the next one (a missing space); a letter or
+  // digit after a number is not about names.
+  if (!before_is_word || std::isalnum(c) != 0 || std::strchr("() \t\r\n\f\v;:?-_", c) != nullptr) {
+    return std::nullopt;
+  }
+  const char* rule = ": PDDL names are ASCII letters, digits, '-' and '_'";
+  if (c >= 0x80) {
+    const char* digits = "0123456789abcdef";
+    return std::string("non-ASCII byte 0x") + digits[c >> 4] + digits[c & 0xf] + " in a name" +
+           rule;
+  }
+  return std::string("character '") + static_cast<char>(c) + "' in a name" + rule;
+}
+
 template <typename Tree, typename Parse>
 auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
   const detail::LineIndex lines(text);
@@ -60,6 +81,7 @@ auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
       if (auto construct = unsupported_construct(text.substr(at))) {
         fail(lines, at, file, "not supported: " + *construct);
       }
+      if (auto character = bad_name_character(text, offset)) fail(lines, offset, file, *character);
     }
     fail(lines, offset, file, failure ? failure->message : std::string("syntax error"));
   }
