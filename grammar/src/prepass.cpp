@@ -4,7 +4,6 @@
 #include <array>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace lookahead::grammar::detail {
@@ -46,16 +45,41 @@ constexpr std::array<ByteClass, 256> make_byte_classes() {
 
 constexpr std::array<ByteClass, 256> kByteClasses = make_byte_classes();
 
+// Only `define` is left open at the end, so a ')' is missing somewhere inside it. Sections,
+// `(:name`, are children of `define` (depth 1): the first one that opens deeper sits in the
+// form that lacks its ')'. A second scan, on this error path only; the first pass has
+// already ruled out binary data.
+std::optional<LexicalError> nested_section_error(std::string_view text) {
+  std::size_t depth = 0;
+  std::size_t child = 0;  // the '(' of the current child of `define`
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ';') {
+      i = std::min(text.size(), text.find('\n', i));
+    } else if (c == '(') {
+      if (depth == 1) child = i;
+      if (depth >= 2 && i + 1 < text.size() && text[i + 1] == ':') {
+        std::size_t end = i + 1;
+        while (end < text.size() &&
+               kByteClasses[static_cast<unsigned char>(text[end])] == ByteClass::Token)
+          ++end;
+        return LexicalError{child, "unbalanced '(': not closed before the next section '" +
+                                       std::string(text.substr(i, end - i)) + "'"};
+      }
+      ++depth;
+    } else if (c == ')' && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<LexicalError> lexical_prepass(std::string_view text) {
   // Offsets of the currently open parentheses, to point at the one left unclosed.
   std::vector<std::size_t> open;
   open.reserve(64);
-  // The first section, `(:name`, that opens inside another one (sections are children of
-  // `define`, at depth 1): when the file ends unbalanced, the form that section sits in is
-  // the one missing its ')', not `define`, which is all the count at the end can tell.
-  std::optional<std::pair<std::size_t, std::size_t>> nested_section;  // (unclosed, section)
   bool any_token = false;
   const std::size_t n = text.size();
   const auto* bytes = reinterpret_cast<const unsigned char*>(text.data());
@@ -90,9 +114,6 @@ std::optional<LexicalError> lexical_prepass(std::string_view text) {
           return LexicalError{
               i, "parentheses nested deeper than " + std::to_string(kMaxNestingDepth) + " levels"};
         }
-        if (open.size() >= 2 && !nested_section && i + 1 < n && bytes[i + 1] == ':') {
-          nested_section.emplace(open[1], i);
-        }
         open.push_back(i);
         break;
       case ByteClass::Close:
@@ -104,14 +125,8 @@ std::optional<LexicalError> lexical_prepass(std::string_view text) {
   }
   if (!any_token) return LexicalError{0, "empty file: no PDDL definition found"};
   if (!open.empty()) {
-    if (nested_section && open.size() == 1) {
-      std::size_t end = nested_section->second + 1;
-      while (end < n && kByteClasses[bytes[end]] == ByteClass::Token) ++end;
-      const std::string_view section =
-          text.substr(nested_section->second, end - nested_section->second);
-      return LexicalError{
-          nested_section->first,
-          "unbalanced '(': not closed before the next section '" + std::string(section) + "'"};
+    if (open.size() == 1) {
+      if (auto error = nested_section_error(text)) return error;
     }
     return LexicalError{open.back(), "unbalanced '(': not closed before the end of the file"};
   }
