@@ -141,7 +141,14 @@ bool Checker::compatible(const std::vector<std::string>& types,
                          const std::vector<std::string>& supers) const {
   // A variable may be declared with a wider type than the argument needs (the atom then
   // restricts it); only types that can never share an object are an error.
-  return any_subtype(types, supers) || any_subtype(supers, types);
+  if (any_subtype(types, supers) || any_subtype(supers, types)) return true;
+  // A type with several parents (`area - object` and `area - surface`, `a - (either b c)`)
+  // makes two types that are not subtypes of each other share its objects.
+  for (const auto& entry : types_) {
+    const std::vector<std::string> common = {entry.first};
+    if (any_subtype(common, types) && any_subtype(common, supers)) return true;
+  }
+  return false;
 }
 
 void Checker::declare_domain(const ast::Domain& domain) {
@@ -153,7 +160,19 @@ void Checker::declare_domain(const ast::Domain& domain) {
       continue;
     }
     auto [it, inserted] = types_.emplace(t.name, TypeInfo{t.parents, t.location});
-    if (!inserted) {
+    if (inserted) continue;
+    // A repeated declaration that names a new parent adds that parent: IPC 2006 Storage
+    // declares `area - object` and later `area - surface`. One that adds nothing (`a b a`)
+    // is a duplicate.
+    bool adds_parent = false;
+    for (const auto& p : t.parents) {
+      auto& parents = it->second.parents;
+      if (std::find(parents.begin(), parents.end(), p) == parents.end()) {
+        parents.push_back(p);
+        adds_parent = true;
+      }
+    }
+    if (!adds_parent) {
       error(t.location, "duplicate type '" + t.name + "' (first declared at " +
                             format_location(it->second.location) + ")");
     }
@@ -166,7 +185,7 @@ void Checker::declare_domain(const ast::Domain& domain) {
         error(t.location, "type hierarchy has a cycle through '" + t.name + "'");
         break;
       }
-      if (p == t.name) {
+      if (p == t.name && t.name != "object") {  // `object - object` says nothing new
         error(t.location, "type '" + t.name +
                               "' is declared as its own parent (in a typed list "
                               "the type after '-' applies to every name before it)");

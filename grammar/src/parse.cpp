@@ -1,9 +1,11 @@
 // The public parsing entry points: lexical pre-pass, X3 grammar, conversion to the public
 // AST, semantic checks. No Spirit parser code is compiled here (see x3/parser.cpp).
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "line_index.hpp"
@@ -21,6 +23,46 @@ namespace {
   throw ParseError({Diagnostic{Severity::Error, lines.locate(offset, file), std::move(message)}});
 }
 
+// Valid PDDL outside the supported fragment that the grammar has no rule for: a syntax
+// error at one of these tokens is reported as "not supported: ..." instead (the programs
+// map that prefix to their "unsupported" exit code).
+std::optional<std::string> unsupported_construct(std::string_view rest) {
+  std::size_t length = 0;
+  while (length < rest.size() && length < 32 && std::strchr("() \t\r\n;", rest[length]) == nullptr)
+    ++length;
+  std::string token(rest.substr(0, length));
+  for (char& c : token) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (token == ":derived") return "derived predicates (:derived)";
+  if (token == ":durative-action") return "durative actions (:durative-action)";
+  if (token == ":process" || token == ":event") return "PDDL+ processes and events (" + token + ")";
+  if (token == ":constraints") return "constraints (:constraints)";
+  if (token == ">" || token == "<" || token == ">=" || token == "<=") {
+    return "numeric comparison '" + token + "'";
+  }
+  return std::nullopt;
+}
+
+// A syntax error in the middle of a word is a character that names cannot hold (`o.3`,
+// `café`): say so instead of "expected ')', found '.3'".
+std::optional<std::string> bad_name_character(std::string_view text, std::size_t offset) {
+  if (offset == 0 || offset >= text.size()) return std::nullopt;
+  const auto c = static_cast<unsigned char>(text[offset]);
+  const auto before = static_cast<unsigned char>(text[offset - 1]);
+  const bool before_is_word = std::isalnum(before) != 0 || before == '-' || before == '_';
+  // Delimiters end a word; ':' and '?' start the next one (a missing space); a letter or
+  // digit after a number is not about names.
+  if (!before_is_word || std::isalnum(c) != 0 || std::strchr("() \t\r\n\f\v;:?-_", c) != nullptr) {
+    return std::nullopt;
+  }
+  const char* rule = ": PDDL names are ASCII letters, digits, '-' and '_'";
+  if (c >= 0x80) {
+    const char* digits = "0123456789abcdef";
+    return std::string("non-ASCII byte 0x") + digits[c >> 4] + digits[c & 0xf] + " in a name" +
+           rule;
+  }
+  return std::string("character '") + static_cast<char>(c) + "' in a name" + rule;
+}
+
 template <typename Tree, typename Parse>
 auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
   const detail::LineIndex lines(text);
@@ -32,6 +74,15 @@ auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
   if (!tree) {
     const auto& failure = handler.failure();
     const std::size_t offset = failure ? static_cast<std::size_t>(failure->where - first) : 0;
+    if (failure) {
+      // A section the grammar does not know fails at its '(' (the problem's end) or just
+      // after it; the message points at the keyword.
+      const std::size_t at = offset < text.size() && text[offset] == '(' ? offset + 1 : offset;
+      if (auto construct = unsupported_construct(text.substr(at))) {
+        fail(lines, at, file, "not supported: " + *construct);
+      }
+      if (auto character = bad_name_character(text, offset)) fail(lines, offset, file, *character);
+    }
     fail(lines, offset, file, failure ? failure->message : std::string("syntax error"));
   }
   return syntax::convert(*tree, syntax::ConversionContext{handler, first, lines, file});

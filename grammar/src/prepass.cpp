@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace lookahead::grammar::detail {
@@ -42,6 +44,35 @@ constexpr std::array<ByteClass, 256> make_byte_classes() {
 }
 
 constexpr std::array<ByteClass, 256> kByteClasses = make_byte_classes();
+
+// Only `define` is left open at the end, so a ')' is missing somewhere inside it. Sections,
+// `(:name`, are children of `define` (depth 1): the first one that opens deeper sits in the
+// form that lacks its ')'. A second scan, on this error path only; the first pass has
+// already ruled out binary data.
+std::optional<LexicalError> nested_section_error(std::string_view text) {
+  std::size_t depth = 0;
+  std::size_t child = 0;  // the '(' of the current child of `define`
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ';') {
+      i = std::min(text.size(), text.find('\n', i));
+    } else if (c == '(') {
+      if (depth == 1) child = i;
+      if (depth >= 2 && i + 1 < text.size() && text[i + 1] == ':') {
+        std::size_t end = i + 1;
+        while (end < text.size() &&
+               kByteClasses[static_cast<unsigned char>(text[end])] == ByteClass::Token)
+          ++end;
+        return LexicalError{child, "unbalanced '(': not closed before the next section '" +
+                                       std::string(text.substr(i, end - i)) + "'"};
+      }
+      ++depth;
+    } else if (c == ')' && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -94,6 +125,9 @@ std::optional<LexicalError> lexical_prepass(std::string_view text) {
   }
   if (!any_token) return LexicalError{0, "empty file: no PDDL definition found"};
   if (!open.empty()) {
+    if (open.size() == 1) {
+      if (auto error = nested_section_error(text)) return error;
+    }
     return LexicalError{open.back(), "unbalanced '(': not closed before the end of the file"};
   }
   return std::nullopt;

@@ -77,6 +77,19 @@ std::vector<Case> cases() {
        1, "unbalanced ')'"},
       {"unclosed paren", Kind::Domain, "(define (domain x)\n  (:predicates (p)\n", false, 2, 3,
        "not closed"},
+      {"missing ')' inside an action", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p) (q))\n  (:action a :precondition (and (p) :effect "
+       "(q))\n  (:action b :effect (p)))",
+       false, 3, 3, "not closed before the next section '(:action'"},
+      {"missing ')' in the init", Kind::Domain,
+       "(define (problem p) (:domain x)\n  (:init (p)\n  (:goal (p)))", false, 2, 3,
+       "not closed before the next section '(:goal'"},
+      {"non-ASCII letter in a name", Kind::Domain,
+       "(define (domain x)\n  (:predicates (caf\xc3\xa9 ?x)))", false, 2, 20,
+       "non-ASCII byte 0xc3 in a name"},
+      {"dot in an object name", Kind::Problem,
+       "(define (problem p1) (:domain shop)\n  (:objects box.1 - item)\n  (:init)\n  (:goal ()))",
+       false, 2, 16, "character '.' in a name"},
       {"truncated in an atom", Kind::Domain,
        "(define (domain x)\n  (:predicates (p ?x))\n  (:action a :effect (p", false, 3, 22,
        "not closed"},
@@ -147,6 +160,29 @@ std::vector<Case> cases() {
       {"undefined function", Kind::Domain,
        domain_with_action("  (:action a :effect (increase (total-kost) 1))"), false, 7, 32,
        "undefined function 'total-kost'"},
+      {"type declared twice without a new parent", Kind::Domain,
+       "(define (domain x)\n  (:requirements :typing)\n  (:types b a - object c a - object))",
+       false, 3, 26, "duplicate type 'a' (first declared at 3:13)"},
+      // ---- valid PDDL outside the fragment: "not supported", at the construct ----
+      {"derived predicate", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p) (q))\n  (:derived (q) (p)))", false, 3, 4,
+       "not supported: derived predicates (:derived)"},
+      {"derived predicate after an action", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p) (q))\n  (:action a :effect (p))\n"
+       "  (:DERIVED (q) (p)))",
+       false, 4, 4, "not supported: derived predicates (:derived)"},
+      {"durative action", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p))\n  (:durative-action a :parameters ()\n"
+       "   :duration (= ?duration 1) :condition (at start (p)) :effect (at end (p))))",
+       false, 3, 4, "not supported: durative actions"},
+      {"numeric comparison", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p))\n  (:functions (fuel))\n"
+       "  (:action a :precondition (and (p) (>= (fuel) 1)) :effect (p)))",
+       false, 4, 38, "not supported: numeric comparison '>='"},
+      {"problem constraints", Kind::Problem,
+       "(define (problem p1) (:domain shop)\n  (:init (free r))\n  (:goal (free r))\n"
+       "  (:constraints (always (free r))))",
+       false, 4, 4, "not supported: constraints"},
       {"type cycle", Kind::Domain,
        "(define (domain x)\n  (:requirements :typing)\n  (:types a - b b - a))", false, 3, 11,
        "cycle"},
@@ -244,6 +280,39 @@ TEST(Malformed, TableOfInputsPointsAtTheMistake) {
     EXPECT_EQ(d.location.column, c.column) << render(d, c.text);
     EXPECT_NE(d.message.find(c.fragment), std::string::npos)
         << "message: " << d.message << "\nwanted: " << c.fragment;
+  }
+}
+
+TEST(Malformed, TypeRedeclaredWithANewParentGetsBothParents) {
+  // IPC 2006 Storage declares `area - object` and later `area - surface`.
+  const std::string text =
+      "(define (domain storage)\n  (:requirements :typing)\n"
+      "  (:types hoist surface area - object storearea - area area crate - surface)\n"
+      "  (:predicates (on ?c - crate ?s - surface) (clear ?s - storearea)))";
+  const auto parsed = parse_domain(text, "storage.pddl");
+  EXPECT_TRUE(parsed.warnings.empty());
+  std::vector<std::vector<std::string>> area_parents;
+  for (const auto& t : parsed.domain.types) {
+    if (t.name == "area") area_parents.push_back(t.parents);
+  }
+  EXPECT_EQ(area_parents, (std::vector<std::vector<std::string>>{{"object"}, {"surface"}}));
+}
+
+TEST(Malformed, TypesWithACommonSubtypeAreCompatible) {
+  // `a` is both a `b` and a `c`, so a `?x - b` may be an argument of type `c`; `d` shares no
+  // object with `b`.
+  const std::string domain =
+      "(define (domain t)\n  (:requirements :typing)\n"
+      "  (:types b c d - object a - (either b c))\n"
+      "  (:predicates (p ?x - b) (q ?x - c) (r ?x - d))\n"
+      "  (:action act :parameters (?x - b) :precondition (p ?x) :effect (q ?x))";
+  EXPECT_TRUE(parse_domain(domain + ")", "t.pddl").warnings.empty());
+  try {
+    parse_domain(domain + "\n  (:action bad :parameters (?x - b) :effect (r ?x)))", "t.pddl");
+    FAIL() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.first().location.line, 6u);
+    EXPECT_NE(e.first().message.find("must be of type d"), std::string::npos) << e.first().message;
   }
 }
 
