@@ -115,6 +115,13 @@ std::string read_text(const std::string& path) {
   return buffer.str();
 }
 
+// A parse error; constructs the grammar knows but the planner does not handle (durative
+// actions, derived predicates, ...) are reported as unsupported rather than as syntax.
+InputFailure syntax_failure(const grammar::ParseError& error) {
+  const bool unsupported = error.first().message.rfind("not supported", 0) == 0;
+  return InputFailure{unsupported ? kUnsupported : kSyntaxError, error.diagnostics(), {}};
+}
+
 grammar::ast::Domain parse_domain(const std::string& text, const std::string& label,
                                   const grammar::ParseOptions& options,
                                   std::vector<grammar::Diagnostic>& warnings) {
@@ -123,8 +130,7 @@ grammar::ast::Domain parse_domain(const std::string& text, const std::string& la
   try {
     domain = grammar::parse_domain_syntax(text, label);
   } catch (const grammar::ParseError& error) {
-    const bool is_unsupported = error.first().message.rfind("not supported", 0) == 0;
-    throw InputFailure{is_unsupported ? kUnsupported : kSyntaxError, error.diagnostics(), {}};
+    throw syntax_failure(error);
   }
   auto diagnostics = grammar::check_domain(domain, options);
   if (has_error(diagnostics)) throw InputFailure{kSemanticError, diagnostics, {}};
@@ -141,8 +147,7 @@ grammar::ast::Problem parse_problem(const std::string& text, const std::string& 
   try {
     problem = grammar::parse_problem_syntax(text, label);
   } catch (const grammar::ParseError& error) {
-    const bool is_unsupported = error.first().message.rfind("not supported", 0) == 0;
-    throw InputFailure{is_unsupported ? kUnsupported : kSyntaxError, error.diagnostics(), {}};
+    throw syntax_failure(error);
   }
   auto diagnostics = grammar::check_problem(problem, domain, options);
   if (has_error(diagnostics)) throw InputFailure{kSemanticError, diagnostics, {}};

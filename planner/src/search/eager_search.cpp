@@ -96,6 +96,12 @@ void eager_search(SearchContext& ctx, SearchResult& result) {
       const Cost g = Cost{node.g} + ctx.effects.cost(op);
       const NodeStatus status = child.get_status();
       if (status == NodeStatus::New) {
+        // One expansion of a wide task can evaluate thousands of states (childsnack with 20
+        // children: 8.7k successors, 0.9 s with FF), so the limits are looked at here too.
+        if (auto stop = ctx.check_limits(open.memory_bytes())) {
+          result.status = *stop;
+          return;
+        }
         const Cost h = ctx.evaluate(succ, nullptr);
         if (h == kDeadEnd) {
           child.set_status(NodeStatus::DeadEnd);

@@ -284,6 +284,42 @@ TEST(Search, TimeLimitIsHonoured) {
   }
 }
 
+// A wide task: `width` operators applicable at once, each leading to its own goal chain, so
+// that one expansion evaluates `width` states with a heuristic over 2 * width operators.
+GroundTask wide(int width) {
+  TaskBuilder b;
+  std::vector<std::string> goals;
+  for (int i = 0; i < width; ++i) {
+    const std::string half = testing::numbered("half", i), done = testing::numbered("done", i);
+    b.op(testing::numbered("start", i), {"ready"}, {half}, {});
+    b.op(testing::numbered("finish", i), {half}, {done}, {});
+    goals.push_back(done);
+  }
+  b.init({"ready"}).goal(goals);
+  return b.build();
+}
+
+TEST(Search, TimeLimitIsHonouredInsideWideExpansions) {
+  // Expanding the initial state alone evaluates 3,000 states with FF (tens of milliseconds
+  // to seconds, build-dependent); limits looked at only between expansions overshot 100 ms
+  // by seconds.
+  const GroundTask task = wide(3000);
+  for (auto a : {SearchAlgorithm::EagerGreedy, SearchAlgorithm::AStar,
+                 SearchAlgorithm::WeightedAStar, SearchAlgorithm::LazyGreedy,
+                 SearchAlgorithm::EnforcedHillClimbing}) {
+    SearchOptions o;
+    o.algorithm = a;
+    o.heuristic = HeuristicKind::FF;
+    o.time_limit = std::chrono::milliseconds(100);
+    const auto start = std::chrono::steady_clock::now();
+    const SearchResult r = search(task, o);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.status, SearchStatus::OutOfTime) << to_string(a);
+    EXPECT_LT(seconds, 1.0) << to_string(a);
+  }
+}
+
 TEST(Search, MemoryLimitIsHonoured) {
   const GroundTask task = counter(40);
   SearchOptions o;
