@@ -551,7 +551,9 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
     }
     return dead;
   }
-  result.mutex_groups = synthesize_mutex_groups(task_, result, fact_atoms);
+  auto groups = verified_mutex_groups(task_, result, fact_atoms);
+  remove_operators_needing_mutex_facts(result, groups);
+  result.mutex_groups = disjoint_mutex_groups(std::move(groups), result.num_facts());
   if (statistics) {
     statistics->fluent_facts = result.fact_names.size();
     statistics->operators = result.operators.size();

@@ -128,6 +128,39 @@ std::vector<std::vector<FactId>> disjoint_mutex_groups(
   return result;
 }
 
+std::size_t remove_operators_needing_mutex_facts(GroundTask& task,
+                                                 const std::vector<std::vector<FactId>>& groups) {
+  // Facts may be in several (overlapping) groups: fact -> its groups, as offset lists.
+  std::vector<std::uint32_t> begin(task.num_facts() + 1, 0), of;
+  for (const auto& group : groups)
+    for (FactId f : group) ++begin[f + 1];
+  for (std::size_t f = 0; f < task.num_facts(); ++f) begin[f + 1] += begin[f];
+  of.resize(begin.back());
+  {
+    std::vector<std::uint32_t> next(begin.begin(), begin.end() - 1);
+    for (std::uint32_t g = 0; g < groups.size(); ++g)
+      for (FactId f : groups[g]) of[next[f]++] = g;
+  }
+  std::vector<std::size_t> seen_by(groups.size(), static_cast<std::size_t>(-1));
+  auto needs_two = [&](const GroundOperator& op, std::size_t me) {
+    for (FactId f : op.preconditions)
+      for (std::uint32_t k = begin[f]; k < begin[f + 1]; ++k) {
+        if (seen_by[of[k]] == me) return true;
+        seen_by[of[k]] = me;
+      }
+    return false;
+  };
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < task.operators.size(); ++i) {
+    if (needs_two(task.operators[i], i)) continue;
+    if (kept != i) task.operators[kept] = std::move(task.operators[i]);
+    ++kept;
+  }
+  const std::size_t removed = task.operators.size() - kept;
+  task.operators.resize(kept);
+  return removed;
+}
+
 std::vector<std::vector<FactId>> synthesize_mutex_groups(
     const LiftedTask& lifted, const GroundTask& task, const std::vector<GroundAtom>& fact_atoms) {
   return disjoint_mutex_groups(verified_mutex_groups(lifted, task, fact_atoms), task.num_facts());

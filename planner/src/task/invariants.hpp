@@ -32,6 +32,13 @@ std::vector<std::vector<FactId>> disjoint_mutex_groups(
 
 // Both steps: the contract of GroundTask::mutex_groups.
 // `fact_atoms[f]` is the lifted atom of fact f of `task`, grounded from `lifted`.
+// Removes the operators that require two facts of one group (from verified_mutex_groups, so
+// at most one of them is ever true): they can never be applied, yet the delete relaxation
+// would use them. Keeps the others in order; returns how many were removed. (Scanalyzer
+// p03 of pddl/ipc-extra: 36,280 of 61,760 operators; none in benchmarks/ipc.)
+std::size_t remove_operators_needing_mutex_facts(GroundTask& task,
+                                                 const std::vector<std::vector<FactId>>& groups);
+
 std::vector<std::vector<FactId>> synthesize_mutex_groups(const LiftedTask& lifted,
                                                          const GroundTask& task,
                                                          const std::vector<GroundAtom>& fact_atoms);

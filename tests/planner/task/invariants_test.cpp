@@ -260,13 +260,41 @@ TEST(Invariants, GroundCheckRejectsAGroupTrueTwiceInitially) {
 
 TEST(Invariants, StackOnItselfDoesNotBreakTheClearGroup) {
   // stack(a, a) is relaxed-reachable and adds (on a a) and (clear a) at once, but it
-  // requires (holding a) and (clear a), two facts of the group: it never applies.
+  // requires (holding a) and (clear a), two facts of the group: it never applies. The group
+  // is verified, and grounding then drops stack(a, a) and unstack(a, a) (which requires
+  // (on a a) and (clear a)).
   const Loaded blocks = load("blocks", "probBLOCKS-4-0.pddl");
-  ASSERT_NE(std::find_if(blocks.task.operators.begin(), blocks.task.operators.end(),
-                         [](const auto& op) { return op.name == "stack a a"; }),
-            blocks.task.operators.end());
   EXPECT_TRUE(verified(blocks).count(
       {"(clear a)", "(on a a)", "(on b a)", "(on c a)", "(on d a)", "(holding a)"}));
+  for (const char* name : {"stack a a", "unstack a a"})
+    EXPECT_EQ(std::find_if(blocks.task.operators.begin(), blocks.task.operators.end(),
+                           [&](const auto& op) { return op.name == name; }),
+              blocks.task.operators.end())
+        << name;
+  EXPECT_NE(std::find_if(blocks.task.operators.begin(), blocks.task.operators.end(),
+                         [](const auto& op) { return op.name == "stack a b"; }),
+            blocks.task.operators.end());
+}
+
+TEST(Invariants, OperatorsNeedingTwoFactsOfAGroupAreRemoved) {
+  GroundTask task;
+  task.fact_names = {"(p)", "(q)", "(r)", "(s)"};
+  auto op = [&](const char* name, std::vector<FactId> pre) {
+    GroundOperator o;
+    o.name = name;
+    o.preconditions = pre;
+    o.add_effects = {3};
+    task.operators.push_back(o);
+  };
+  op("pq", {0, 1});  // p and q are in group 0
+  op("pr", {0, 2});
+  op("qr", {1, 2});  // q and r are in group 1 (groups overlap)
+  op("p", {0});
+  op("none", {});
+  EXPECT_EQ(remove_operators_needing_mutex_facts(task, {{0, 1}, {1, 2}}), 2u);
+  std::vector<std::string> names;
+  for (const auto& o : task.operators) names.push_back(o.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"pr", "p", "none"}));
 }
 
 }  // namespace

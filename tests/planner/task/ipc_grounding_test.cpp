@@ -122,14 +122,15 @@ TEST(IpcGrounding, ExactCountsFollowTheDomainStructure) {
               task.mutex_groups.end());
   }
   // blocks with n blocks: on n^2 (the relaxation reaches (on a a)), ontable n, clear n,
-  // holding n, handempty 1; pick-up n, put-down n, stack n^2, unstack n^2.
+  // holding n, handempty 1; pick-up n, put-down n, stack n^2, unstack n^2, less stack(x, x)
+  // and unstack(x, x), which need two facts of the mutex group {clear x, on * x, holding x}.
   {
     const auto problem = load_files((kIpc / "blocks/domain.pddl").string(),
                                     (kIpc / "blocks/probBLOCKS-4-0.pddl").string());
     const GroundTask task = ground(problem);
     const std::size_t n = 4;
     EXPECT_EQ(task.num_facts(), n * n + 3 * n + 1);
-    EXPECT_EQ(task.operators.size(), 2 * n * n + 2 * n);
+    EXPECT_EQ(task.operators.size(), 2 * n * n);
   }
   // elevators has action costs from functions: every operator has the cost of its schema.
   {
