@@ -22,9 +22,14 @@ TEST(LmCut, ReduceMaxEqualsExploringAgain) {
   std::mt19937 rng(7);
   int reductions = 0;
   for (int round = 0; round < 600; ++round) {
+    // Every third round: operators sharing effect sets, and the sets used (an offer that
+    // cannot beat the set's lowest is skipped, in reduce_max too).
+    const bool shared = round % 3 == 2;
     const GroundTask task =
-        testing::random_task(rng, 6 + rng() % 6, 8 + rng() % 16, round % 2 ? 4 : 1);
-    const detail::RelaxedTask relaxed(task);
+        shared ? testing::random_task_with_twins(rng, 4)
+               : testing::random_task(rng, 6 + rng() % 6, 8 + rng() % 16, round % 2 ? 4 : 1);
+    detail::RelaxedTask relaxed(task);
+    if (shared) relaxed.use_effect_sets = true;
     detail::RelaxedExploration incremental(relaxed), full(relaxed);
     const auto bits = testing::bits_of(task, testing::initial(task));
     std::vector<Cost> cost = relaxed.cost;

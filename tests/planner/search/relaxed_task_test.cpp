@@ -2,8 +2,8 @@
 // precondition set and cost into one relaxed operator, skipping offers to a shared effect set
 // that cannot be cheaper than an earlier one, and packing operator states into 8 bytes leave
 // every fact cost (hadd and hmax, full and goal-stopped explorations) as in the plain
-// relaxation, huge costs included; every fact's credited achiever really adds it at that
-// cost; and LM-cut's incremental hmax with effect sets still equals exploring again.
+// relaxation, huge costs included; and every fact's credited achiever really adds it at that
+// cost. (LM-cut's incremental hmax with effect sets: lmcut_test.cpp.)
 
 #include <gtest/gtest.h>
 
@@ -20,41 +20,6 @@ namespace {
 using detail::Combine;
 using detail::RelaxedExploration;
 using detail::RelaxedTask;
-
-// A random task plus copies of some operators with the same preconditions and cost (so that
-// they merge) and with add effects either fresh or copied from another operator (so that
-// effect sets are shared across different precondition sets).
-GroundTask task_with_shared_structure(std::mt19937& rng, int max_cost) {
-  GroundTask t = testing::random_task(rng, 8 + rng() % 8, 10 + rng() % 14, max_cost);
-  const std::size_t n = t.operators.size();
-  const auto facts = static_cast<FactId>(t.num_facts());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (rng() % 2) continue;
-    GroundOperator copy = t.operators[i];
-    copy.name += "-twin";
-    std::vector<FactId> adds;
-    if (rng() % 2) {
-      const auto& other = t.operators[rng() % n].add_effects;
-      adds.assign(other.begin(), other.end());
-    } else {
-      for (FactId f = 0; f < facts; ++f)
-        if (rng() % 5 == 0) adds.push_back(f);
-    }
-    std::vector<FactId> deletes;
-    for (FactId f : copy.delete_effects)
-      if (!std::binary_search(adds.begin(), adds.end(), f)) deletes.push_back(f);
-    copy.add_effects = adds;
-    copy.delete_effects = deletes;
-    t.operators.push_back(copy);
-    // Sometimes the twin also shares its adds with the original (a duplicate effect set).
-    if (rng() % 4 == 0) {
-      GroundOperator again = t.operators[i];
-      again.name += "-again";
-      t.operators.push_back(again);
-    }
-  }
-  return t;
-}
 
 // The credited achiever of every reached fact adds it, and the fact's cost is the achiever's
 // cost plus the sum (Add) or maximum (Max) of its preconditions' costs.
@@ -114,7 +79,7 @@ TEST(RelaxedTask, MergingAndEffectSetsKeepEveryFactCost) {
   std::mt19937 rng(424242);
   int compared = 0;
   for (int round = 0; round < 150; ++round) {
-    const GroundTask task = task_with_shared_structure(rng, round % 3 == 0 ? 1 : 5);
+    const GroundTask task = testing::random_task_with_twins(rng, round % 3 == 0 ? 1 : 5);
     compare_variants<Combine::Add>(task, false, compared);
     compare_variants<Combine::Max>(task, false, compared);
     compare_variants<Combine::Add>(task, true, compared);
@@ -129,7 +94,7 @@ TEST(RelaxedTask, HugeCostsFallBackFromPackedStatesExactly) {
   std::mt19937 rng(5150);
   int compared = 0;
   for (int round = 0; round < 100; ++round) {
-    GroundTask task = task_with_shared_structure(rng, 3);
+    GroundTask task = testing::random_task_with_twins(rng, 3);
     for (auto& o : task.operators) o.cost = (o.cost + 1) * (Cost{1} << 43);
     const RelaxedTask relaxed(task, true);
     RelaxedExploration packed(relaxed), wide(relaxed);
@@ -236,32 +201,6 @@ TEST(RelaxedTask, SatelliteLikeTurningShrinks) {
   const RelaxedTask unshared(chain, true);
   EXPECT_EQ(unshared.num_ops, chain.operators.size() + 1);
   EXPECT_FALSE(unshared.use_effect_sets);
-}
-
-TEST(RelaxedTask, IncrementalHmaxWithEffectSetsEqualsExploringAgain) {
-  std::mt19937 rng(99);
-  int reductions = 0;
-  for (int round = 0; round < 300; ++round) {
-    const GroundTask task = task_with_shared_structure(rng, 4);
-    RelaxedTask relaxed(task, false);
-    relaxed.use_effect_sets = true;
-    RelaxedExploration incremental(relaxed), full(relaxed);
-    const auto bits = testing::bits_of(task, testing::initial(task));
-    std::vector<Cost> cost = relaxed.cost;
-    incremental.explore<Combine::Max, true>(bits.data(), cost.data(), false);
-    for (int step = 0; step < 3; ++step) {
-      std::vector<std::uint32_t> ops;
-      for (std::uint32_t op = 0; op < relaxed.num_ops; ++op)
-        if (incremental.op_fired(op) && cost[op] > 0 && rng() % 3 == 0) ops.push_back(op);
-      for (std::uint32_t op : ops) cost[op] -= 1 + static_cast<Cost>(rng() % cost[op]);
-      incremental.reduce_max(ops, cost.data());
-      full.explore<Combine::Max, true>(bits.data(), cost.data(), false);
-      ++reductions;
-      for (std::uint32_t f = 0; f < relaxed.num_facts; ++f)
-        ASSERT_EQ(incremental.fact_cost(f), full.fact_cost(f)) << "round " << round;
-    }
-  }
-  EXPECT_EQ(reductions, 900);
 }
 
 }  // namespace

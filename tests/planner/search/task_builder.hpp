@@ -2,6 +2,7 @@
 // Hand-built GroundTasks for the search unit tests, plus brute-force references: explicit
 // state-space Dijkstra and plan checking, written independently of the code under test.
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <queue>
@@ -170,6 +171,41 @@ inline GroundTask random_task(std::mt19937& rng, std::size_t facts, std::size_t 
       t.negative_goal.push_back(f);
   }
   t.has_action_costs = max_cost != 1;
+  return t;
+}
+
+// A random task plus copies of some operators with the same preconditions and cost (so that
+// they merge) and with add effects either fresh or copied from another operator (so that
+// effect sets are shared across different precondition sets).
+inline GroundTask random_task_with_twins(std::mt19937& rng, int max_cost) {
+  GroundTask t = random_task(rng, 8 + rng() % 8, 10 + rng() % 14, max_cost);
+  const std::size_t n = t.operators.size();
+  const auto facts = static_cast<FactId>(t.num_facts());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (rng() % 2) continue;
+    GroundOperator copy = t.operators[i];
+    copy.name += "-twin";
+    std::vector<FactId> adds;
+    if (rng() % 2) {
+      const auto& other = t.operators[rng() % n].add_effects;
+      adds.assign(other.begin(), other.end());
+    } else {
+      for (FactId f = 0; f < facts; ++f)
+        if (rng() % 5 == 0) adds.push_back(f);
+    }
+    std::vector<FactId> deletes;
+    for (FactId f : copy.delete_effects)
+      if (!std::binary_search(adds.begin(), adds.end(), f)) deletes.push_back(f);
+    copy.add_effects = adds;
+    copy.delete_effects = deletes;
+    t.operators.push_back(copy);
+    // Sometimes the twin also shares its adds with the original (a duplicate effect set).
+    if (rng() % 4 == 0) {
+      GroundOperator again = t.operators[i];
+      again.name += "-again";
+      t.operators.push_back(again);
+    }
+  }
   return t;
 }
 
