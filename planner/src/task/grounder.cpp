@@ -553,7 +553,7 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
   }
   auto groups = verified_mutex_groups(task_, result, fact_atoms);
   remove_operators_needing_mutex_facts(result, groups);
-  result.mutex_groups = disjoint_mutex_groups(std::move(groups), result.num_facts());
+  result.mutex_groups = disjoint_mutex_groups(groups, result.num_facts());
   if (statistics) {
     statistics->fluent_facts = result.fact_names.size();
     statistics->operators = result.operators.size();

@@ -161,9 +161,4 @@ std::size_t remove_operators_needing_mutex_facts(GroundTask& task,
   return removed;
 }
 
-std::vector<std::vector<FactId>> synthesize_mutex_groups(
-    const LiftedTask& lifted, const GroundTask& task, const std::vector<GroundAtom>& fact_atoms) {
-  return disjoint_mutex_groups(verified_mutex_groups(lifted, task, fact_atoms), task.num_facts());
-}
-
 }  // namespace lookahead::planner

@@ -22,6 +22,7 @@
 namespace lookahead::planner {
 
 // Every accepted ground group of at least two facts (sorted facts; groups may overlap).
+// `fact_atoms[f]` is the lifted atom of fact f of `task`, grounded from `lifted`.
 std::vector<std::vector<FactId>> verified_mutex_groups(const LiftedTask& lifted,
                                                        const GroundTask& task,
                                                        const std::vector<GroundAtom>& fact_atoms);
@@ -30,17 +31,11 @@ std::vector<std::vector<FactId>> verified_mutex_groups(const LiftedTask& lifted,
 std::vector<std::vector<FactId>> disjoint_mutex_groups(
     const std::vector<std::vector<FactId>>& groups, std::size_t num_facts);
 
-// Both steps: the contract of GroundTask::mutex_groups.
-// `fact_atoms[f]` is the lifted atom of fact f of `task`, grounded from `lifted`.
 // Removes the operators that require two facts of one group (from verified_mutex_groups, so
 // at most one of them is ever true): they can never be applied, yet the delete relaxation
 // would use them. Keeps the others in order; returns how many were removed. (Scanalyzer
-// p03 of pddl/ipc-extra: 36,280 of 61,760 operators; none in benchmarks/ipc.)
+// p03 of pddl/ipc-extra: 36,280 of 61,760 operators; blocks: stack(x, x), unstack(x, x).)
 std::size_t remove_operators_needing_mutex_facts(GroundTask& task,
                                                  const std::vector<std::vector<FactId>>& groups);
-
-std::vector<std::vector<FactId>> synthesize_mutex_groups(const LiftedTask& lifted,
-                                                         const GroundTask& task,
-                                                         const std::vector<GroundAtom>& fact_atoms);
 
 }  // namespace lookahead::planner

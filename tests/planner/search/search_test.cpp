@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <random>
+#include <utility>
 
 #include "task_builder.hpp"
 
@@ -266,18 +267,26 @@ GroundTask counter(int n) {
   return b.build();
 }
 
+// The result of a search with a time limit, and the wall-clock seconds it took.
+std::pair<SearchResult, double> search_with_time_limit(const GroundTask& task, SearchAlgorithm a,
+                                                       HeuristicKind h,
+                                                       std::chrono::milliseconds limit) {
+  SearchOptions o;
+  o.algorithm = a;
+  o.heuristic = h;
+  o.time_limit = limit;
+  const auto start = std::chrono::steady_clock::now();
+  SearchResult r = search(task, o);
+  return {std::move(r),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+}
+
 TEST(Search, TimeLimitIsHonoured) {
   const GroundTask task = counter(40);
   for (auto a :
        {SearchAlgorithm::BreadthFirst, SearchAlgorithm::AStar, SearchAlgorithm::LazyGreedy}) {
-    SearchOptions o;
-    o.algorithm = a;
-    o.heuristic = HeuristicKind::Blind;
-    o.time_limit = std::chrono::milliseconds(200);
-    const auto start = std::chrono::steady_clock::now();
-    const SearchResult r = search(task, o);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto [r, seconds] =
+        search_with_time_limit(task, a, HeuristicKind::Blind, std::chrono::milliseconds(200));
     EXPECT_EQ(r.status, SearchStatus::OutOfTime) << to_string(a);
     EXPECT_LT(seconds, 1.5) << to_string(a);
     EXPECT_GT(r.statistics.expanded, 100u);
@@ -304,17 +313,11 @@ TEST(Search, TimeLimitIsHonouredInsideWideExpansions) {
   // to seconds, build-dependent); limits looked at only between expansions overshot 100 ms
   // by seconds.
   const GroundTask task = wide(3000);
-  for (auto a : {SearchAlgorithm::EagerGreedy, SearchAlgorithm::AStar,
-                 SearchAlgorithm::WeightedAStar, SearchAlgorithm::LazyGreedy,
-                 SearchAlgorithm::EnforcedHillClimbing}) {
-    SearchOptions o;
-    o.algorithm = a;
-    o.heuristic = HeuristicKind::FF;
-    o.time_limit = std::chrono::milliseconds(100);
-    const auto start = std::chrono::steady_clock::now();
-    const SearchResult r = search(task, o);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (auto a :
+       {SearchAlgorithm::EagerGreedy, SearchAlgorithm::AStar, SearchAlgorithm::WeightedAStar,
+        SearchAlgorithm::LazyGreedy, SearchAlgorithm::EnforcedHillClimbing}) {
+    const auto [r, seconds] =
+        search_with_time_limit(task, a, HeuristicKind::FF, std::chrono::milliseconds(100));
     EXPECT_EQ(r.status, SearchStatus::OutOfTime) << to_string(a);
     EXPECT_LT(seconds, 1.0) << to_string(a);
   }
