@@ -33,6 +33,7 @@ if(LOOKAHEAD_BUILD_ROBOT)
   find_package(NLopt REQUIRED)
 endif()
 
+add_subdirectory(support)
 add_subdirectory(grammar)
 add_subdirectory(planner)
 if(LOOKAHEAD_BUILD_ROBOT)

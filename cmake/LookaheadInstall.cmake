@@ -9,7 +9,7 @@ install(TARGETS lookahead_options ${install_targets} EXPORT LookaheadTargets
 if(install_programs)
   install(TARGETS ${install_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-foreach(lib grammar planner robot executor)
+foreach(lib support grammar planner robot executor)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${lib}/include)
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/${lib}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   endif()
