@@ -75,7 +75,7 @@ std::string format_location(const SourceLocation& location) {
 }
 
 void Checker::error(const SourceLocation& location, std::string message) {
-  out_->push_back(Diagnostic{Severity::Error, location, std::move(message)});
+  out_->push_back(make_error(DiagnosticKind::Semantic, location, std::move(message)));
 }
 
 void Checker::require(const SourceLocation& location,
@@ -85,8 +85,10 @@ void Checker::require(const SourceLocation& location,
   }
   const std::string name = *requirements.begin();
   if (!reported_requirements_.insert(name).second) return;
-  out_->push_back(Diagnostic{options_.strict ? Severity::Error : Severity::Warning, location,
-                             what + " used but requirement " + name + " not declared"});
+  Diagnostic diagnostic = make_error(DiagnosticKind::Semantic, location,
+                                     what + " used but requirement " + name + " not declared");
+  diagnostic.severity = options_.strict ? Severity::Error : Severity::Warning;
+  out_->push_back(std::move(diagnostic));
 }
 
 void Checker::declare_requirements(const std::vector<ast::Requirement>& requirements) {

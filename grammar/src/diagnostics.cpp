@@ -13,7 +13,32 @@ std::string summary(const std::vector<Diagnostic>& diagnostics) {
   return diagnostics.empty() ? "invalid PDDL" : render(diagnostics.front(), {});
 }
 
+std::vector<Diagnostic> one(Diagnostic diagnostic) {
+  std::vector<Diagnostic> diagnostics;
+  diagnostics.push_back(std::move(diagnostic));
+  return diagnostics;
+}
+
 }  // namespace
+
+const char* to_string(DiagnosticKind kind) {
+  switch (kind) {
+    case DiagnosticKind::Syntax: return "syntax";
+    case DiagnosticKind::Semantic: return "semantic";
+    case DiagnosticKind::Unsupported: return "unsupported";
+    case DiagnosticKind::Unreadable: return "unreadable";
+    case DiagnosticKind::Limit: return "limit";
+  }
+  return "syntax";
+}
+
+Diagnostic make_error(DiagnosticKind kind, SourceLocation location, std::string message) {
+  Diagnostic diagnostic;
+  diagnostic.location = std::move(location);
+  diagnostic.message = std::move(message);
+  diagnostic.kind = kind;
+  return diagnostic;
+}
 
 std::string render(const Diagnostic& diagnostic, std::string_view source) {
   std::string out;
@@ -67,6 +92,9 @@ ParseError::ParseError(std::vector<Diagnostic> diagnostics)
     diagnostics_.push_back(Diagnostic{Severity::Error, {}, "invalid PDDL"});
   }
 }
+
+ParseError::ParseError(DiagnosticKind kind, SourceLocation location, std::string message)
+    : ParseError(one(make_error(kind, std::move(location), std::move(message)))) {}
 
 const Diagnostic& ParseError::first() const {
   for (const auto& d : diagnostics_) {

@@ -2,14 +2,12 @@
 // AST, semantic checks. No Spirit parser code is compiled here (see x3/parser.cpp).
 
 #include <cctype>
-#include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "line_index.hpp"
 #include "lookahead/grammar/parser.hpp"
+#include "lookahead/support/input_file.hpp"
 #include "prepass.hpp"
 #include "x3/convert.hpp"
 #include "x3/parse_tree.hpp"
@@ -19,13 +17,12 @@ namespace lookahead::grammar {
 namespace {
 
 [[noreturn]] void fail(const detail::LineIndex& lines, std::size_t offset, const std::string& file,
-                       std::string message) {
-  throw ParseError({Diagnostic{Severity::Error, lines.locate(offset, file), std::move(message)}});
+                       std::string message, DiagnosticKind kind = DiagnosticKind::Syntax) {
+  throw ParseError(kind, lines.locate(offset, file), std::move(message));
 }
 
 // Valid PDDL outside the supported fragment that the grammar has no rule for: a syntax
-// error at one of these tokens is reported as "not supported: ..." instead (the programs
-// map that prefix to their "unsupported" exit code).
+// error at one of these tokens is reported as "not supported: ..." of kind Unsupported.
 std::optional<std::string> unsupported_construct(std::string_view rest) {
   std::size_t length = 0;
   while (length < rest.size() && length < 32 && std::strchr("() \t\r\n;", rest[length]) == nullptr)
@@ -66,7 +63,10 @@ std::optional<std::string> bad_name_character(std::string_view text, std::size_t
 template <typename Tree, typename Parse>
 auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
   const detail::LineIndex lines(text);
-  if (auto error = detail::lexical_prepass(text)) fail(lines, error->offset, file, error->message);
+  if (auto error = detail::lexical_prepass(text)) {
+    fail(lines, error->offset, file, error->message,
+         error->over_limit ? DiagnosticKind::Limit : DiagnosticKind::Syntax);
+  }
   const syntax::Iterator first = text.data();
   const syntax::Iterator last = text.data() + text.size();
   syntax::ErrorHandler handler(first, last);
@@ -79,7 +79,7 @@ auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
       // after it; the message points at the keyword.
       const std::size_t at = offset < text.size() && text[offset] == '(' ? offset + 1 : offset;
       if (auto construct = unsupported_construct(text.substr(at))) {
-        fail(lines, at, file, "not supported: " + *construct);
+        fail(lines, at, file, "not supported: " + *construct, DiagnosticKind::Unsupported);
       }
       if (auto character = bad_name_character(text, offset)) fail(lines, offset, file, *character);
     }
@@ -93,20 +93,6 @@ bool has_error(const std::vector<Diagnostic>& diagnostics) {
     if (d.severity == Severity::Error) return true;
   }
   return false;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ParseError({Diagnostic{Severity::Error, SourceLocation{path, 0, 0},
-                                 std::string("cannot open file: ") + std::strerror(errno)}});
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) {
-    throw ParseError({Diagnostic{Severity::Error, SourceLocation{path, 0, 0}, "cannot read file"}});
-  }
-  return std::move(buffer).str();
 }
 
 }  // namespace
@@ -135,14 +121,34 @@ ParsedProblem parse_problem(std::string_view text, const std::string& file,
   return result;
 }
 
+// Through the guarded reader: a missing file, a directory, a device or a FIFO is Unreadable,
+// a file over the size cap is a Limit, both at line 0 of the file.
+std::string read_source_file(const std::string& path) {
+  try {
+    return support::read_input_file(path);
+  } catch (const support::InputFileError& error) {
+    std::string reason = error.what();
+    const std::string prefix = path + ": ";
+    if (reason.rfind(prefix, 0) == 0) reason.erase(0, prefix.size());
+    const auto problem = error.problem();
+    const bool not_opened = problem == support::InputFileProblem::NotFound ||
+                            problem == support::InputFileProblem::Unreadable;
+    throw ParseError(problem == support::InputFileProblem::TooLarge ? DiagnosticKind::Limit
+                                                                     : DiagnosticKind::Unreadable,
+                     SourceLocation{path, 0, 0},
+                     not_opened ? "cannot read file (cannot open file: " + reason + ")"
+                                : "cannot read file: " + reason);
+  }
+}
+
 ParsedDomain parse_domain_file(const std::string& path, const ParseOptions& options) {
-  const std::string text = read_file(path);
+  const std::string text = read_source_file(path);
   return parse_domain(text, path, options);
 }
 
 ParsedProblem parse_problem_file(const std::string& path, const ast::Domain& domain,
                                  const ParseOptions& options) {
-  const std::string text = read_file(path);
+  const std::string text = read_source_file(path);
   return parse_problem(text, path, domain, options);
 }
 

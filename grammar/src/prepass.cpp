@@ -112,7 +112,8 @@ std::optional<LexicalError> lexical_prepass(std::string_view text) {
         any_token = true;
         if (open.size() >= kMaxNestingDepth) {
           return LexicalError{
-              i, "parentheses nested deeper than " + std::to_string(kMaxNestingDepth) + " levels"};
+              i, "parentheses nested deeper than " + std::to_string(kMaxNestingDepth) + " levels",
+              true};
         }
         open.push_back(i);
         break;

@@ -22,6 +22,7 @@ inline constexpr std::size_t kMaxNestingDepth = 512;
 struct LexicalError {
   std::size_t offset = 0;
   std::string message;
+  bool over_limit = false;  // the nesting depth limit, not a syntax error
 };
 
 std::optional<LexicalError> lexical_prepass(std::string_view text);

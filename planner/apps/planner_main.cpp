@@ -24,6 +24,7 @@
 
 #include "embedded_default.hpp"
 #include "lookahead/grammar/parser.hpp"
+#include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
 
 namespace po = boost::program_options;
@@ -70,103 +71,26 @@ exit codes:
 
 using Clock = std::chrono::steady_clock;
 
-// An input problem: an exit code in 30-39 and what to print.
-struct InputFailure {
+// The exit code and statistics status of each kind of input error: the one place where a
+// diagnostic's kind becomes an exit code.
+struct InputErrorExit {
+  grammar::DiagnosticKind kind;
   int code;
-  std::vector<grammar::Diagnostic> diagnostics;
-  std::string message;  // when there are no diagnostics
+  const char* status;
+};
+constexpr InputErrorExit kInputErrorExits[] = {
+    {grammar::DiagnosticKind::Syntax, kSyntaxError, "syntax-error"},
+    {grammar::DiagnosticKind::Semantic, kSemanticError, "semantic-error"},
+    {grammar::DiagnosticKind::Unsupported, kUnsupported, "unsupported"},
+    {grammar::DiagnosticKind::Unreadable, kUnreadable, "unreadable"},
+    {grammar::DiagnosticKind::Limit, kSyntaxError, "input-limit"},
 };
 
-// Source texts by file label, for rendering diagnostics with the source line.
-std::map<std::string, std::string> g_sources;
-
-void print_diagnostics(const std::vector<grammar::Diagnostic>& diagnostics) {
-  for (const auto& diagnostic : diagnostics) {
-    auto it = g_sources.find(diagnostic.location.file);
-    std::cerr << grammar::render(diagnostic, it == g_sources.end() ? std::string_view{}
-                                                                   : std::string_view{it->second});
+const InputErrorExit& input_error_exit(grammar::DiagnosticKind kind) {
+  for (const auto& entry : kInputErrorExits) {
+    if (entry.kind == kind) return entry;
   }
-}
-
-bool has_error(const std::vector<grammar::Diagnostic>& diagnostics) {
-  for (const auto& d : diagnostics) {
-    if (d.severity == grammar::Severity::Error) return true;
-  }
-  return false;
-}
-
-// One located error (built field by field: gcc 12 reports a false -Wmaybe-uninitialized
-// for brace-initialised Diagnostics in initializer lists).
-std::vector<grammar::Diagnostic> one_error(const std::string& file, const std::string& message) {
-  grammar::Diagnostic diagnostic;
-  diagnostic.location.file = file;
-  diagnostic.message = message;
-  std::vector<grammar::Diagnostic> result;
-  result.push_back(std::move(diagnostic));
-  return result;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputFailure{kUnreadable, one_error(path, "cannot read file"), {}};
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputFailure{kUnreadable, one_error(path, "cannot read file"), {}};
-  return buffer.str();
-}
-
-// A parse error; constructs the grammar knows but the planner does not handle (durative
-// actions, derived predicates, ...) are reported as unsupported rather than as syntax.
-InputFailure syntax_failure(const grammar::ParseError& error) {
-  const bool unsupported = error.first().message.rfind("not supported", 0) == 0;
-  return InputFailure{unsupported ? kUnsupported : kSyntaxError, error.diagnostics(), {}};
-}
-
-grammar::ast::Domain parse_domain(const std::string& text, const std::string& label,
-                                  const grammar::ParseOptions& options,
-                                  std::vector<grammar::Diagnostic>& warnings) {
-  g_sources[label] = text;
-  grammar::ast::Domain domain;
-  try {
-    domain = grammar::parse_domain_syntax(text, label);
-  } catch (const grammar::ParseError& error) {
-    throw syntax_failure(error);
-  }
-  auto diagnostics = grammar::check_domain(domain, options);
-  if (has_error(diagnostics)) throw InputFailure{kSemanticError, diagnostics, {}};
-  warnings.insert(warnings.end(), diagnostics.begin(), diagnostics.end());
-  return domain;
-}
-
-grammar::ast::Problem parse_problem(const std::string& text, const std::string& label,
-                                    const grammar::ast::Domain& domain,
-                                    const grammar::ParseOptions& options,
-                                    std::vector<grammar::Diagnostic>& warnings) {
-  g_sources[label] = text;
-  grammar::ast::Problem problem;
-  try {
-    problem = grammar::parse_problem_syntax(text, label);
-  } catch (const grammar::ParseError& error) {
-    throw syntax_failure(error);
-  }
-  auto diagnostics = grammar::check_problem(problem, domain, options);
-  if (has_error(diagnostics)) throw InputFailure{kSemanticError, diagnostics, {}};
-  warnings.insert(warnings.end(), diagnostics.begin(), diagnostics.end());
-  return problem;
-}
-
-planner::PlanningProblem load(const std::string& domain_path, const std::string& problem_path,
-                              const grammar::ParseOptions& options, bool embedded = false) {
-  const auto start = Clock::now();
-  planner::PlanningProblem result;
-  const std::string domain_text =
-      embedded ? std::string(lookahead::embedded::kDomain) : read_text(domain_path);
-  const std::string problem_text =
-      embedded ? std::string(lookahead::embedded::kProblem) : read_text(problem_path);
-  result.domain = parse_domain(domain_text, domain_path, options, result.warnings);
-  result.problem = parse_problem(problem_text, problem_path, result.domain, options, result.warnings);
-  result.parse_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return result;
+  return kInputErrorExits[0];
 }
 
 // ---------------------------------------------------------------------------------------
@@ -307,14 +231,21 @@ int run_check(const std::vector<std::string>& arguments) {
   }
   grammar::ParseOptions parse_options;
   parse_options.strict = vm.count("strict") > 0;
-  std::vector<grammar::Diagnostic> warnings;
-  const auto domain = parse_domain(read_text(files[0]), files[0], parse_options, warnings);
+  const planner::PlanningProblem loaded = files.size() == 2
+                                              ? planner::load_files(files[0], files[1], parse_options)
+                                              : planner::load_domain_file(files[0], parse_options);
+  try {
+    planner::translate(loaded.domain, loaded.problem);  // what solve refuses, check refuses
+  } catch (const grammar::ParseError& error) {
+    throw planner::LoadError(error, loaded.sources);
+  }
+  const auto& domain = loaded.domain;
   std::ostringstream summary;
   summary << "ok: domain " << domain.name << " (" << domain.types.size() << " types, "
           << domain.constants.size() << " constants, " << domain.predicates.size()
           << " predicates, " << domain.actions.size() << " actions)";
   if (files.size() == 2) {
-    const auto problem = parse_problem(read_text(files[1]), files[1], domain, parse_options, warnings);
+    const auto& problem = loaded.problem;
     std::size_t atoms = 0;
     for (const auto& element : problem.init) {
       if (element.kind == grammar::ast::InitElement::Kind::Atom) ++atoms;
@@ -322,7 +253,7 @@ int run_check(const std::vector<std::string>& arguments) {
     summary << ", problem " << problem.name << " (" << problem.objects.size() << " objects, "
             << atoms << " init atoms)";
   }
-  print_diagnostics(warnings);
+  std::cerr << loaded.sources.render(loaded.warnings);
   std::cout << summary.str() << '\n';
   return kSolved;
 }
@@ -340,16 +271,9 @@ int run_validate(const std::vector<std::string>& arguments) {
   }
   grammar::ParseOptions parse_options;
   parse_options.strict = vm.count("strict") > 0;
-  const auto problem = load(files[0], files[1], parse_options);
-  print_diagnostics(problem.warnings);
-  const std::string plan_text = read_text(files[2]);
-  g_sources[files[2]] = plan_text;
-  std::vector<planner::PlanStep> steps;
-  try {
-    steps = planner::parse_ipc_plan(plan_text, files[2]);
-  } catch (const grammar::ParseError& error) {
-    throw InputFailure{kSyntaxError, error.diagnostics(), {}};
-  }
+  const auto problem = planner::load_files(files[0], files[1], parse_options);
+  std::cerr << problem.sources.render(problem.warnings);
+  const std::vector<planner::PlanStep> steps = planner::load_plan_file(files[2]);
   const auto result = planner::validate(problem, steps);
   if (!result.valid) {
     std::cout << "invalid plan: " << result.message << '\n';
@@ -449,12 +373,14 @@ int run_solve(const std::vector<std::string>& arguments) {
 #endif
   }
 
-  const bool embedded = files.empty();
-  const auto problem = embedded ? load(lookahead::embedded::kDomainLabel,
-                                       lookahead::embedded::kProblemLabel,
-                                       grammar::ParseOptions{vm.count("strict") > 0}, true)
-                                : load(files[0], files[1], grammar::ParseOptions{vm.count("strict") > 0});
-  print_diagnostics(problem.warnings);
+  const grammar::ParseOptions parse_options{vm.count("strict") > 0};
+  const auto problem =
+      files.empty() ? planner::load_strings(std::string(lookahead::embedded::kDomain),
+                                            std::string(lookahead::embedded::kProblem), parse_options,
+                                            lookahead::embedded::kDomainLabel,
+                                            lookahead::embedded::kProblemLabel)
+                    : planner::load_files(files[0], files[1], parse_options);
+  std::cerr << problem.sources.render(problem.warnings);
   {
     std::lock_guard lock(g_stats_mutex);
     g_stats.parse = problem.parse_seconds;
@@ -466,8 +392,7 @@ int run_solve(const std::vector<std::string>& arguments) {
   try {
     task = planner::ground(problem, &grounding);
   } catch (const grammar::ParseError& error) {
-    const bool is_unsupported = error.first().message.rfind("not supported", 0) == 0;
-    throw InputFailure{is_unsupported ? kUnsupported : kSemanticError, error.diagnostics(), {}};
+    throw planner::LoadError(error, problem.sources);
   }
   {
     std::lock_guard lock(g_stats_mutex);
@@ -570,19 +495,14 @@ int main(int argc, char** argv) {
     if (command == "validate") return run_validate(arguments);
     std::cerr << "planner: unknown command '" << command << "'\n" << kUsage;
     return kUsageError;
-  } catch (const InputFailure& failure) {
-    print_diagnostics(failure.diagnostics);
-    if (!failure.message.empty()) std::cerr << "planner: " << failure.message << '\n';
-    const char* status = failure.code == kSyntaxError     ? "syntax-error"
-                         : failure.code == kUnsupported   ? "unsupported"
-                         : failure.code == kUnreadable    ? "unreadable"
-                                                          : "semantic-error";
-    return finish(status, failure.code);
+  } catch (const planner::LoadError& error) {
+    std::cerr << error.sources().render(error.diagnostics());
+    const auto& exit = input_error_exit(error.kind());
+    return finish(exit.status, exit.code);
   } catch (const grammar::ParseError& error) {
-    print_diagnostics(error.diagnostics());
-    const bool is_unsupported = error.first().message.rfind("not supported", 0) == 0;
-    return finish(is_unsupported ? "unsupported" : "semantic-error",
-                  is_unsupported ? kUnsupported : kSemanticError);
+    for (const auto& diagnostic : error.diagnostics()) std::cerr << grammar::render(diagnostic, {});
+    const auto& exit = input_error_exit(error.kind());
+    return finish(exit.status, exit.code);
   } catch (const po::error& error) {
     std::cerr << "planner " << command << ": " << error.what() << '\n';
     return finish("usage-error", kUsageError);

@@ -28,12 +28,7 @@ std::vector<PlanStep> parse_ipc_plan(const std::string& text, const std::string&
   std::size_t line_start = 0;
   auto error = [&](std::size_t at, const std::string& message) {
     grammar::SourceLocation location{file, line, static_cast<std::uint32_t>(at - line_start + 1)};
-    grammar::Diagnostic diagnostic;
-    diagnostic.location = location;
-    diagnostic.message = message;
-    std::vector<grammar::Diagnostic> diagnostics;
-    diagnostics.push_back(std::move(diagnostic));
-    throw grammar::ParseError(std::move(diagnostics));
+    throw grammar::ParseError(grammar::DiagnosticKind::Syntax, location, message);
   };
   auto is_space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
   std::size_t i = 0;

@@ -1,4 +1,4 @@
-// The embedding API: loading, building problems in code, grounding and solving.
+// The embedding API: building problems in code, grounding and solving.
 
 #include "lookahead/planner/planner.hpp"
 
@@ -71,34 +71,6 @@ grammar::ast::Atom make_atom(const AtomSpec& spec) {
 
 }  // namespace
 
-PlanningProblem load_files(const std::string& domain_path, const std::string& problem_path,
-                           const grammar::ParseOptions& options) {
-  const auto start = Clock::now();
-  PlanningProblem result;
-  auto domain = grammar::parse_domain_file(domain_path, options);
-  auto problem = grammar::parse_problem_file(problem_path, domain.domain, options);
-  result.domain = std::move(domain.domain);
-  result.problem = std::move(problem.problem);
-  result.warnings = std::move(domain.warnings);
-  result.warnings.insert(result.warnings.end(), problem.warnings.begin(), problem.warnings.end());
-  result.parse_seconds = seconds_since(start);
-  return result;
-}
-
-PlanningProblem load_strings(const std::string& domain_text, const std::string& problem_text,
-                             const grammar::ParseOptions& options) {
-  const auto start = Clock::now();
-  PlanningProblem result;
-  auto domain = grammar::parse_domain(domain_text, "<domain>", options);
-  auto problem = grammar::parse_problem(problem_text, "<problem>", domain.domain, options);
-  result.domain = std::move(domain.domain);
-  result.problem = std::move(problem.problem);
-  result.warnings = std::move(domain.warnings);
-  result.warnings.insert(result.warnings.end(), problem.warnings.begin(), problem.warnings.end());
-  result.parse_seconds = seconds_since(start);
-  return result;
-}
-
 PlanningProblem make_problem(const grammar::ast::Domain& domain, const std::string& name,
                              const std::vector<ObjectSpec>& objects,
                              const std::vector<AtomSpec>& init, const std::vector<AtomSpec>& goal) {
@@ -118,11 +90,8 @@ PlanningProblem make_problem(const grammar::ast::Domain& domain, const std::stri
   }
   for (const auto& spec : init) {
     if (spec.negated) {
-      grammar::Diagnostic diagnostic;
-      diagnostic.message = "a negated atom cannot be in the init: " + spec.predicate;
-      std::vector<grammar::Diagnostic> diagnostics;
-      diagnostics.push_back(std::move(diagnostic));
-      throw grammar::ParseError(std::move(diagnostics));
+      throw grammar::ParseError(grammar::DiagnosticKind::Semantic, {},
+                                "a negated atom cannot be in the init: " + spec.predicate);
     }
     ast::InitElement element;
     element.kind = ast::InitElement::Kind::Atom;

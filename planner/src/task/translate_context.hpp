@@ -25,9 +25,9 @@ struct Context {
   std::unordered_map<std::string, std::uint32_t> scope;
 };
 
-// Throws a ParseError with one error at `location`.
+// Throws a ParseError with one Semantic error at `location`.
 [[noreturn]] void fail(const grammar::SourceLocation& location, const std::string& message);
-// "not supported: <construct>".
+// An Unsupported error "not supported: <construct>".
 [[noreturn]] void unsupported(const grammar::SourceLocation& location, const std::string& construct);
 
 // translate_types.cpp

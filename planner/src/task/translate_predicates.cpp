@@ -5,17 +5,12 @@
 namespace lookahead::planner::translation {
 
 void fail(const grammar::SourceLocation& location, const std::string& message) {
-  // Built field by field: gcc 12 warns (falsely) on a braced Diagnostic in an init list.
-  grammar::Diagnostic diagnostic;
-  diagnostic.location = location;
-  diagnostic.message = message;
-  std::vector<grammar::Diagnostic> diagnostics;
-  diagnostics.push_back(std::move(diagnostic));
-  throw grammar::ParseError(std::move(diagnostics));
+  throw grammar::ParseError(grammar::DiagnosticKind::Semantic, location, message);
 }
 
 void unsupported(const grammar::SourceLocation& location, const std::string& construct) {
-  fail(location, "not supported: " + construct);
+  throw grammar::ParseError(grammar::DiagnosticKind::Unsupported, location,
+                            "not supported: " + construct);
 }
 
 void translate_predicates(const ast::Domain& domain, Context& context) {

@@ -44,7 +44,11 @@ ParsedDomain parse_domain(std::string_view text, const std::string& file,
 ParsedProblem parse_problem(std::string_view text, const std::string& file,
                             const ast::Domain& domain, const ParseOptions& options = {});
 
-// Read the file and parse it; a file that cannot be read is a ParseError at line 0.
+// Read the file (through support::read_input_file: regular files only, size cap) and parse
+// it; a file that cannot be read is a ParseError of kind Unreadable (Limit when over the cap)
+// at line 0.
+// The guarded read alone (for callers that keep the text, e.g. for caret lines).
+std::string read_source_file(const std::string& path);
 ParsedDomain parse_domain_file(const std::string& path, const ParseOptions& options = {});
 ParsedProblem parse_problem_file(const std::string& path, const ast::Domain& domain,
                                  const ParseOptions& options = {});

@@ -7,9 +7,12 @@
 //   auto result = lookahead::planner::solve(problem, options);
 //   if (result.status == SearchStatus::Solved) std::cout << to_ipc_plan(result.plan);
 //
-// Errors in the input (syntax, semantics, unsupported constructs) are thrown as
-// grammar::ParseError carrying located diagnostics.
+// Errors in the input are thrown as grammar::ParseError carrying located diagnostics with a
+// kind (syntax, semantic, unsupported, unreadable, limit; see grammar/diagnostics.hpp). The
+// loaders throw LoadError, a ParseError that also keeps the texts read, so that a program can
+// render the source line and caret of each error.
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,18 +25,51 @@
 
 namespace lookahead::planner {
 
+// The texts a task was read from, by file label, for the source line and caret under each
+// rendered diagnostic. Empty for a problem built in code.
+class SourceTexts {
+ public:
+  void add(const std::string& file, std::string text);
+  // grammar::render with the text of the file the diagnostic points into (when known).
+  std::string render(const grammar::Diagnostic& diagnostic) const;
+  std::string render(const std::vector<grammar::Diagnostic>& diagnostics) const;
+
+ private:
+  std::map<std::string, std::string> texts_;
+};
+
+// Thrown by the loaders: the ParseError of the file that failed, and the texts read so far.
+class LoadError : public grammar::ParseError {
+ public:
+  LoadError(const grammar::ParseError& error, SourceTexts sources)
+      : grammar::ParseError(error), sources_(std::move(sources)) {}
+  const SourceTexts& sources() const { return sources_; }
+
+ private:
+  SourceTexts sources_;
+};
+
 // A parsed and checked domain and problem, with the source texts kept for error rendering.
 struct PlanningProblem {
   grammar::ast::Domain domain;
   grammar::ast::Problem problem;
   std::vector<grammar::Diagnostic> warnings;
+  SourceTexts sources;
   double parse_seconds = 0.0;
 };
 
+// Files are read through the guarded reader (regular files only, size cap). Throw LoadError.
 PlanningProblem load_files(const std::string& domain_path, const std::string& problem_path,
                            const grammar::ParseOptions& options = {});
+// `domain_label` and `problem_label` name the texts in diagnostics.
 PlanningProblem load_strings(const std::string& domain_text, const std::string& problem_text,
-                             const grammar::ParseOptions& options = {});
+                             const grammar::ParseOptions& options = {},
+                             const std::string& domain_label = "<domain>",
+                             const std::string& problem_label = "<problem>");
+// A domain alone (`planner check DOMAIN`): the problem is empty (no objects, no goal) and
+// names the domain, so that translate() checks the domain's actions.
+PlanningProblem load_domain_file(const std::string& domain_path,
+                                 const grammar::ParseOptions& options = {});
 
 // A problem built in code over a parsed domain: objects with their types, true init atoms,
 // and a conjunctive goal of atoms (`negated` for a goal that the atom be false).
@@ -89,6 +125,8 @@ struct Plan {
 std::string to_ipc_plan(const Plan& plan);
 // Reads an IPC plan (comments and blank lines skipped); throws ParseError on bad syntax.
 std::vector<PlanStep> parse_ipc_plan(const std::string& text, const std::string& file);
+// The same from a file, through the guarded reader; throws LoadError (with the plan's text).
+std::vector<PlanStep> load_plan_file(const std::string& path);
 
 // For solve(const PlanningProblem&) the search time limit covers grounding too: the search
 // gets what is left of it after grounding (OutOfTime without searching when nothing is).
