@@ -33,41 +33,61 @@ namespace planner = lookahead::planner;
 
 namespace {
 
-// Exit codes (Fast Downward's ranges).
+// Exit codes: Fast Downward's (driver/returncodes.py) wherever the meaning exists.
 enum ExitCode : int {
   kSolved = 0,
-  kInvalidPlan = 1,
+  kInvalidPlan = 1,            // validate only
+  kUsageError = 2,             // as FD's driver (argparse)
+  kUnsolvableByGrounding = 10,  // FD: TRANSLATE_UNSOLVABLE
   kUnsolvable = 11,
   kExhausted = 12,
   kOutOfMemory = 22,
   kOutOfTime = 23,
-  kInternalError = 30,
-  kSyntaxError = 31,
-  kSemanticError = 32,
-  kUnsupported = 33,
-  kUnreadable = 34,
-  kUsageError = 35,
+  kOutOfMemoryAndTime = 24,
+  kCriticalError = 30,  // FD: TRANSLATE_CRITICAL_ERROR
+  kInputError = 31,     // FD: TRANSLATE_INPUT_ERROR
+  kSearchCriticalError = 32,
+  kUnsupported = 34,  // FD: SEARCH_UNSUPPORTED
 };
 
-const char* kUsage = R"(usage:
+// The one table of exit codes, printed by --help (and copied into the README).
+struct ExitCodeMeaning {
+  int code;
+  const char* meaning;
+};
+constexpr ExitCodeMeaning kExitCodeMeanings[] = {
+    {kSolved, "solved / input ok / plan valid"},
+    {kInvalidPlan, "plan invalid (validate)"},
+    {kUsageError, "bad command line (unknown option, bad option value, wrong file count)"},
+    {kUnsolvableByGrounding, "proved unsolvable by grounding (goal unreachable in the relaxation)"},
+    {kUnsolvable, "proved unsolvable by an exhaustive search"},
+    {kExhausted, "incomplete search exhausted (e.g. enforced hill-climbing gave up)"},
+    {kOutOfMemory, "out of memory (--memory-limit)"},
+    {kOutOfTime, "out of time (--time-limit)"},
+    {kOutOfMemoryAndTime, "out of memory and time (FD's code; a single search reports 22 or 23)"},
+    {kCriticalError, "critical error: internal error, or output that could not be written"},
+    {kInputError, "input error: syntax, semantic, unreadable file or input over a limit"},
+    {kSearchCriticalError, "internal error during the search"},
+    {kUnsupported, "construct not supported by the planner (e.g. or, forall, derived)"},
+};
+
+std::string exit_code_table() {
+  std::string text = "exit codes (Fast Downward's; the finer kind is in the message and in\n"
+                     "--stats-json as error_kind):\n";
+  for (const auto& [code, meaning] : kExitCodeMeanings) {
+    std::string number = std::to_string(code);
+    text += std::string(4 - number.size(), ' ') + number + "  " + meaning + "\n";
+  }
+  return text;
+}
+
+const char* kCommands = R"(usage:
   planner check DOMAIN [PROBLEM] [--strict]
   planner solve [DOMAIN PROBLEM] [options]     (no files: the embedded fruit-stacking task)
   planner validate DOMAIN PROBLEM PLAN [--strict]
-
-exit codes:
-   0  solved / input ok / plan valid
-   1  plan invalid (validate)
-  11  proved unsolvable (the relaxation or an exhaustive search)
-  12  incomplete search exhausted (e.g. enforced hill-climbing gave up)
-  22  out of memory (--memory-limit)
-  23  out of time (--time-limit)
-  30  internal error
-  31  syntax error in an input file
-  32  semantic error (undefined name, wrong arity, type error, strict requirements, ...)
-  33  construct not supported by the planner (e.g. or, forall, conditional effects)
-  34  file not readable
-  35  bad command line
 )";
+
+std::string usage() { return std::string(kCommands) + "\n" + exit_code_table(); }
 
 using Clock = std::chrono::steady_clock;
 
@@ -79,11 +99,11 @@ struct InputErrorExit {
   const char* status;
 };
 constexpr InputErrorExit kInputErrorExits[] = {
-    {grammar::DiagnosticKind::Syntax, kSyntaxError, "syntax-error"},
-    {grammar::DiagnosticKind::Semantic, kSemanticError, "semantic-error"},
+    {grammar::DiagnosticKind::Syntax, kInputError, "syntax-error"},
+    {grammar::DiagnosticKind::Semantic, kInputError, "semantic-error"},
     {grammar::DiagnosticKind::Unsupported, kUnsupported, "unsupported"},
-    {grammar::DiagnosticKind::Unreadable, kUnreadable, "unreadable"},
-    {grammar::DiagnosticKind::Limit, kSyntaxError, "input-limit"},
+    {grammar::DiagnosticKind::Unreadable, kInputError, "unreadable"},
+    {grammar::DiagnosticKind::Limit, kInputError, "input-limit"},
 };
 
 const InputErrorExit& input_error_exit(grammar::DiagnosticKind kind) {
@@ -98,7 +118,8 @@ const InputErrorExit& input_error_exit(grammar::DiagnosticKind kind) {
 
 struct Stats {
   std::string status = "error";
-  int exit_code = kInternalError;
+  std::string error_kind;  // syntax, semantic, unsupported, unreadable, limit, usage, ...
+  int exit_code = kCriticalError;
   std::size_t plan_length = 0;
   planner::Cost plan_cost = 0;
   std::uint64_t expanded = 0, generated = 0, evaluated = 0;
@@ -126,6 +147,7 @@ void write_stats_locked() {
   nlohmann::json json = {
       {"status", g_stats.status},
       {"exit_code", g_stats.exit_code},
+      {"error_kind", g_stats.error_kind},
       {"plan_length", g_stats.plan_length},
       {"plan_cost", g_stats.plan_cost},
       {"expanded", g_stats.expanded},
@@ -145,9 +167,10 @@ void write_stats_locked() {
   if (!out) std::cerr << "planner: cannot write " << g_stats_path << '\n';
 }
 
-int finish(const std::string& status, int code) {
+int finish(const std::string& status, int code, const std::string& error_kind = "") {
   std::lock_guard lock(g_stats_mutex);
   g_stats.status = status;
+  g_stats.error_kind = error_kind;
   g_stats.exit_code = code;
   write_stats_locked();
   return code;
@@ -208,7 +231,7 @@ std::optional<po::variables_map> parse_arguments(const std::vector<std::string>&
   po::variables_map vm;
   po::store(po::command_line_parser(arguments).options(all).positional(positional).run(), vm);
   if (vm.count("help")) {
-    std::cout << kUsage << '\n' << options;
+    std::cout << usage() << '\n' << options;
     return std::nullopt;
   }
   return vm;
@@ -226,7 +249,7 @@ int run_check(const std::vector<std::string>& arguments) {
   const po::variables_map& vm = *parsed;
   const auto files = positional_files(vm);
   if (files.empty() || files.size() > 2) {
-    std::cerr << "planner check: expected DOMAIN [PROBLEM]\n" << kUsage;
+    std::cerr << "planner check: expected DOMAIN [PROBLEM]\n" << usage();
     return kUsageError;
   }
   grammar::ParseOptions parse_options;
@@ -266,7 +289,7 @@ int run_validate(const std::vector<std::string>& arguments) {
   const po::variables_map& vm = *parsed;
   const auto files = positional_files(vm);
   if (files.size() != 3) {
-    std::cerr << "planner validate: expected DOMAIN PROBLEM PLAN\n" << kUsage;
+    std::cerr << "planner validate: expected DOMAIN PROBLEM PLAN\n" << usage();
     return kUsageError;
   }
   grammar::ParseOptions parse_options;
@@ -310,7 +333,7 @@ int run_solve(const std::vector<std::string>& arguments) {
   const auto files = positional_files(vm);
   if (files.size() != 0 && files.size() != 2) {
     std::cerr << "planner solve: expected DOMAIN PROBLEM (or nothing for the embedded task)\n";
-    return finish("usage-error", kUsageError);
+    return finish("usage-error", kUsageError, "usage");
   }
   const bool quiet = vm.count("quiet") > 0;
   const bool optimal = vm.count("optimal") > 0;
@@ -322,7 +345,7 @@ int run_solve(const std::vector<std::string>& arguments) {
     const auto algorithm = planner::parse_search_algorithm(vm["search"].as<std::string>());
     if (!algorithm) {
       std::cerr << "planner solve: unknown search '" << vm["search"].as<std::string>() << "'\n";
-      return finish("usage-error", kUsageError);
+      return finish("usage-error", kUsageError, "usage");
     }
     search.algorithm = *algorithm;
   }
@@ -331,7 +354,7 @@ int run_solve(const std::vector<std::string>& arguments) {
     if (!heuristic) {
       std::cerr << "planner solve: unknown heuristic '" << vm["heuristic"].as<std::string>()
                 << "'\n";
-      return finish("usage-error", kUsageError);
+      return finish("usage-error", kUsageError, "usage");
     }
     search.heuristic = *heuristic;
   }
@@ -342,7 +365,7 @@ int run_solve(const std::vector<std::string>& arguments) {
     const std::string exploration = vm["exploration"].as<std::string>();
     if (exploration != "type" && exploration != "none") {
       std::cerr << "planner solve: unknown exploration '" << exploration << "' (type | none)\n";
-      return finish("usage-error", kUsageError);
+      return finish("usage-error", kUsageError, "usage");
     }
     search.type_exploration = exploration == "type";
   }
@@ -354,7 +377,7 @@ int run_solve(const std::vector<std::string>& arguments) {
     const double limit = vm["time-limit"].as<double>();
     if (!(limit > 0)) {
       std::cerr << "planner solve: --time-limit must be positive\n";
-      return finish("usage-error", kUsageError);
+      return finish("usage-error", kUsageError, "usage");
     }
     search.time_limit = std::chrono::duration<double>(limit);
     watchdog.emplace(g_start + std::chrono::duration_cast<Clock::duration>(
@@ -407,7 +430,7 @@ int run_solve(const std::vector<std::string>& arguments) {
   }
   if (!grounding.goal_relaxed_reachable) {
     std::cerr << "no plan: the goal is unreachable even in the delete relaxation\n";
-    return finish(planner::to_string(planner::SearchStatus::Unsolvable), kUnsolvable);
+    return finish(planner::to_string(planner::SearchStatus::Unsolvable), kUnsolvableByGrounding);
   }
 
   planner::SearchObserver observer;
@@ -432,7 +455,15 @@ int run_solve(const std::vector<std::string>& arguments) {
     search.time_limit = remaining;
   }
   searching = true;
-  const planner::SolveResult result = planner::solve(task, solve_options);
+  planner::SolveResult result;
+  try {
+    result = planner::solve(task, solve_options);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& error) {
+    std::cerr << "planner: internal error during the search: " << error.what() << '\n';
+    return finish("internal-error", kSearchCriticalError, "internal");
+  }
   searching = false;
   {
     std::lock_guard lock(g_stats_mutex);
@@ -444,7 +475,7 @@ int run_solve(const std::vector<std::string>& arguments) {
     g_stats.plan_length = result.plan.steps.size();
     g_stats.plan_cost = result.plan.cost;
   }
-  int code = kInternalError;
+  int code = kCriticalError;
   switch (result.status) {
     case planner::SearchStatus::Solved: code = kSolved; break;
     case planner::SearchStatus::Unsolvable: code = kUnsolvable; break;
@@ -484,7 +515,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> arguments(argv + 1, argv + argc);
   if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h" ||
       arguments[0] == "help") {
-    std::cout << kUsage;
+    std::cout << usage();
     return arguments.empty() ? kUsageError : kSolved;
   }
   const std::string command = arguments[0];
@@ -493,19 +524,19 @@ int main(int argc, char** argv) {
     if (command == "check") return run_check(arguments);
     if (command == "solve") return run_solve(arguments);
     if (command == "validate") return run_validate(arguments);
-    std::cerr << "planner: unknown command '" << command << "'\n" << kUsage;
+    std::cerr << "planner: unknown command '" << command << "'\n" << usage();
     return kUsageError;
   } catch (const planner::LoadError& error) {
     std::cerr << error.sources().render(error.diagnostics());
     const auto& exit = input_error_exit(error.kind());
-    return finish(exit.status, exit.code);
+    return finish(exit.status, exit.code, grammar::to_string(error.kind()));
   } catch (const grammar::ParseError& error) {
     for (const auto& diagnostic : error.diagnostics()) std::cerr << grammar::render(diagnostic, {});
     const auto& exit = input_error_exit(error.kind());
-    return finish(exit.status, exit.code);
+    return finish(exit.status, exit.code, grammar::to_string(error.kind()));
   } catch (const po::error& error) {
     std::cerr << "planner " << command << ": " << error.what() << '\n';
-    return finish("usage-error", kUsageError);
+    return finish("usage-error", kUsageError, "usage");
   } catch (const std::bad_alloc&) {
     delete[] g_reserve;
     g_reserve = nullptr;
@@ -513,6 +544,6 @@ int main(int argc, char** argv) {
     return finish("out-of-memory", kOutOfMemory);
   } catch (const std::exception& error) {
     std::cerr << "planner: internal error: " << error.what() << '\n';
-    return finish("internal-error", kInternalError);
+    return finish("internal-error", kCriticalError, "internal");
   }
 }

@@ -86,7 +86,7 @@ TEST_F(Cli, CheckPrintsASummary) {
   EXPECT_EQ(domain_only.code, 0);
 }
 
-TEST_F(Cli, InputErrorsAreRenderedWithExitCodes30To39) {
+TEST_F(Cli, InputErrorsAreRenderedWithFastDownwardExitCodes) {
   const auto truncated = write("truncated.pddl", "(define (domain d)\n  (:predicates (p ?x)\n");
   Outcome run = planner("check " + truncated.string());
   EXPECT_EQ(run.code, 31) << run.err;
@@ -98,7 +98,7 @@ TEST_F(Cli, InputErrorsAreRenderedWithExitCodes30To39) {
                                "    :parameters (?x)\n    :precondition (q ?x)\n"
                                "    :effect (p ?x)))\n");
   run = planner("check " + undefined.string());
-  EXPECT_EQ(run.code, 32) << run.err;
+  EXPECT_EQ(run.code, 31) << run.err;
   EXPECT_NE(run.err.find(undefined.string() + ":5:"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("^"), std::string::npos) << run.err;  // the caret line
 
@@ -110,29 +110,34 @@ TEST_F(Cli, InputErrorsAreRenderedWithExitCodes30To39) {
                                  "(define (problem p) (:domain d) (:objects o)\n"
                                  "  (:init (q o)) (:goal (p o)))\n");
   run = planner("solve " + adl.string() + " " + adl_problem.string() + " --stats-json stats.json");
-  EXPECT_EQ(run.code, 33) << run.err;
+  EXPECT_EQ(run.code, 34) << run.err;
   EXPECT_NE(run.err.find(adl.string() + ":6:"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("not supported: or"), std::string::npos) << run.err;
-  EXPECT_EQ(stats()["exit_code"], 33);
+  EXPECT_EQ(stats()["exit_code"], 34);
+  EXPECT_EQ(stats()["error_kind"], "unsupported");
 
-  run = planner("solve " + (dir_ / "missing.pddl").string() + " " + adl_problem.string());
-  EXPECT_EQ(run.code, 34) << run.err;
+  run = planner("solve " + (dir_ / "missing.pddl").string() + " " + adl_problem.string() +
+                " --stats-json stats.json");
+  EXPECT_EQ(run.code, 31) << run.err;
   EXPECT_NE(run.err.find("cannot read file"), std::string::npos);
+  EXPECT_EQ(stats()["error_kind"], "unreadable");
 
-  run = planner("solve --no-such-option");
-  EXPECT_EQ(run.code, 35);
+  run = planner("check " + undefined.string() + " --no-such-option");
+  EXPECT_EQ(run.code, 2);
+  run = planner("solve --no-such-option --stats-json stats.json");
+  EXPECT_EQ(run.code, 2);
   run = planner("solve " + pddl("fruits/domain.pddl") + " " + pddl("fruits/problem.pddl") +
                 " --search dfs");
-  EXPECT_EQ(run.code, 35);
+  EXPECT_EQ(run.code, 2);
   run = planner("check");
-  EXPECT_EQ(run.code, 35);
+  EXPECT_EQ(run.code, 2);
   run = planner("frobnicate");
-  EXPECT_EQ(run.code, 35);
+  EXPECT_EQ(run.code, 2);
 }
 
 TEST_F(Cli, ConstructsWithoutAGrammarRuleAreUnsupportedNotSyntaxErrors) {
   // Derived predicates, durative actions and numeric comparisons are valid PDDL the grammar
-  // has no rule for: exit 33 ("not supported"), not 31, from check and from solve.
+  // has no rule for: exit 34 ("not supported"), not 31, from check and from solve.
   const auto problem = write("problem.pddl",
                              "(define (problem p) (:domain d) (:objects o)\n"
                              "  (:init (q o)) (:goal (p o)))\n");
@@ -152,11 +157,11 @@ TEST_F(Cli, ConstructsWithoutAGrammarRuleAreUnsupportedNotSyntaxErrors) {
                               "  (:predicates (p ?x) (q ?x))\n  (:functions (total-cost))\n  " +
                                   section + ")\n");
     Outcome run = planner("check " + domain.string());
-    EXPECT_EQ(run.code, 33) << run.err;
+    EXPECT_EQ(run.code, 34) << run.err;
     EXPECT_NE(run.err.find(domain.string() + ":5:"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
     run = planner("solve " + domain.string() + " " + problem.string() + " --stats-json stats.json");
-    EXPECT_EQ(run.code, 33) << run.err;
+    EXPECT_EQ(run.code, 34) << run.err;
     EXPECT_EQ(stats()["status"], "unsupported");
   }
 }
@@ -183,20 +188,20 @@ TEST_F(Cli, MalformedInputsFailFastWithALocatedMessage) {
       {"extra parenthesis", true, domain_text + ")", 31, "unbalanced ')'"},
       {"empty domain", true, "", 31, "empty file"},
       {"binary junk", true, junk, 31, "binary data"},
-      {"undeclared type", true, replaced(domain_text, "?p - person ?a", "?p - persn ?a"), 32,
+      {"undeclared type", true, replaced(domain_text, "?p - person ?a", "?p - persn ?a"), 31,
        "undefined type 'persn'"},
-      {"undeclared predicate", true, replaced(domain_text, "(in ?p ?a)))", "(inside ?p ?a)))"), 32,
+      {"undeclared predicate", true, replaced(domain_text, "(in ?p ?a)))", "(inside ?p ?a)))"), 31,
        "undefined predicate 'inside'"},
       {"wrong arity", true,
-       replaced(domain_text, "(and (at ?p ?c) (at ?a ?c))", "(and (at ?p) (at ?a ?c))"), 32,
+       replaced(domain_text, "(and (at ?p ?c) (at ?a ?c))", "(and (at ?p) (at ?a ?c))"), 31,
        "takes 2 arguments, 1 given"},
-      {"duplicate action", true, replaced(domain_text, "(:action debark", "(:action board"), 32,
+      {"duplicate action", true, replaced(domain_text, "(:action debark", "(:action board"), 31,
        "duplicate action 'board'"},
       {"problem of another domain", false,
-       replaced(problem_text, "(:domain zeno-travel)", "(:domain logistics)"), 32,
+       replaced(problem_text, "(:domain zeno-travel)", "(:domain logistics)"), 31,
        "is for domain 'logistics'"},
       {"undeclared object", false,
-       replaced(problem_text, "(:goal (and", "(:goal (and (at person1 paris)"), 32,
+       replaced(problem_text, "(:goal (and", "(:goal (and (at person1 paris)"), 31,
        "undefined object or constant 'paris'"},
       {"truncated problem", false, problem_text.substr(0, problem_text.size() / 2), 31,
        "not closed"},
@@ -221,7 +226,8 @@ TEST_F(Cli, MalformedInputsFailFastWithALocatedMessage) {
 TEST_F(Cli, HelpDocumentsTheExitCodes) {
   const Outcome run = planner("--help");
   EXPECT_EQ(run.code, 0);
-  for (const char* code : {" 0 ", "11", "12", "22", "23", "31", "32", "33", "34", "35"}) {
+  for (const char* code : {"   0 ", "   1 ", "   2 ", "  10 ", "  11 ", "  12 ", "  22 ", "  23 ",
+                           "  24 ", "  30 ", "  31 ", "  32 ", "  34 "}) {
     EXPECT_NE(run.out.find(code), std::string::npos) << code;
   }
   EXPECT_NE(planner("solve --help").out.find("--time-limit"), std::string::npos);
@@ -302,7 +308,7 @@ TEST_F(Cli, OptimalWithActionCosts) {
 TEST_F(Cli, UnsolvableAndExhausted) {
   Outcome run = planner("solve " + pddl("unsolvable/islands-domain.pddl") + " " +
                     pddl("unsolvable/islands.pddl") + " --stats-json stats.json");
-  EXPECT_EQ(run.code, 11) << run.err;
+  EXPECT_EQ(run.code, 10) << run.err;  // proved by grounding, as FD's translator
   EXPECT_TRUE(run.out.empty());
   EXPECT_EQ(stats()["expanded"], 0);
   EXPECT_EQ(stats()["status"], "unsolvable");
