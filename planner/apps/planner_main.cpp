@@ -26,10 +26,13 @@
 #include "lookahead/grammar/parser.hpp"
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
+#include "lookahead/support/option_values.hpp"
+#include "lookahead/support/output_file.hpp"
 
 namespace po = boost::program_options;
 namespace grammar = lookahead::grammar;
 namespace planner = lookahead::planner;
+namespace support = lookahead::support;
 
 namespace {
 
@@ -140,8 +143,9 @@ long peak_memory_kb() {
 }
 
 // Writes the statistics file once (the first final outcome wins). Caller holds the mutex.
-void write_stats_locked() {
-  if (g_stats_path.empty() || g_stats_written) return;
+// False (after a message) when the file could not be written.
+bool write_stats_locked() {
+  if (g_stats_path.empty() || g_stats_written) return true;
   g_stats_written = true;
   g_stats.total = std::chrono::duration<double>(Clock::now() - g_start).count();
   nlohmann::json json = {
@@ -162,9 +166,27 @@ void write_stats_locked() {
         {"total", g_stats.total}}},
       {"peak_memory_kb", peak_memory_kb()},
   };
-  std::ofstream out(g_stats_path);
-  out << json.dump(2) << '\n';
-  if (!out) std::cerr << "planner: cannot write " << g_stats_path << '\n';
+  try {
+    lookahead::support::write_output_file(g_stats_path, json.dump(2) + '\n');
+  } catch (const lookahead::support::OutputFileError& error) {
+    std::cerr << "planner: cannot write the statistics: " << error.what() << '\n';
+    return false;
+  }
+  return true;
+}
+
+// The checked end of standard output: false (after a message) when anything written to it
+// was lost (stdout on a full disk or /dev/full).
+bool stdout_written() {
+  static bool reported = false;
+  try {
+    lookahead::support::finish_stdout();
+    return true;
+  } catch (const lookahead::support::OutputFileError& error) {
+    if (!reported) std::cerr << "planner: " << error.what() << '\n';
+    reported = true;
+    return false;
+  }
 }
 
 int finish(const std::string& status, int code, const std::string& error_kind = "") {
@@ -172,8 +194,7 @@ int finish(const std::string& status, int code, const std::string& error_kind = 
   g_stats.status = status;
   g_stats.error_kind = error_kind;
   g_stats.exit_code = code;
-  write_stats_locked();
-  return code;
+  return write_stats_locked() ? code : kCriticalError;
 }
 
 // Ends the process with 23 once the time limit has passed. While the search runs it gives
@@ -192,7 +213,7 @@ class Watchdog {
             std::lock_guard stats_lock(g_stats_mutex);
             g_stats.status = "out-of-time";
             g_stats.exit_code = kOutOfTime;
-            write_stats_locked();
+            if (!write_stats_locked()) std::_Exit(kCriticalError);
           }
           std::fputs("planner: time limit reached\n", stderr);
           std::fflush(stdout);
@@ -217,6 +238,21 @@ class Watchdog {
 };
 
 // ---------------------------------------------------------------------------------------
+
+// --memory-limit: a size with units, refused when the machine does not have that much.
+std::uint64_t memory_limit_bytes(const std::string& text) {
+  const std::uint64_t bytes = support::parse_memory_bytes(text, "--memory-limit");
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page_size > 0) {
+    const std::uint64_t physical = static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size);
+    if (bytes > physical) {
+      throw support::OptionValueError("--memory-limit: '" + text + "' is more than this machine's " +
+                                      std::to_string(physical >> 20) + " MiB of memory");
+    }
+  }
+  return bytes;
+}
 
 // Parses a subcommand's arguments: its `options` plus positional files. Prints the usage and
 // returns nothing for --help.
@@ -311,14 +347,14 @@ int run_solve(const std::vector<std::string>& arguments) {
   options.add_options()
       ("search", po::value<std::string>(), "bfs | astar | gbf | lazy-gbf | wastar | ehc (default lazy-gbf)")
       ("heuristic", po::value<std::string>(), "blind | goalcount | hmax | hadd | ff | lmcut (default ff)")
-      ("weight", po::value<double>()->default_value(2.0), "weight of weighted A*")
+      ("weight", po::value<std::string>()->default_value("2"), "weight of weighted A* (1 to 1e6)")
       ("preferred", "use preferred operators (FF's helpful actions); on by default for the default search")
       ("exploration", po::value<std::string>(), "lazy-gbf only: type (default; also alternate with a type-based (h, g) open list) | none")
-      ("seed", po::value<std::uint32_t>()->default_value(1), "seed of the random choices of type-based exploration")
+      ("seed", po::value<std::string>()->default_value("1"), "seed of the random choices of type-based exploration (0 to 2^32-1)")
       ("optimal", "optimal plans: A* with LM-cut (unless --search/--heuristic say otherwise)")
       ("plan-file", po::value<std::string>(), "also write the plan to this file")
-      ("time-limit", po::value<double>(), "seconds for the whole run; exit 23 when reached")
-      ("memory-limit", po::value<std::size_t>(), "address-space limit in MB; exit 22 when reached")
+      ("time-limit", po::value<std::string>(), "for the whole run: 30, 30s, 5m, 1h (no unit: seconds); exit 23 when reached")
+      ("memory-limit", po::value<std::string>(), "address-space limit: 512M, 2G (no unit: MiB), at most the machine's memory; exit 22 when reached")
       ("stats-json", po::value<std::string>(), "write statistics as one JSON object to this file")
       ("strict", "undeclared requirements are errors")
       ("quiet,q", "no progress output on stderr")
@@ -358,7 +394,7 @@ int run_solve(const std::vector<std::string>& arguments) {
     }
     search.heuristic = *heuristic;
   }
-  search.weight = vm["weight"].as<double>();
+  search.weight = support::parse_finite(vm["weight"].as<std::string>(), "--weight", 1.0, 1e6);
   const bool default_configuration = !optimal && !vm.count("search") && !vm.count("heuristic");
   search.preferred_operators = vm.count("preferred") > 0 || default_configuration;
   if (vm.count("exploration")) {
@@ -369,29 +405,27 @@ int run_solve(const std::vector<std::string>& arguments) {
     }
     search.type_exploration = exploration == "type";
   }
-  search.random_seed = vm["seed"].as<std::uint32_t>();
+  search.random_seed = static_cast<std::uint32_t>(
+      support::parse_integer(vm["seed"].as<std::string>(), "--seed", 0, UINT32_MAX));
 
   std::atomic<bool> searching{false};
   std::optional<Watchdog> watchdog;
   if (vm.count("time-limit")) {
-    const double limit = vm["time-limit"].as<double>();
-    if (!(limit > 0)) {
-      std::cerr << "planner solve: --time-limit must be positive\n";
-      return finish("usage-error", kUsageError, "usage");
-    }
+    const double limit = support::parse_duration_seconds(vm["time-limit"].as<std::string>(),
+                                                          "--time-limit");
     search.time_limit = std::chrono::duration<double>(limit);
     watchdog.emplace(g_start + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(limit)),
                      searching);
   }
   if (vm.count("memory-limit")) {
-    const std::size_t megabytes = vm["memory-limit"].as<std::size_t>();
-    search.memory_limit_mb = megabytes;
+    const std::uint64_t bytes = memory_limit_bytes(vm["memory-limit"].as<std::string>());
+    search.memory_limit_mb = bytes >> 20;
 #if !defined(__SANITIZE_ADDRESS__)
     // The sanitizers reserve terabytes of address space: under them only the search's own
     // accounting (memory_limit_mb) applies.
     rlimit limit{};
-    limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(megabytes) * 1024 * 1024;
+    limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(bytes);
     if (setrlimit(RLIMIT_AS, &limit) != 0) std::perror("planner: setrlimit");
 #endif
   }
@@ -485,13 +519,20 @@ int run_solve(const std::vector<std::string>& arguments) {
   }
   if (result.status == planner::SearchStatus::Solved) {
     const std::string plan = planner::to_ipc_plan(result.plan);
-    std::cout << plan << std::flush;
+    std::cout << plan;
+    bool written = stdout_written();
     if (vm.count("plan-file")) {
-      std::ofstream out(vm["plan-file"].as<std::string>());
-      out << plan;
-      if (!out) {
-        std::cerr << "planner: cannot write " << vm["plan-file"].as<std::string>() << '\n';
+      try {
+        support::write_output_file(vm["plan-file"].as<std::string>(), plan);
+      } catch (const support::OutputFileError& error) {
+        std::cerr << "planner: " << error.what() << '\n';
+        written = false;
       }
+    }
+    if (!written) {
+      std::cerr << "planner: a plan was found (" << result.plan.steps.size() << " steps, cost "
+                << result.plan.cost << ") but could not be written\n";
+      return finish("output-error", kCriticalError, "output");
     }
     if (!quiet) {
       std::cerr << "solved: " << result.plan.steps.size() << " steps, cost " << result.plan.cost
@@ -521,11 +562,17 @@ int main(int argc, char** argv) {
   const std::string command = arguments[0];
   arguments.erase(arguments.begin());
   try {
-    if (command == "check") return run_check(arguments);
-    if (command == "solve") return run_solve(arguments);
-    if (command == "validate") return run_validate(arguments);
-    std::cerr << "planner: unknown command '" << command << "'\n" << usage();
-    return kUsageError;
+    int code = kUsageError;
+    if (command == "check") {
+      code = run_check(arguments);
+    } else if (command == "solve") {
+      code = run_solve(arguments);
+    } else if (command == "validate") {
+      code = run_validate(arguments);
+    } else {
+      std::cerr << "planner: unknown command '" << command << "'\n" << usage();
+    }
+    return stdout_written() ? code : kCriticalError;
   } catch (const planner::LoadError& error) {
     std::cerr << error.sources().render(error.diagnostics());
     const auto& exit = input_error_exit(error.kind());
@@ -535,6 +582,9 @@ int main(int argc, char** argv) {
     const auto& exit = input_error_exit(error.kind());
     return finish(exit.status, exit.code, grammar::to_string(error.kind()));
   } catch (const po::error& error) {
+    std::cerr << "planner " << command << ": " << error.what() << '\n';
+    return finish("usage-error", kUsageError, "usage");
+  } catch (const support::OptionValueError& error) {
     std::cerr << "planner " << command << ": " << error.what() << '\n';
     return finish("usage-error", kUsageError, "usage");
   } catch (const std::bad_alloc&) {

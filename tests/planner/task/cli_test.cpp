@@ -37,17 +37,19 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // Runs `planner <arguments>` in the temporary directory.
-  Outcome planner(const std::string& arguments) {
+  // Runs `planner <arguments>` in the temporary directory (stdout to `stdout_path`, by default
+  // a file that run.out then holds).
+  Outcome planner(const std::string& arguments, const std::string& stdout_path = "") {
     const auto start = std::chrono::steady_clock::now();
-    const std::string command = "cd '" + dir_.string() + "' && '" + kPlanner.string() + "' " +
-                                arguments + " >'" + (dir_ / "out").string() + "' 2>'" +
+    const std::string out = stdout_path.empty() ? (dir_ / "out").string() : stdout_path;
+    const std::string command = "cd '" + dir_.string() + "' && timeout 60 '" + kPlanner.string() +
+                                "' " + arguments + " >'" + out + "' 2>'" +
                                 (dir_ / "err").string() + "'";
     const int status = std::system(command.c_str());
     Outcome run;
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.out = read(dir_ / "out");
+    run.out = stdout_path.empty() ? read(dir_ / "out") : "";
     run.err = read(dir_ / "err");
     return run;
   }
@@ -362,6 +364,77 @@ TEST_F(Cli, EmbeddedDefaultTaskFromAnyDirectory) {
                     pddl("fruit-stacking/problem.pddl") + " plan.txt")
                 .code,
             0);
+}
+
+TEST_F(Cli, InputFilesThatAreNotRegularFilesAreUnreadable) {
+  // Devices never hang the planner, directories are not empty files or empty plans.
+  const std::string domain = pddl("boxes-doors/domain.pddl");
+  const std::string problem = pddl("boxes-doors/simple.pddl");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"check /dev/zero", "/dev/zero: error: cannot read file: not a regular file"},
+      {"validate " + domain + " " + problem + " /dev/zero",
+       "/dev/zero: error: cannot read file: not a regular file"},
+      {"validate " + domain + " " + problem + " '" + dir_.string() + "'",
+       dir_.string() + ": error: cannot read file: not a regular file (a directory)"},
+      {"check '" + dir_.string() + "'",
+       dir_.string() + ": error: cannot read file: not a regular file (a directory)"},
+  };
+  for (const auto& [arguments, message] : cases) {
+    SCOPED_TRACE(arguments);
+    const Outcome run = planner(arguments);
+    EXPECT_EQ(run.code, 31) << run.err;
+    EXPECT_NE(run.err.find(message), std::string::npos) << run.err;
+    EXPECT_EQ(run.out.find("valid plan"), std::string::npos) << run.out;
+    EXPECT_LT(run.seconds, 10.0);
+  }
+}
+
+TEST_F(Cli, OutputThatCannotBeWrittenIsAnError) {
+  const std::string solve =
+      "solve " + pddl("boxes-doors/domain.pddl") + " " + pddl("boxes-doors/simple.pddl") + " -q";
+  Outcome run = planner(solve + " --plan-file /dev/full");
+  EXPECT_EQ(run.code, 30) << run.err;
+  EXPECT_NE(run.err.find("/dev/full"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("a plan was found (11 steps, cost 11) but could not be written"),
+            std::string::npos)
+      << run.err;
+  run = planner(solve + " --plan-file /no/such/dir/plan");
+  EXPECT_EQ(run.code, 30) << run.err;
+  EXPECT_NE(run.err.find("/no/such/dir/plan"), std::string::npos) << run.err;
+  run = planner(solve + " --stats-json /dev/full");
+  EXPECT_EQ(run.code, 30) << run.err;
+  EXPECT_NE(run.err.find("cannot write the statistics"), std::string::npos) << run.err;
+  run = planner(solve + " --plan-file plan.txt", "/dev/full");
+  EXPECT_EQ(run.code, 30) << run.err;
+  EXPECT_NE(run.err.find("standard output"), std::string::npos) << run.err;
+  run = planner("check " + pddl("boxes-doors/domain.pddl"), "/dev/full");
+  EXPECT_EQ(run.code, 30) << run.err;
+  // The same runs with working outputs succeed.
+  EXPECT_EQ(planner(solve + " --plan-file plan.txt --stats-json stats.json").code, 0);
+}
+
+TEST_F(Cli, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
+  const std::string solve =
+      "solve " + pddl("boxes-doors/domain.pddl") + " " + pddl("boxes-doors/simple.pddl") + " -q";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--time-limit 1e300", "--time-limit"},
+      {"--time-limit inf", "--time-limit"},
+      {"--time-limit -1", "--time-limit"},
+      {"--memory-limit -5", "--memory-limit"},
+      {"--memory-limit 17592186044416", "--memory-limit"},
+      {"--memory-limit 100T", "--memory-limit"},
+      {"--search wastar --weight inf", "--weight"},
+      {"--search wastar --weight 0.5", "--weight"},
+      {"--seed -1", "--seed"},
+  };
+  for (const auto& [options, name] : cases) {
+    SCOPED_TRACE(options);
+    const Outcome run = planner(solve + " " + options + " --stats-json stats.json");
+    EXPECT_EQ(run.code, 2) << run.err;
+    EXPECT_NE(run.err.find(name), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("internal error"), std::string::npos) << run.err;
+    EXPECT_EQ(stats()["error_kind"], "usage");
+  }
 }
 
 }  // namespace
