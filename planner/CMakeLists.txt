@@ -9,6 +9,7 @@ if(TARGET lookahead_planner_search AND TARGET lookahead_grammar)
     PUBLIC_LINKS lookahead_planner_search lookahead_grammar)
 endif()
 lookahead_add_program(planner SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/planner_main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/find_domain.cpp
   LINKS lookahead_planner lookahead_support Boost::program_options)
 if(TARGET planner)
   # The embedded default task of `planner solve` (no files given): fruit-stacking, read at

@@ -26,8 +26,10 @@
 #include "lookahead/grammar/parser.hpp"
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
+#include "find_domain.hpp"
 #include "lookahead/support/option_values.hpp"
 #include "lookahead/support/output_file.hpp"
+#include "lookahead/support/version.hpp"
 
 namespace po = boost::program_options;
 namespace grammar = lookahead::grammar;
@@ -86,8 +88,10 @@ std::string exit_code_table() {
 
 const char* kCommands = R"(usage:
   planner check DOMAIN [PROBLEM] [--strict]
-  planner solve [DOMAIN PROBLEM] [options]     (no files: the embedded fruit-stacking task)
+  planner solve [[DOMAIN] PROBLEM] [options]   (no files: the embedded fruit-stacking task;
+                                                a lone PROBLEM finds its domain as FD does)
   planner validate DOMAIN PROBLEM PLAN [--strict]
+  planner --version
 )";
 
 std::string usage() { return std::string(kCommands) + "\n" + exit_code_table(); }
@@ -352,7 +356,7 @@ int run_solve(const std::vector<std::string>& arguments) {
       ("exploration", po::value<std::string>(), "lazy-gbf only: type (default; also alternate with a type-based (h, g) open list) | none")
       ("seed", po::value<std::string>()->default_value("1"), "seed of the random choices of type-based exploration (0 to 2^32-1)")
       ("optimal", "optimal plans: A* with LM-cut (unless --search/--heuristic say otherwise)")
-      ("plan-file", po::value<std::string>(), "also write the plan to this file")
+      ("plan-file", po::value<std::string>()->default_value("sas_plan"), "write the plan to this file as well as to stdout ('-': stdout only)")
       ("time-limit", po::value<std::string>(), "for the whole run: 30, 30s, 5m, 1h (no unit: seconds); exit 23 when reached")
       ("memory-limit", po::value<std::string>(), "address-space limit: 512M, 2G (no unit: MiB), at most the machine's memory; exit 22 when reached")
       ("stats-json", po::value<std::string>(), "write statistics as one JSON object to this file")
@@ -366,10 +370,23 @@ int run_solve(const std::vector<std::string>& arguments) {
     std::lock_guard lock(g_stats_mutex);
     g_stats_path = vm["stats-json"].as<std::string>();
   }
-  const auto files = positional_files(vm);
-  if (files.size() != 0 && files.size() != 2) {
-    std::cerr << "planner solve: expected DOMAIN PROBLEM (or nothing for the embedded task)\n";
+  auto files = positional_files(vm);
+  if (files.size() > 2) {
+    std::cerr << "planner solve: expected [DOMAIN] PROBLEM (or nothing for the embedded task)\n";
     return finish("usage-error", kUsageError, "usage");
+  }
+  if (files.size() == 1) {
+    const auto domain = lookahead::planner_cli::find_domain_file(files[0]);
+    if (!domain) {
+      std::cerr << "planner solve: no domain file for " << files[0]
+                << " by Fast Downward's naming rules (tried";
+      for (const auto& candidate : lookahead::planner_cli::domain_candidates(files[0])) {
+        std::cerr << ' ' << candidate;
+      }
+      std::cerr << "); give DOMAIN PROBLEM\n";
+      return finish("usage-error", kUsageError, "usage");
+    }
+    files.insert(files.begin(), *domain);
   }
   const bool quiet = vm.count("quiet") > 0;
   const bool optimal = vm.count("optimal") > 0;
@@ -384,6 +401,8 @@ int run_solve(const std::vector<std::string>& arguments) {
       return finish("usage-error", kUsageError, "usage");
     }
     search.algorithm = *algorithm;
+    // A* is for optimal plans: without --heuristic it takes an admissible one.
+    if (*algorithm == planner::SearchAlgorithm::AStar) search.heuristic = planner::HeuristicKind::LmCut;
   }
   if (vm.count("heuristic")) {
     const auto heuristic = planner::parse_heuristic(vm["heuristic"].as<std::string>());
@@ -442,7 +461,11 @@ int run_solve(const std::vector<std::string>& arguments) {
     std::lock_guard lock(g_stats_mutex);
     g_stats.parse = problem.parse_seconds;
   }
-  if (!quiet) std::cerr << "parsed in " << problem.parse_seconds << " s\n";
+  if (!quiet) {
+    std::cerr << "parsed in " << problem.parse_seconds << " s\nsearch: "
+              << planner::to_string(search.algorithm) << " + " << planner::to_string(search.heuristic)
+              << (search.preferred_operators ? " with preferred operators\n" : "\n");
+  }
 
   planner::GroundingStatistics grounding;
   planner::GroundTask task;
@@ -521,7 +544,7 @@ int run_solve(const std::vector<std::string>& arguments) {
     const std::string plan = planner::to_ipc_plan(result.plan);
     std::cout << plan;
     bool written = stdout_written();
-    if (vm.count("plan-file")) {
+    if (vm["plan-file"].as<std::string>() != "-") {
       try {
         support::write_output_file(vm["plan-file"].as<std::string>(), plan);
       } catch (const support::OutputFileError& error) {
@@ -558,6 +581,10 @@ int main(int argc, char** argv) {
       arguments[0] == "help") {
     std::cout << usage();
     return arguments.empty() ? kUsageError : kSolved;
+  }
+  if (arguments[0] == "--version") {
+    std::cout << support::version_line("planner") << '\n';
+    return stdout_written() ? kSolved : kCriticalError;
   }
   const std::string command = arguments[0];
   arguments.erase(arguments.begin());

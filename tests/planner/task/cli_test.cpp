@@ -437,4 +437,85 @@ TEST_F(Cli, OptionValuesOutOfRangeAreUsageErrorsNamingTheOption) {
   }
 }
 
+TEST_F(Cli, FollowsFastDownwardConventions) {
+  const std::string domain = pddl("boxes-doors/domain.pddl");
+  const std::string problem = pddl("boxes-doors/simple.pddl");
+  // The plan goes to ./sas_plan by default, and only to stdout with --plan-file -.
+  Outcome run = planner("solve " + domain + " " + problem + " -q");
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(read(dir_ / "sas_plan"), run.out);
+  fs::remove(dir_ / "sas_plan");
+  run = planner("solve " + domain + " " + problem + " -q --plan-file -");
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_FALSE(fs::exists(dir_ / "sas_plan"));
+  EXPECT_NE(run.out.find("; cost = 11"), std::string::npos);
+  // Limits with FD's units.
+  run = planner("solve " + domain + " " + problem + " -q --time-limit 5m --memory-limit 2G");
+  EXPECT_EQ(run.code, 0) << run.err;
+  run = planner("solve " + domain + " " + problem + " -q --time-limit 30s --memory-limit 512M");
+  EXPECT_EQ(run.code, 0) << run.err;
+  // --version names the program and the project version.
+  run = planner("--version");
+  EXPECT_EQ(run.code, 0);
+  EXPECT_EQ(run.out.rfind("planner (Lookahead) ", 0), 0u) << run.out;
+  // A* alone is admissible: LM-cut, and the optimal cost of elevators p01 (42).
+  run = planner("solve " + ipc("elevators-opt08-strips/domain.pddl") + " " +
+                ipc("elevators-opt08-strips/p01.pddl") + " --search astar --plan-file -");
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.err.find("search: astar + lmcut"), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("; cost = 42 (general cost)"), std::string::npos) << run.out;
+}
+
+TEST_F(Cli, ALoneProblemFindsItsDomainByFastDownwardsRules) {
+  const std::string domain_text = read(kRoot / "pddl/boxes-doors/domain.pddl");
+  const std::string problem_text = read(kRoot / "pddl/boxes-doors/simple.pddl");
+  // (domain file, problem file) pairs, each in a directory of its own.
+  const std::vector<std::pair<std::string, std::string>> layouts = {
+      {"domain.pddl", "task.pddl"},          {"p01-domain.pddl", "p01-a.pddl"},
+      {"p07-domain.pddl", "p07.pddl"},       {"domain_p12.pddl", "p12.pddl"},
+      {"boxes-domain.pddl", "boxes-problem.pddl"},
+  };
+  for (const auto& [domain_name, problem_name] : layouts) {
+    SCOPED_TRACE(problem_name);
+    const fs::path layout = dir_ / ("layout-" + problem_name);
+    fs::create_directories(layout);
+    std::ofstream(layout / domain_name) << domain_text;
+    std::ofstream(layout / problem_name) << problem_text;
+    const Outcome run =
+        planner("solve '" + (layout / problem_name).string() + "' -q --plan-file -");
+    EXPECT_EQ(run.code, 0) << run.err;
+    EXPECT_NE(run.out.find("; cost = 11"), std::string::npos) << run.out;
+  }
+  // No rule matches: a usage error that lists what was tried.
+  const fs::path lonely = dir_ / "lonely";
+  fs::create_directories(lonely);
+  std::ofstream(lonely / "p1.pddl") << problem_text;
+  std::ofstream(lonely / "p01x.pddl") << problem_text;
+  std::ofstream(lonely / "domain_p01x.pddl") << domain_text;  // pNN must end the word
+  for (const char* name : {"p1.pddl", "p01x.pddl"}) {
+    const Outcome run = planner("solve '" + (lonely / name).string() + "' -q");
+    EXPECT_EQ(run.code, 2) << run.err;
+    EXPECT_NE(run.err.find((lonely / "domain.pddl").string()), std::string::npos) << run.err;
+  }
+}
+
+TEST_F(Cli, CheckRefusesWhatSolveRefusesWithTheSameError) {
+  const auto domain = write("forall.pddl",
+                            "(define (domain d)\n  (:requirements :adl)\n"
+                            "  (:predicates (p ?x) (q ?x))\n  (:action a\n    :parameters ()\n"
+                            "    :effect (forall (?x) (p ?x))))\n");
+  const auto problem = write("problem.pddl",
+                             "(define (problem p) (:domain d) (:objects o)\n"
+                             "  (:init (q o)) (:goal (p o)))\n");
+  const Outcome check = planner("check " + domain.string() + " " + problem.string());
+  const Outcome check_domain = planner("check " + domain.string());
+  const Outcome solve = planner("solve " + domain.string() + " " + problem.string() + " -q");
+  EXPECT_EQ(check.code, 34) << check.err;
+  EXPECT_EQ(check_domain.code, 34) << check_domain.err;
+  EXPECT_EQ(solve.code, 34) << solve.err;
+  EXPECT_NE(solve.err.find(domain.string() + ":6:"), std::string::npos) << solve.err;
+  EXPECT_EQ(check.err, solve.err);
+  EXPECT_EQ(check_domain.err, solve.err);
+}
+
 }  // namespace
