@@ -8,8 +8,8 @@ if(TARGET lookahead_planner_search AND TARGET lookahead_grammar)
   lookahead_add_library(lookahead_planner SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/task
     PUBLIC_LINKS lookahead_planner_search lookahead_grammar)
 endif()
-lookahead_add_program(planner SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/planner_main.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/apps/find_domain.cpp
+file(GLOB planner_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+lookahead_add_program(planner SOURCES ${planner_app_sources}
   LINKS lookahead_planner lookahead_support Boost::program_options)
 if(TARGET planner)
   # The embedded default task of `planner solve` (no files given): fruit-stacking, read at

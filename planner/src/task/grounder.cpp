@@ -69,8 +69,8 @@ struct CompiledSchema {
   std::vector<std::vector<char>> allowed;          // [parameter][object]
   std::vector<std::vector<std::uint32_t>> orders;  // per trigger slot: the other slots
   // Without parameters the greedy order is the same for every trigger: orders[0] then holds
-  // all slots and join() skips the trigger (a grounded psr-small domain has 9,400 such
-  // schemas with dozens of slots; n orders of n slots each were most of its grounding time).
+  // all slots and join() skips the trigger (one order of n slots instead of n of them, for
+  // compiled tasks with thousands of such schemas; see benchmarks/RESULTS.md).
   bool shared_order = false;
   std::vector<std::uint32_t> free_parameters;  // in no positive precondition
   std::vector<Check> checks;

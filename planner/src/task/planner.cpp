@@ -1,4 +1,4 @@
-// The embedding API: building problems in code, grounding and solving.
+// The embedding API: building problems in code and grounding them.
 
 #include "lookahead/planner/planner.hpp"
 
@@ -23,36 +23,6 @@ std::string lower(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
-}
-
-PlanStep step_of(const std::string& operator_name) {
-  PlanStep step;
-  std::size_t begin = 0;
-  bool first = true;
-  while (begin <= operator_name.size()) {
-    std::size_t end = operator_name.find(' ', begin);
-    if (end == std::string::npos) end = operator_name.size();
-    if (end > begin) {
-      std::string token = operator_name.substr(begin, end - begin);
-      if (first) {
-        step.action = std::move(token);
-        first = false;
-      } else {
-        step.arguments.push_back(std::move(token));
-      }
-    }
-    begin = end + 1;
-  }
-  return step;
-}
-
-void fill_plan(const GroundTask& task, const SearchResult& search_result, SolveResult& result) {
-  result.status = search_result.status;
-  result.search_statistics = search_result.statistics;
-  result.plan.unit_cost = !task.has_action_costs;
-  if (search_result.status != SearchStatus::Solved) return;
-  for (OperatorId id : search_result.plan) result.plan.steps.push_back(step_of(task.operators[id].name));
-  result.plan.cost = search_result.cost;
 }
 
 grammar::ast::Term name_term(const std::string& name) {
@@ -143,55 +113,6 @@ GroundTask ground(const PlanningProblem& problem, GroundingStatistics* statistic
   const double translate_seconds = seconds_since(start);
   GroundTask result = ground(task, statistics);
   if (statistics) statistics->translate_seconds = translate_seconds;
-  return result;
-}
-
-SolveResult solve(const PlanningProblem& problem, const SolveOptions& options) {
-  const auto start = Clock::now();
-  SolveResult result;
-  result.parse_seconds = problem.parse_seconds;
-  const GroundTask task = ground(problem, &result.grounding_statistics);
-  result.facts = task.num_facts();
-  result.operators = task.operators.size();
-  result.plan.unit_cost = !task.has_action_costs;
-  if (!result.grounding_statistics.goal_relaxed_reachable) {
-    result.status = SearchStatus::Unsolvable;
-    result.total_seconds = problem.parse_seconds + seconds_since(start);
-    return result;
-  }
-  SearchOptions search_options = options.search;
-  if (search_options.time_limit) {
-    // The limit covers the whole solve: grounding time is taken off the search's share.
-    const auto remaining = *search_options.time_limit - (Clock::now() - start);
-    if (remaining <= std::chrono::duration<double>::zero()) {
-      result.status = SearchStatus::OutOfTime;
-      result.total_seconds = problem.parse_seconds + seconds_since(start);
-      return result;
-    }
-    search_options.time_limit = remaining;
-  }
-  try {
-    fill_plan(task, search(task, search_options), result);
-  } catch (const std::bad_alloc&) {
-    result.status = SearchStatus::OutOfMemory;
-  }
-  result.total_seconds = problem.parse_seconds + seconds_since(start);
-  return result;
-}
-
-SolveResult solve(const GroundTask& task, const SolveOptions& options) {
-  const auto start = Clock::now();
-  SolveResult result;
-  result.facts = task.num_facts();
-  result.operators = task.operators.size();
-  result.grounding_statistics.fluent_facts = task.num_facts();
-  result.grounding_statistics.operators = task.operators.size();
-  try {
-    fill_plan(task, search(task, options.search), result);
-  } catch (const std::bad_alloc&) {
-    result.status = SearchStatus::OutOfMemory;
-  }
-  result.total_seconds = seconds_since(start);
   return result;
 }
 

@@ -3,8 +3,8 @@
 //
 // A vector of FactIds that keeps up to kInline ids inside the object itself and goes to the
 // heap only for longer lists. Why: a big task has a million operators with four lists of one
-// to three facts each; as std::vectors those were four heap blocks per operator, and their
-// allocation and first-touch page faults were most of the grounding time (satellite p33).
+// to three facts each; as std::vectors they would be four heap blocks per operator, whose
+// allocation and first-touch page faults dominate grounding (see benchmarks/RESULTS.md).
 // It offers the part of std::vector's interface that users of fact lists need: iteration
 // (contiguous pointers, so it converts to std::span<const FactId>), size, indexing,
 // push_back, reserve, resize, assignment from a std::vector and comparison with one.

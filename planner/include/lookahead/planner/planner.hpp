@@ -12,7 +12,9 @@
 // loaders throw LoadError, a ParseError that also keeps the texts read, so that a program can
 // render the source line and caret of each error.
 
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -128,25 +130,49 @@ std::vector<PlanStep> parse_ipc_plan(const std::string& text, const std::string&
 // The same from a file, through the guarded reader; throws LoadError (with the plan's text).
 std::vector<PlanStep> load_plan_file(const std::string& path);
 
-// For solve(const PlanningProblem&) the search time limit covers grounding too: the search
-// gets what is left of it after grounding (OutOfTime without searching when nothing is).
+// The phases of solve(), in order. Parse happened before solve() (the loaders), and is
+// reported first with the loaders' time; Render turns the plan's operator ids into steps.
+enum class SolvePhase { Parse, Translate, Ground, Search, Render };
+std::string to_string(SolvePhase phase);  // "parse", "translate", ...
+
+struct SolveResult;
+
+// Phase events for a user interface or a watchdog; all optional, called on the caller's
+// thread. on_phase_end gets the result as filled in so far (that phase's statistics included).
+struct SolveObserver {
+  std::function<void(SolvePhase phase)> on_phase_start;
+  std::function<void(SolvePhase phase, const SolveResult& so_far)> on_phase_end;
+};
+
+// search.time_limit covers the whole run, parse time included: each phase gets what is left
+// (OutOfTime without searching when nothing is). search.observer reports search progress.
 struct SolveOptions {
   SearchOptions search;
+  const SolveObserver* observer = nullptr;
 };
 
 struct SolveResult {
   SearchStatus status = SearchStatus::Unsolvable;
+  bool unsolvable_by_grounding = false;  // the goal is unreachable in the relaxation: no search
   Plan plan;
+  std::vector<OperatorId> plan_operators;  // the plan as ids into task->operators
+  std::shared_ptr<const GroundTask> task;  // the grounded task (null before grounding)
   SearchStatistics search_statistics;
   GroundingStatistics grounding_statistics;
   std::size_t facts = 0;
   std::size_t operators = 0;
+  std::size_t mutex_groups = 0;
   double parse_seconds = 0.0;
-  double total_seconds = 0.0;
+  double total_seconds = 0.0;  // parse included
 };
 
+// The one pipeline: translate, ground, search, render. Throws LoadError (with the problem's
+// source texts) when the translation refuses the task; std::bad_alloc escapes only from
+// translation and grounding (the search's becomes OutOfMemory).
 SolveResult solve(const PlanningProblem& problem, const SolveOptions& options = {});
-// Solve an already grounded task (the executor replans on one domain many times).
+// Solve an already grounded task (the search and render phases only).
+SolveResult solve(std::shared_ptr<const GroundTask> task, const SolveOptions& options = {});
+// The same without a copy: the result's task points at `task` (valid while `task` lives).
 SolveResult solve(const GroundTask& task, const SolveOptions& options = {});
 
 // Plan validation on the lifted task (independent of grounding): applies the steps in order.

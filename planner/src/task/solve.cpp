@@ -1,0 +1,164 @@
+// The one solve pipeline: translate, ground, search, render, each phase reported to the
+// observer and timed against one budget.
+
+#include <chrono>
+#include <new>
+
+#include "lookahead/planner/lifted_task.hpp"
+#include "lookahead/planner/planner.hpp"
+
+namespace lookahead::planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Seconds = std::chrono::duration<double>;
+
+PlanStep step_of(const std::string& operator_name) {
+  PlanStep step;
+  std::size_t begin = 0;
+  bool first = true;
+  while (begin <= operator_name.size()) {
+    std::size_t end = operator_name.find(' ', begin);
+    if (end == std::string::npos) end = operator_name.size();
+    if (end > begin) {
+      std::string token = operator_name.substr(begin, end - begin);
+      if (first) {
+        step.action = std::move(token);
+        first = false;
+      } else {
+        step.arguments.push_back(std::move(token));
+      }
+    }
+    begin = end + 1;
+  }
+  return step;
+}
+
+// The state of one solve() call: the result so far, the clock and the observer.
+class Pipeline {
+ public:
+  Pipeline(const SolveOptions& options, double parse_seconds)
+      : options_(options), start_(Clock::now()) {
+    result.parse_seconds = parse_seconds;
+  }
+
+  void start(SolvePhase phase) const {
+    if (options_.observer && options_.observer->on_phase_start) options_.observer->on_phase_start(phase);
+  }
+  void end(SolvePhase phase) {
+    result.total_seconds = result.parse_seconds + Seconds(Clock::now() - start_).count();
+    if (options_.observer && options_.observer->on_phase_end) {
+      options_.observer->on_phase_end(phase, result);
+    }
+  }
+
+  // What is left of the time limit (none: no limit); OutOfTime in the result when nothing is.
+  bool out_of_time() {
+    if (!options_.search.time_limit) return false;
+    if (remaining() > Seconds::zero()) return false;
+    result.status = SearchStatus::OutOfTime;
+    return true;
+  }
+  Seconds remaining() const {
+    return *options_.search.time_limit - Seconds(result.parse_seconds) - (Clock::now() - start_);
+  }
+
+  void ground(const PlanningProblem& problem) {
+    start(SolvePhase::Translate);
+    const auto translate_start = Clock::now();
+    LiftedTask lifted;
+    try {
+      lifted = translate(problem.domain, problem.problem);
+    } catch (const grammar::ParseError& error) {
+      throw LoadError(error, problem.sources);
+    }
+    result.grounding_statistics.translate_seconds = Seconds(Clock::now() - translate_start).count();
+    end(SolvePhase::Translate);
+    start(SolvePhase::Ground);
+    const double translate_seconds = result.grounding_statistics.translate_seconds;
+    set_task(std::make_shared<const GroundTask>(planner::ground(lifted, &result.grounding_statistics)));
+    result.grounding_statistics.translate_seconds = translate_seconds;
+    result.unsolvable_by_grounding = !result.grounding_statistics.goal_relaxed_reachable;
+    end(SolvePhase::Ground);
+  }
+
+  void set_task(std::shared_ptr<const GroundTask> task) {
+    result.task = std::move(task);
+    result.facts = result.task->num_facts();
+    result.operators = result.task->operators.size();
+    result.mutex_groups = result.task->mutex_groups.size();
+    result.plan.unit_cost = !result.task->has_action_costs;
+  }
+
+  void search_and_render() {
+    SearchOptions search_options = options_.search;
+    if (search_options.time_limit) search_options.time_limit = remaining();
+    start(SolvePhase::Search);
+    try {
+      SearchResult found = planner::search(*result.task, search_options);
+      result.status = found.status;
+      result.search_statistics = found.statistics;
+      result.plan.cost = found.cost;
+      result.plan_operators = std::move(found.plan);
+    } catch (const std::bad_alloc&) {
+      result.status = SearchStatus::OutOfMemory;
+    }
+    end(SolvePhase::Search);
+    if (result.status != SearchStatus::Solved) return;
+    start(SolvePhase::Render);
+    for (OperatorId id : result.plan_operators) {
+      result.plan.steps.push_back(step_of(result.task->operators[id].name));
+    }
+    end(SolvePhase::Render);
+  }
+
+  SolveResult result;
+
+ private:
+  const SolveOptions& options_;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+std::string to_string(SolvePhase phase) {
+  switch (phase) {
+    case SolvePhase::Parse: return "parse";
+    case SolvePhase::Translate: return "translate";
+    case SolvePhase::Ground: return "ground";
+    case SolvePhase::Search: return "search";
+    case SolvePhase::Render: return "render";
+  }
+  return "parse";
+}
+
+SolveResult solve(const PlanningProblem& problem, const SolveOptions& options) {
+  Pipeline pipeline(options, problem.parse_seconds);
+  pipeline.end(SolvePhase::Parse);
+  if (pipeline.out_of_time()) return std::move(pipeline.result);
+  pipeline.ground(problem);
+  if (pipeline.result.unsolvable_by_grounding) {
+    pipeline.result.status = SearchStatus::Unsolvable;
+    return std::move(pipeline.result);
+  }
+  if (pipeline.out_of_time()) return std::move(pipeline.result);
+  pipeline.search_and_render();
+  return std::move(pipeline.result);
+}
+
+SolveResult solve(std::shared_ptr<const GroundTask> task, const SolveOptions& options) {
+  Pipeline pipeline(options, 0.0);
+  pipeline.set_task(std::move(task));
+  pipeline.result.grounding_statistics.fluent_facts = pipeline.result.facts;
+  pipeline.result.grounding_statistics.operators = pipeline.result.operators;
+  pipeline.search_and_render();
+  return std::move(pipeline.result);
+}
+
+SolveResult solve(const GroundTask& task, const SolveOptions& options) {
+  // Not copied: the result's task points at the caller's.
+  return solve(std::shared_ptr<const GroundTask>(&task, [](const GroundTask*) {}), options);
+}
+
+}  // namespace lookahead::planner

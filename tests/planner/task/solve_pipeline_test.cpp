@@ -1,0 +1,109 @@
+// The one solve pipeline: its phases reported in order to the observer, the result carrying
+// what the program and the executor need, one time budget for the whole run.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <vector>
+
+#include "lookahead/planner/planner.hpp"
+
+namespace lookahead::planner {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kPddl = fs::path(LOOKAHEAD_SOURCE_DIR) / "pddl";
+
+PlanningProblem boxes() {
+  return load_files((kPddl / "boxes-doors/domain.pddl").string(),
+                    (kPddl / "boxes-doors/simple.pddl").string());
+}
+
+struct Recorder {
+  std::vector<std::pair<char, SolvePhase>> events;  // 's'tart or 'e'nd
+  SolveObserver observer;
+  Recorder() {
+    observer.on_phase_start = [this](SolvePhase phase) { events.push_back({'s', phase}); };
+    observer.on_phase_end = [this](SolvePhase phase, const SolveResult& so_far) {
+      events.push_back({'e', phase});
+      if (phase == SolvePhase::Ground) {
+        EXPECT_GT(so_far.facts, 0u);
+        EXPECT_TRUE(so_far.task);
+      }
+    };
+  }
+};
+
+TEST(SolvePipeline, ReportsEveryPhaseInOrder) {
+  Recorder recorder;
+  SolveOptions options;
+  options.observer = &recorder.observer;
+  const SolveResult result = solve(boxes(), options);
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  const std::vector<std::pair<char, SolvePhase>> expected = {
+      {'e', SolvePhase::Parse},     {'s', SolvePhase::Translate}, {'e', SolvePhase::Translate},
+      {'s', SolvePhase::Ground},    {'e', SolvePhase::Ground},    {'s', SolvePhase::Search},
+      {'e', SolvePhase::Search},    {'s', SolvePhase::Render},    {'e', SolvePhase::Render},
+  };
+  EXPECT_EQ(recorder.events, expected);
+  EXPECT_EQ(to_string(SolvePhase::Translate), "translate");
+}
+
+TEST(SolvePipeline, ResultHoldsTheTaskAndThePlanAsIds) {
+  const SolveResult result = solve(boxes());
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  ASSERT_TRUE(result.task);
+  EXPECT_EQ(result.facts, result.task->num_facts());
+  EXPECT_EQ(result.operators, result.task->operators.size());
+  EXPECT_EQ(result.mutex_groups, result.task->mutex_groups.size());
+  ASSERT_EQ(result.plan_operators.size(), result.plan.steps.size());
+  Cost cost = 0;
+  for (OperatorId id : result.plan_operators) cost += result.task->operators.at(id).cost;
+  EXPECT_EQ(cost, result.plan.cost);
+  EXPECT_GE(result.total_seconds, result.parse_seconds);
+}
+
+TEST(SolvePipeline, GroundingVerdictStopsBeforeTheSearch) {
+  Recorder recorder;
+  SolveOptions options;
+  options.observer = &recorder.observer;
+  const SolveResult result =
+      solve(load_files((kPddl / "unsolvable/islands-domain.pddl").string(),
+                       (kPddl / "unsolvable/islands.pddl").string()),
+            options);
+  EXPECT_EQ(result.status, SearchStatus::Unsolvable);
+  EXPECT_TRUE(result.unsolvable_by_grounding);
+  EXPECT_EQ(recorder.events.back(), (std::pair<char, SolvePhase>{'e', SolvePhase::Ground}));
+}
+
+TEST(SolvePipeline, TheTimeLimitCoversParsingToo) {
+  PlanningProblem problem = boxes();
+  problem.parse_seconds = 10.0;  // as if parsing had taken the whole budget
+  Recorder recorder;
+  SolveOptions options;
+  options.search.time_limit = std::chrono::duration<double>(5.0);
+  options.observer = &recorder.observer;
+  const SolveResult result = solve(problem, options);
+  EXPECT_EQ(result.status, SearchStatus::OutOfTime);
+  EXPECT_EQ(recorder.events.size(), 1u);  // parse only: nothing else was started
+}
+
+TEST(SolvePipeline, TranslationErrorsKeepTheSourceTexts) {
+  const PlanningProblem problem = load_strings(
+      "(define (domain d) (:requirements :adl) (:predicates (p ?x) (q ?x))\n"
+      "  (:action a :parameters (?x) :precondition (or (p ?x) (q ?x)) :effect (p ?x)))",
+      "(define (problem p) (:domain d) (:objects o) (:init (q o)) (:goal (p o)))", {}, "d.pddl",
+      "p.pddl");
+  try {
+    solve(problem);
+    FAIL() << "no error";
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Unsupported);
+    const std::string text = error.sources().render(error.diagnostics());
+    EXPECT_NE(text.find("d.pddl:2:"), std::string::npos) << text;
+    EXPECT_NE(text.find("^"), std::string::npos) << text;
+  }
+}
+
+}  // namespace
+}  // namespace lookahead::planner
