@@ -1,12 +1,13 @@
 # executor: run-lookahead (thesis Algorithm 2.2) binding the planner to the robot.
 #   src/core      the loop, bindings, belief, trace and report, the table world and scenarios,
-#                 the pure-C++ fake world; depends on nothing of ours.
+#                 the pure-C++ fake world; of ours it uses only the planner's plan step type
+#                 (executor::GroundAction is planner::PlanStep).
 #   src/planning  the planner library behind the loop's TaskPlanner interface.
 #   src/sim       the simulated world on the robot libraries (renderer, detector, localiser,
 #                 IK, arm driver over the Dynamixel simulator's pseudo-terminal).
 # Lookahead::executor links all three.
 lookahead_add_library(lookahead_executor_core SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/core
-  PUBLIC_LINKS nlohmann_json::nlohmann_json)
+  PUBLIC_LINKS nlohmann_json::nlohmann_json lookahead_planner)
 if(TARGET lookahead_executor_core)
   target_compile_definitions(lookahead_executor_core PRIVATE
     LOOKAHEAD_DATA_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,9 +14,49 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-GroundAction action_of(const std::string& operator_name) {
-  const Atom parsed = parse_atom(operator_name);
-  return GroundAction{parsed.predicate, parsed.arguments};
+PlanningStatus status_of(const planner::SolveResult& solved) {
+  switch (solved.status) {
+    case planner::SearchStatus::Solved: return PlanningStatus::solved;
+    case planner::SearchStatus::Unsolvable: return PlanningStatus::unsolvable;
+    default: return PlanningStatus::gave_up;
+  }
+}
+
+// Why there is no plan, for people ("" when there is one).
+std::string reason_of(const planner::SolveResult& solved, const std::string& configuration) {
+  if (solved.unsolvable_by_grounding) {
+    return "the goal is unreachable even ignoring delete effects (grounding proved it)";
+  }
+  switch (solved.status) {
+    case planner::SearchStatus::Solved: return "";
+    case planner::SearchStatus::Unsolvable:
+      return configuration + " proved that no plan exists (" +
+             std::to_string(solved.search_statistics.expanded) + " states expanded, " +
+             std::to_string(solved.operators) + " operators)";
+    default: return configuration + ": " + planner::to_string(solved.status);
+  }
+}
+
+Atom atom_of(const planner::GroundTask& task, planner::FactId fact) {
+  planner::NamedAtom named = planner::named_atom(task, fact);
+  return Atom{std::move(named.predicate), std::move(named.arguments)};
+}
+
+// The plan's steps with the state after each: the ground operators' add and delete effects
+// applied (by fact id, through the task's symbols) to the estimated atoms, so facts that
+// grounding dropped as static or always true keep their observed value.
+std::vector<PlannedStep> predicted_steps(const planner::GroundTask& task,
+                                         const planner::SolveResult& solved,
+                                         const SymbolicState& estimated) {
+  std::vector<PlannedStep> steps;
+  SymbolicState state = estimated;
+  for (std::size_t k = 0; k < solved.plan_operators.size(); ++k) {
+    const planner::GroundOperator& op = task.operators.at(solved.plan_operators[k]);
+    for (planner::FactId f : op.delete_effects) state.erase(atom_of(task, f));
+    for (planner::FactId f : op.add_effects) state.insert(atom_of(task, f));
+    steps.push_back(PlannedStep{solved.plan.steps.at(k), state});
+  }
+  return steps;
 }
 
 }  // namespace
@@ -33,53 +73,28 @@ std::string LibraryPlanner::describe() const {
 
 PlanningResult LibraryPlanner::plan(const PlanningRequest& request) {
   const auto start = std::chrono::steady_clock::now();
-  PlanningResult result;
   std::vector<planner::ObjectSpec> objects;
   for (const auto& object : request.objects) objects.push_back({object.name, object.type});
   std::vector<planner::AtomSpec> init, goal;
   for (const auto& atom : request.state) init.push_back({atom.predicate, atom.arguments, false});
   for (const auto& atom : request.goal) goal.push_back({atom.predicate, atom.arguments, false});
-
   const planner::PlanningProblem problem =
       planner::make_problem(domain_, "executor-state", objects, init, goal);
-  planner::GroundingStatistics grounding;
-  const auto ground_start = std::chrono::steady_clock::now();
-  const planner::GroundTask task = planner::ground(problem, &grounding);
-  result.ground_seconds = seconds_since(ground_start);
-  result.operators = task.operators.size();
-  result.facts = task.num_facts();
-  if (!grounding.goal_relaxed_reachable) {
-    result.status = PlanningStatus::unsolvable;
-    result.reason = "the goal is unreachable even ignoring delete effects (grounding proved it)";
-    result.seconds = seconds_since(start);
-    return result;
-  }
-  const planner::SearchResult search = planner::search(task, options_);
-  result.search_seconds = search.statistics.search_seconds;
-  result.expanded = search.statistics.expanded;
-  switch (search.status) {
-    case planner::SearchStatus::Solved:
-      result.status = PlanningStatus::solved;
-      break;
-    case planner::SearchStatus::Unsolvable:
-      result.status = PlanningStatus::unsolvable;
-      result.reason = describe() + " proved that no plan exists (" +
-                      std::to_string(search.statistics.expanded) + " states expanded, " +
-                      std::to_string(task.operators.size()) + " operators)";
-      break;
-    default:
-      result.status = PlanningStatus::gave_up;
-      result.reason = describe() + ": " + planner::to_string(search.status);
-      break;
-  }
+  planner::SolveOptions solve_options;
+  solve_options.search = options_;
+  const planner::SolveResult solved = planner::solve(problem, solve_options);
+
+  PlanningResult result;
+  const auto& grounding = solved.grounding_statistics;
+  result.ground_seconds = grounding.translate_seconds + grounding.ground_seconds;
+  result.operators = solved.operators;
+  result.facts = solved.facts;
+  result.search_seconds = solved.search_statistics.search_seconds;
+  result.expanded = solved.search_statistics.expanded;
+  result.status = status_of(solved);
+  result.reason = reason_of(solved, describe());
   if (result.status == PlanningStatus::solved) {
-    SymbolicState state = request.state;
-    for (planner::OperatorId id : search.plan) {
-      const planner::GroundOperator& op = task.operators.at(id);
-      for (planner::FactId f : op.delete_effects) state.erase(parse_atom(task.fact_names[f]));
-      for (planner::FactId f : op.add_effects) state.insert(parse_atom(task.fact_names[f]));
-      result.steps.push_back(PlannedStep{action_of(op.name), state});
-    }
+    result.steps = predicted_steps(*solved.task, solved, request.state);
   }
   result.seconds = seconds_since(start);
   return result;

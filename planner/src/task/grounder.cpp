@@ -382,6 +382,9 @@ void Grounder::compile() {
 GroundTask Grounder::build(GroundingStatistics* statistics) {
   GroundTask result;
   result.has_action_costs = task_.has_action_costs;
+  for (const auto& predicate : task_.predicates) result.symbols.predicates.push_back(predicate.name);
+  for (const auto& object : task_.objects) result.symbols.objects.push_back(object.name);
+  for (const auto& schema : task_.schemas) result.symbols.schemas.push_back(schema.name);
   const std::size_t num_atoms = atoms_.size();
   auto fluent = [&](PredicateId p) { return task_.predicates[p].fluent; };
   auto lookup = [&](const LiftedAtom& atom, const ObjectId* arguments) {
@@ -436,6 +439,8 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
     sort_unique(ground.delete_effects);
     for (AtomId id : ground.delete_effects) deleted[id] = 1;
     const std::span<const ObjectId> argument_list(arguments, schema.parameters.size());
+    ground.schema = static_cast<SchemaId>(&schema - task_.schemas.data());
+    for (ObjectId o : argument_list) ground.arguments.push_back(o);
     std::size_t length = schema.name.size();
     for (ObjectId o : argument_list) length += 1 + task_.objects[o].name.size();
     ground.name.resize(length);  // one allocation, then plain copies
@@ -453,7 +458,7 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
 
   std::vector<char> always_true(num_atoms, 0);
   std::vector<FactId> fact_of(num_atoms, UINT32_MAX);
-  std::vector<GroundAtom> fact_atoms;
+  std::vector<GroundAtom>& fact_atoms = result.fact_atoms;
   for (AtomId id = 0; id < num_atoms; ++id) {
     if (!fluent(atoms_.predicate(id))) continue;
     if (initially_true[id] && !deleted[id]) {

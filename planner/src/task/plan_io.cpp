@@ -10,7 +10,7 @@ std::string to_ipc_plan(const Plan& plan) {
   std::string text;
   for (const auto& step : plan.steps) {
     text += '(';
-    text += step.action;
+    text += step.name;
     for (const auto& argument : step.arguments) {
       text += ' ';
       text += argument;
@@ -65,7 +65,7 @@ std::vector<PlanStep> parse_ipc_plan(const std::string& text, const std::string&
       }
       if (tokens.empty()) error(open, "empty step '()'");
       PlanStep step;
-      step.action = tokens.front();
+      step.name = tokens.front();
       step.arguments.assign(tokens.begin() + 1, tokens.end());
       steps.push_back(std::move(step));
     } else {

@@ -14,27 +14,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Seconds = std::chrono::duration<double>;
 
-PlanStep step_of(const std::string& operator_name) {
-  PlanStep step;
-  std::size_t begin = 0;
-  bool first = true;
-  while (begin <= operator_name.size()) {
-    std::size_t end = operator_name.find(' ', begin);
-    if (end == std::string::npos) end = operator_name.size();
-    if (end > begin) {
-      std::string token = operator_name.substr(begin, end - begin);
-      if (first) {
-        step.action = std::move(token);
-        first = false;
-      } else {
-        step.arguments.push_back(std::move(token));
-      }
-    }
-    begin = end + 1;
-  }
-  return step;
-}
-
 // The state of one solve() call: the result so far, the clock and the observer.
 class Pipeline {
  public:
@@ -108,7 +87,7 @@ class Pipeline {
     if (result.status != SearchStatus::Solved) return;
     start(SolvePhase::Render);
     for (OperatorId id : result.plan_operators) {
-      result.plan.steps.push_back(step_of(result.task->operators[id].name));
+      result.plan.steps.push_back(plan_step(*result.task, id));
     }
     end(SolvePhase::Render);
   }

@@ -14,7 +14,7 @@ namespace lookahead::planner {
 namespace {
 
 std::string step_label(std::size_t index, const PlanStep& step) {
-  std::string label = "step " + std::to_string(index + 1) + " (" + step.action;
+  std::string label = "step " + std::to_string(index + 1) + " (" + step.name;
   for (const auto& argument : step.arguments) label += " " + argument;
   return label + ")";
 }
@@ -68,9 +68,9 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
   };
   for (std::size_t index = 0; index < plan.size(); ++index) {
     const PlanStep& step = plan[index];
-    const std::size_t schema_index = task.find_schema(step.action);
+    const std::size_t schema_index = task.find_schema(step.name);
     if (schema_index == task.schemas.size()) {
-      return fail_step(index, "unknown action '" + step.action + "'");
+      return fail_step(index, "unknown action '" + step.name + "'");
     }
     const LiftedSchema& schema = task.schemas[schema_index];
     if (step.arguments.size() != schema.parameters.size()) {

@@ -244,10 +244,10 @@ TEST(IpcExtraStrips, EqualityConstantsAndZeroParameterActions) {
   ASSERT_EQ(result.status, SearchStatus::Solved);
   EXPECT_TRUE(validate(problem, result.plan.steps).valid);
   for (const PlanStep& step : result.plan.steps) {
-    if (step.action == "pair-self") {
+    if (step.name == "pair-self") {
       EXPECT_EQ(step.arguments[0], step.arguments[1]);
     }
-    if (step.action == "move") {
+    if (step.name == "move") {
       EXPECT_NE(step.arguments[0], "home");
     }
   }

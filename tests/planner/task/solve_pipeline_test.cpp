@@ -63,6 +63,29 @@ TEST(SolvePipeline, ResultHoldsTheTaskAndThePlanAsIds) {
   EXPECT_GE(result.total_seconds, result.parse_seconds);
 }
 
+TEST(SolvePipeline, EveryFactAndOperatorIsStructuredAndNamedFromItsIds) {
+  const SolveResult result = solve(load_files((kPddl / "ipc-extra/zenotravel/domain.pddl").string(),
+                                              (kPddl / "ipc-extra/zenotravel/p01.pddl").string()));
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  const GroundTask& task = *result.task;
+  ASSERT_EQ(task.fact_atoms.size(), task.num_facts());
+  for (FactId f = 0; f < task.num_facts(); ++f) {
+    const NamedAtom atom = named_atom(task, f);
+    std::string name = "(" + atom.predicate;
+    for (const auto& argument : atom.arguments) name += " " + argument;
+    EXPECT_EQ(name + ")", task.fact_names[f]);
+  }
+  for (OperatorId o = 0; o < task.operators.size(); ++o) {
+    const PlanStep step = plan_step(task, o);
+    std::string name = step.name;
+    for (const auto& argument : step.arguments) name += " " + argument;
+    EXPECT_EQ(name, task.operators[o].name);
+  }
+  for (std::size_t k = 0; k < result.plan_operators.size(); ++k) {
+    EXPECT_EQ(result.plan.steps[k], plan_step(task, result.plan_operators[k]));
+  }
+}
+
 TEST(SolvePipeline, GroundingVerdictStopsBeforeTheSearch) {
   Recorder recorder;
   SolveOptions options;

@@ -2,10 +2,11 @@
 // The planner library behind the loop's TaskPlanner interface, in-process, no PDDL printed.
 //
 // The domain is parsed once. Each call builds the problem in code (planner::make_problem: the
-// binding's objects, the estimated state as init, the goal), grounds it and searches with the
-// chosen algorithm and heuristic. The predicted state after every step comes from the ground
-// operators' add and delete effects applied to the estimated atoms, so facts that grounding
-// dropped as static or always true keep their observed value.
+// binding's objects, the estimated state as init, the goal) and runs the planner library's one
+// solve pipeline (planner::solve) with the chosen algorithm and heuristic. The predicted state
+// after every step comes from the ground operators' add and delete effects (fact ids, named
+// through the task's symbol table, never parsed) applied to the estimated atoms, so facts that
+// grounding dropped as static or always true keep their observed value.
 //
 // Cost: grounding dominates on small tasks; see benchmarks/results/executor.md.
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "lookahead/planner/plan_step.hpp"
+
 namespace lookahead::executor {
 
 struct Atom {
@@ -36,11 +38,8 @@ struct SymbolicObject {
 };
 
 // A ground action: schema name and object arguments ("insert-apple apple1 banana1 basket1").
-struct GroundAction {
-  std::string name;
-  std::vector<std::string> arguments;
-  bool operator==(const GroundAction&) const = default;
-};
+// The planner's plan step itself: plans reach the executor without being re-parsed.
+using GroundAction = planner::PlanStep;
 std::string to_string(const GroundAction& action);  // "(insert-apple apple1 banana1 basket1)"
 
 // What differs between the state a plan predicted and the state that was observed.

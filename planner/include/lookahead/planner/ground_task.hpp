@@ -7,6 +7,11 @@
 // duplicate-free fact lists. Costs are non-negative integers (1 for every operator of a
 // unit-cost task). An operator's fact lists are FactLists (fact_list.hpp): short lists live
 // inside the operator, so a million operators are not four million heap blocks.
+//
+// Identity is structural: each fact is a ground atom (predicate id, object ids) and each
+// operator a schema id with argument object ids, named through the task's SymbolTable. The
+// strings (fact_names, GroundOperator::name) are rendered once, for output and messages only;
+// plans and predicted states are built from the ids.
 
 #include <cstdint>
 #include <string>
@@ -18,9 +23,28 @@ namespace lookahead::planner {
 
 using OperatorId = std::uint32_t;
 using Cost = std::int64_t;
+using ObjectId = std::uint32_t;
+using PredicateId = std::uint32_t;
+using SchemaId = std::uint32_t;
+
+// A ground atom: a predicate applied to objects.
+struct GroundAtom {
+  PredicateId predicate = 0;
+  std::vector<ObjectId> arguments;
+  auto operator<=>(const GroundAtom&) const = default;
+};
+
+// The names behind the ids, from the lifted task (empty for a task built by hand).
+struct SymbolTable {
+  std::vector<std::string> predicates;  // by PredicateId
+  std::vector<std::string> objects;     // by ObjectId
+  std::vector<std::string> schemas;     // by SchemaId
+};
 
 struct GroundOperator {
-  std::string name;                         // "pick-up b1 l1": schema name and arguments
+  std::string name;                         // "pick-up b1 l1", rendered for output
+  SchemaId schema = 0;                      // with the task's symbols: what this operator is
+  FactList arguments;                       // its arguments' ObjectIds (the same inline vector)
   FactList preconditions;                   // must be true
   FactList negative_preconditions;          // must be false
   FactList add_effects;
@@ -29,7 +53,9 @@ struct GroundOperator {
 };
 
 struct GroundTask {
-  std::vector<std::string> fact_names;      // "(on a b)"
+  SymbolTable symbols;
+  std::vector<GroundAtom> fact_atoms;       // by FactId (empty for a task built by hand)
+  std::vector<std::string> fact_names;      // "(on a b)", rendered for output
   std::vector<GroundOperator> operators;
   std::vector<FactId> initial_state;        // the facts true initially, sorted
   std::vector<FactId> goal;                 // must be true, sorted

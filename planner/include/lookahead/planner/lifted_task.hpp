@@ -31,9 +31,7 @@ namespace lookahead::planner {
 struct GroundingStatistics;
 
 using TypeId = std::uint32_t;
-using ObjectId = std::uint32_t;
-using PredicateId = std::uint32_t;
-using FunctionId = std::uint32_t;
+using FunctionId = std::uint32_t;  // ObjectId, PredicateId, SchemaId: ground_task.hpp
 
 struct LiftedType {
   std::string name;
@@ -102,12 +100,6 @@ struct LiftedSchema {
   Cost constant_cost = 0;                       // sum of the numeric increases
   std::vector<LiftedFunctionTerm> cost_terms;   // summed with constant_cost
   grammar::SourceLocation location;
-};
-
-struct GroundAtom {
-  PredicateId predicate = 0;
-  std::vector<ObjectId> arguments;
-  auto operator<=>(const GroundAtom&) const = default;
 };
 
 struct NumericValue {

@@ -23,6 +23,7 @@
 #include "lookahead/grammar/diagnostics.hpp"
 #include "lookahead/grammar/parser.hpp"
 #include "lookahead/planner/ground_task.hpp"
+#include "lookahead/planner/plan_step.hpp"
 #include "lookahead/planner/search.hpp"
 
 namespace lookahead::planner {
@@ -109,12 +110,6 @@ struct GroundingStatistics {
 // adds, so that no search can mistake it for the original task. See lifted_task.hpp for the
 // two steps separately (translate, then ground a LiftedTask).
 GroundTask ground(const PlanningProblem& problem, GroundingStatistics* statistics = nullptr);
-
-struct PlanStep {
-  std::string action;                  // lower case schema name
-  std::vector<std::string> arguments;  // lower case object names
-  bool operator==(const PlanStep&) const = default;
-};
 
 struct Plan {
   std::vector<PlanStep> steps;
