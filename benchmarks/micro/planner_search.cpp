@@ -52,7 +52,8 @@ const GroundTask& task_for(const std::string& key) {
   auto& slot = cache[key];
   if (!slot) {
     const Problem& p = problem_by_key(key);
-    slot = std::make_unique<GroundTask>(ground(load_files(ipc(p.domain), ipc(p.problem))));
+    slot = std::make_unique<GroundTask>(
+        ground(load_files(ipc(p.domain), ipc(p.problem))).task.value());
   }
   return *slot;
 }

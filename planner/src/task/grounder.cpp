@@ -120,10 +120,36 @@ class Grounder {
     }
   }
 
-  GroundTask build(GroundingStatistics* statistics);
+  // Builds the ground task from the reached instances, in named stages.
+  GroundingResult build();
 
  private:
+  // Per atom: whether it is always true, and its fact id (UINT32_MAX: none).
+  struct Numbering {
+    std::vector<char> always_true;
+    std::vector<FactId> fact_of;
+  };
+  void instantiate_operators(GroundTask& result, std::vector<char>& deleted);
+  std::string operator_name(const LiftedSchema& schema, std::span<const ObjectId> arguments) const;
+  Numbering number_facts(GroundTask& result, const std::vector<char>& deleted);
+  void simplify_operators(GroundTask& result, const Numbering& numbering);
+  bool ground_goal(GroundTask& result, const Numbering& numbering);
+  void attach_mutex_groups(GroundTask& result);
+  bool fluent(PredicateId p) const { return task_.predicates[p].fluent; }
+  // The atom id of `atom` with its variables bound to `arguments`, or kNoAtom.
+  AtomId lookup(const LiftedAtom& atom, const ObjectId* arguments) {
+    scratch_.clear();
+    for (const auto& term : atom.arguments) {
+      scratch_.push_back(term.kind == LiftedTerm::Kind::Object ? term.index : arguments[term.index]);
+    }
+    return atoms_.find(atom.predicate, scratch_);
+  }
   void compile();
+  CompiledSchema compile_conditions(const LiftedSchema& schema,
+                                    const std::vector<char>& in_init_predicate);
+  bool static_slot(const CompiledSchema& compiled, std::uint32_t slot) const;
+  void shared_join_order(CompiledSchema& compiled) const;
+  void join_orders(CompiledSchema& compiled, std::size_t parameters) const;
   void index_atom(AtomId id) {
     const PredicateId p = atoms_.predicate(id);
     by_predicate_[p].push_back(id);
@@ -266,151 +292,145 @@ class Grounder {
   std::vector<ObjectId> instance_arguments_;
 };
 
+// A schema's parameter domains, precondition slots and checks.
+CompiledSchema Grounder::compile_conditions(const LiftedSchema& schema,
+                                            const std::vector<char>& in_init_predicate) {
+  CompiledSchema compiled;
+  compiled.schema = &schema;
+  max_parameters_ = std::max(max_parameters_, schema.parameters.size());
+  max_slots_ = std::max(max_slots_, schema.precondition.positive.size());
+  compiled.allowed.resize(schema.parameters.size());
+  for (std::size_t p = 0; p < schema.parameters.size(); ++p) {
+    compiled.allowed[p].assign(task_.objects.size(), 0);
+    for (ObjectId o : schema.parameters[p].objects) compiled.allowed[p][o] = 1;
+    if (schema.parameters[p].objects.empty()) compiled.never_applicable = true;
+  }
+  const auto& pre = schema.precondition;
+  std::vector<char> in_slot(schema.parameters.size(), 0);
+  for (const auto& atom : pre.positive) {
+    // A static predicate with no init atom at all can never hold.
+    if (!task_.predicates[atom.predicate].fluent && !in_init_predicate[atom.predicate]) {
+      compiled.never_applicable = true;
+    }
+    compiled.slots.push_back(&atom);
+    for (const auto& term : atom.arguments) {
+      if (term.kind == LiftedTerm::Kind::Variable) in_slot[term.index] = 1;
+    }
+  }
+  for (std::uint32_t p = 0; p < schema.parameters.size(); ++p) {
+    if (!in_slot[p]) compiled.free_parameters.push_back(p);
+  }
+  auto variables_of = [](const std::vector<LiftedTerm>& terms) {
+    std::vector<std::uint32_t> result;
+    for (const auto& term : terms) {
+      if (term.kind == LiftedTerm::Kind::Variable) result.push_back(term.index);
+    }
+    return result;
+  };
+  for (const auto& [a, b] : pre.equal) {
+    compiled.checks.push_back(Check{Check::Kind::Equal, {a, b}, 0, variables_of({a, b})});
+  }
+  for (const auto& [a, b] : pre.not_equal) {
+    compiled.checks.push_back(Check{Check::Kind::NotEqual, {a, b}, 0, variables_of({a, b})});
+  }
+  for (const auto& atom : pre.negative) {
+    if (task_.predicates[atom.predicate].fluent) continue;  // ignored by the relaxation
+    compiled.checks.push_back(Check{Check::Kind::StaticAbsent, atom.arguments, atom.predicate,
+                                    variables_of(atom.arguments)});
+  }
+  return compiled;
+}
+
+bool Grounder::static_slot(const CompiledSchema& compiled, std::uint32_t slot) const {
+  return !task_.predicates[compiled.slots[slot]->predicate].fluent;
+}
+
+// Without parameters every term is an object: a slot's score (2 per argument, +1 if static)
+// is fixed, so one order serves every trigger.
+void Grounder::shared_join_order(CompiledSchema& compiled) const {
+  const auto n = compiled.slots.size();
+  compiled.shared_order = true;
+  compiled.orders.resize(n == 0 ? 0 : 1);
+  if (n == 0) return;
+  auto& order = compiled.orders[0];
+  order.resize(n);
+  std::iota(order.begin(), order.end(), 0u);
+  auto score = [&](std::uint32_t slot) {
+    return 2 * static_cast<int>(compiled.slots[slot]->arguments.size()) +
+           (static_slot(compiled, slot) ? 1 : 0);
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return score(a) > score(b); });
+}
+
+// Join orders per trigger slot: greedily the slot sharing most bound variables next.
+void Grounder::join_orders(CompiledSchema& compiled, std::size_t parameters) const {
+  const auto n = compiled.slots.size();
+  compiled.orders.resize(n);
+  for (std::uint32_t trigger = 0; trigger < n; ++trigger) {
+    std::vector<char> bound(parameters, 0);
+    std::vector<char> used(n, 0);
+    auto mark = [&](std::uint32_t slot) {
+      used[slot] = 1;
+      for (const auto& term : compiled.slots[slot]->arguments) {
+        if (term.kind == LiftedTerm::Kind::Variable) bound[term.index] = 1;
+      }
+    };
+    mark(trigger);
+    for (std::size_t step = 1; step < n; ++step) {
+      int best = -1;
+      int best_score = -1;
+      for (std::uint32_t slot = 0; slot < n; ++slot) {
+        if (used[slot]) continue;
+        int score = 0;
+        for (const auto& term : compiled.slots[slot]->arguments) {
+          if (term.kind == LiftedTerm::Kind::Object || bound[term.index]) score += 2;
+        }
+        // Static slots filter without producing new atoms: prefer them on ties.
+        if (static_slot(compiled, slot)) score += 1;
+        if (score > best_score) {
+          best_score = score;
+          best = static_cast<int>(slot);
+        }
+      }
+      compiled.orders[trigger].push_back(static_cast<std::uint32_t>(best));
+      mark(static_cast<std::uint32_t>(best));
+    }
+  }
+}
+
 void Grounder::compile() {
   triggers_.assign(task_.predicates.size(), {});
   std::vector<char> in_init_predicate(task_.predicates.size(), 0);
   for (const auto& atom : task_.init) in_init_predicate[atom.predicate] = 1;
   for (std::uint32_t s = 0; s < task_.schemas.size(); ++s) {
     const LiftedSchema& schema = task_.schemas[s];
-    CompiledSchema compiled;
-    compiled.schema = &schema;
-    max_parameters_ = std::max(max_parameters_, schema.parameters.size());
-    max_slots_ = std::max(max_slots_, schema.precondition.positive.size());
-    compiled.allowed.resize(schema.parameters.size());
-    for (std::size_t p = 0; p < schema.parameters.size(); ++p) {
-      compiled.allowed[p].assign(task_.objects.size(), 0);
-      for (ObjectId o : schema.parameters[p].objects) compiled.allowed[p][o] = 1;
-      if (schema.parameters[p].objects.empty()) compiled.never_applicable = true;
-    }
-    const auto& pre = schema.precondition;
-    std::vector<char> in_slot(schema.parameters.size(), 0);
-    for (const auto& atom : pre.positive) {
-      // A static predicate with no init atom at all can never hold.
-      if (!task_.predicates[atom.predicate].fluent && !in_init_predicate[atom.predicate]) {
-        compiled.never_applicable = true;
-      }
-      compiled.slots.push_back(&atom);
-      for (const auto& term : atom.arguments) {
-        if (term.kind == LiftedTerm::Kind::Variable) in_slot[term.index] = 1;
-      }
-    }
-    for (std::uint32_t p = 0; p < schema.parameters.size(); ++p) {
-      if (!in_slot[p]) compiled.free_parameters.push_back(p);
-    }
-    auto variables_of = [](const std::vector<LiftedTerm>& terms) {
-      std::vector<std::uint32_t> result;
-      for (const auto& term : terms) {
-        if (term.kind == LiftedTerm::Kind::Variable) result.push_back(term.index);
-      }
-      return result;
-    };
-    for (const auto& [a, b] : pre.equal) {
-      compiled.checks.push_back(Check{Check::Kind::Equal, {a, b}, 0, variables_of({a, b})});
-    }
-    for (const auto& [a, b] : pre.not_equal) {
-      compiled.checks.push_back(Check{Check::Kind::NotEqual, {a, b}, 0, variables_of({a, b})});
-    }
-    for (const auto& atom : pre.negative) {
-      if (task_.predicates[atom.predicate].fluent) continue;  // ignored by the relaxation
-      compiled.checks.push_back(Check{Check::Kind::StaticAbsent, atom.arguments, atom.predicate,
-                                      variables_of(atom.arguments)});
-    }
-    // Join orders: greedily the slot sharing most bound variables next.
-    const auto n = compiled.slots.size();
-    auto static_slot = [&](std::uint32_t slot) {
-      return !task_.predicates[compiled.slots[slot]->predicate].fluent;
-    };
+    CompiledSchema compiled = compile_conditions(schema, in_init_predicate);
     if (schema.parameters.empty()) {
-      // Every term is an object: a slot's score (2 per argument, +1 if static) is fixed.
-      compiled.shared_order = true;
-      compiled.orders.resize(n == 0 ? 0 : 1);
-      if (n != 0) {
-        auto& order = compiled.orders[0];
-        order.resize(n);
-        std::iota(order.begin(), order.end(), 0u);
-        auto score = [&](std::uint32_t slot) {
-          return 2 * static_cast<int>(compiled.slots[slot]->arguments.size()) +
-                 (static_slot(slot) ? 1 : 0);
-        };
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::uint32_t a, std::uint32_t b) { return score(a) > score(b); });
-      }
-      for (std::uint32_t trigger = 0; trigger < n && !compiled.never_applicable; ++trigger) {
-        triggers_[compiled.slots[trigger]->predicate].emplace_back(s, trigger);
-      }
-      compiled_.push_back(std::move(compiled));
-      continue;
+      shared_join_order(compiled);
+    } else {
+      join_orders(compiled, schema.parameters.size());
     }
-    compiled.orders.resize(n);
-    for (std::uint32_t trigger = 0; trigger < n; ++trigger) {
-      std::vector<char> bound(schema.parameters.size(), 0);
-      std::vector<char> used(n, 0);
-      auto mark = [&](std::uint32_t slot) {
-        used[slot] = 1;
-        for (const auto& term : compiled.slots[slot]->arguments) {
-          if (term.kind == LiftedTerm::Kind::Variable) bound[term.index] = 1;
-        }
-      };
-      mark(trigger);
-      for (std::size_t step = 1; step < n; ++step) {
-        int best = -1;
-        int best_score = -1;
-        for (std::uint32_t slot = 0; slot < n; ++slot) {
-          if (used[slot]) continue;
-          int score = 0;
-          for (const auto& term : compiled.slots[slot]->arguments) {
-            if (term.kind == LiftedTerm::Kind::Object || bound[term.index]) score += 2;
-          }
-          // Static slots filter without producing new atoms: prefer them on ties.
-          if (static_slot(slot)) score += 1;
-          if (score > best_score) {
-            best_score = score;
-            best = static_cast<int>(slot);
-          }
-        }
-        compiled.orders[trigger].push_back(static_cast<std::uint32_t>(best));
-        mark(static_cast<std::uint32_t>(best));
-      }
-      if (!compiled.never_applicable) {
-        triggers_[compiled.slots[trigger]->predicate].emplace_back(s, trigger);
-      }
+    const auto n = static_cast<std::uint32_t>(compiled.slots.size());
+    for (std::uint32_t trigger = 0; trigger < n && !compiled.never_applicable; ++trigger) {
+      triggers_[compiled.slots[trigger]->predicate].emplace_back(s, trigger);
     }
     compiled_.push_back(std::move(compiled));
   }
 }
 
-GroundTask Grounder::build(GroundingStatistics* statistics) {
-  GroundTask result;
-  result.has_action_costs = task_.has_action_costs;
-  for (const auto& predicate : task_.predicates) result.symbols.predicates.push_back(predicate.name);
-  for (const auto& object : task_.objects) result.symbols.objects.push_back(object.name);
-  for (const auto& schema : task_.schemas) result.symbols.schemas.push_back(schema.name);
-  const std::size_t num_atoms = atoms_.size();
-  auto fluent = [&](PredicateId p) { return task_.predicates[p].fluent; };
-  auto lookup = [&](const LiftedAtom& atom, const ObjectId* arguments) {
-    scratch_.clear();
-    for (const auto& term : atom.arguments) {
-      scratch_.push_back(term.kind == LiftedTerm::Kind::Object ? term.index
-                                                               : arguments[term.index]);
-    }
-    return atoms_.find(atom.predicate, scratch_);
-  };
-
-  std::vector<char> initially_true(num_atoms, 0);
-  for (const auto& atom : task_.init)
-    initially_true[atoms_.find(atom.predicate, atom.arguments)] = 1;
-
-  // Pass 1: every instance becomes a GroundOperator in place, its fact lists still holding
-  // atom ids (sorted, duplicate-free), with its name and cost. Facts are numbered once the
-  // always-true atoms are known (pass 2); numbering keeps atom order, so lists stay sorted.
-  result.operators.reserve(instances_.size());
-  advise_huge_pages(result.operators.data(), result.operators.capacity() * sizeof(GroundOperator));
-  std::vector<char> deleted(num_atoms, 0);
+// Pass 1: every instance becomes a GroundOperator in place, its fact lists still holding atom
+// ids (sorted, duplicate-free), with its schema, arguments, rendered name and cost. Facts are
+// numbered once the always-true atoms are known; numbering keeps atom order, so lists stay
+// sorted. Marks the atoms that some operator deletes.
+void Grounder::instantiate_operators(GroundTask& result, std::vector<char>& deleted) {
   auto sort_unique = [](FactList& list) {
     if (list.size() < 2) return;  // the common case
     std::sort(list.begin(), list.end());
     list.resize(static_cast<std::size_t>(std::unique(list.begin(), list.end()) - list.begin()));
   };
+  result.operators.reserve(instances_.size());
+  advise_huge_pages(result.operators.data(), result.operators.capacity() * sizeof(GroundOperator));
   for (const Instance& instance : instances_) {
     const LiftedSchema& schema = *compiled_[instance.schema].schema;
     const ObjectId* arguments = instance_arguments_.data() + instance.offset;
@@ -425,8 +445,7 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
       if (id != kNoAtom) ground.negative_preconditions.push_back(id);  // unreachable: false
     }
     sort_unique(ground.negative_preconditions);
-    for (const auto& atom : schema.add_effects)
-      ground.add_effects.push_back(lookup(atom, arguments));
+    for (const auto& atom : schema.add_effects) ground.add_effects.push_back(lookup(atom, arguments));
     sort_unique(ground.add_effects);
     for (const auto& atom : schema.delete_effects) {
       const AtomId id = lookup(atom, arguments);
@@ -441,53 +460,67 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
     const std::span<const ObjectId> argument_list(arguments, schema.parameters.size());
     ground.schema = static_cast<SchemaId>(&schema - task_.schemas.data());
     for (ObjectId o : argument_list) ground.arguments.push_back(o);
-    std::size_t length = schema.name.size();
-    for (ObjectId o : argument_list) length += 1 + task_.objects[o].name.size();
-    ground.name.resize(length);  // one allocation, then plain copies
-    char* out = ground.name.data();
-    out = std::copy(schema.name.begin(), schema.name.end(), out);
-    for (ObjectId o : argument_list) {
-      *out++ = ' ';
-      out = std::copy(task_.objects[o].name.begin(), task_.objects[o].name.end(), out);
-    }
+    ground.name = operator_name(schema, argument_list);
     ground.cost = instance_cost(task_, schema, argument_list);
   }
   // The instances are not needed any more; free them before the task grows further.
   std::vector<Instance>().swap(instances_);
   std::vector<ObjectId>().swap(instance_arguments_);
+}
 
-  std::vector<char> always_true(num_atoms, 0);
-  std::vector<FactId> fact_of(num_atoms, UINT32_MAX);
-  std::vector<GroundAtom>& fact_atoms = result.fact_atoms;
+// "schema a b" in one allocation.
+std::string Grounder::operator_name(const LiftedSchema& schema,
+                                    std::span<const ObjectId> arguments) const {
+  std::size_t length = schema.name.size();
+  for (ObjectId o : arguments) length += 1 + task_.objects[o].name.size();
+  std::string name(length, ' ');
+  char* out = std::copy(schema.name.begin(), schema.name.end(), name.data());
+  for (ObjectId o : arguments) {
+    out = std::copy(task_.objects[o].name.begin(), task_.objects[o].name.end(), out + 1);
+  }
+  return name;
+}
+
+// Fluent atoms that are not always true (initially true and never deleted) become facts, in
+// atom order, with their structured atom, rendered name and initial value.
+Grounder::Numbering Grounder::number_facts(GroundTask& result, const std::vector<char>& deleted) {
+  const std::size_t num_atoms = atoms_.size();
+  std::vector<char> initially_true(num_atoms, 0);
+  for (const auto& atom : task_.init) initially_true[atoms_.find(atom.predicate, atom.arguments)] = 1;
+  Numbering numbering{std::vector<char>(num_atoms, 0), std::vector<FactId>(num_atoms, UINT32_MAX)};
   for (AtomId id = 0; id < num_atoms; ++id) {
     if (!fluent(atoms_.predicate(id))) continue;
     if (initially_true[id] && !deleted[id]) {
-      always_true[id] = 1;
+      numbering.always_true[id] = 1;
       continue;
     }
-    fact_of[id] = static_cast<FactId>(result.fact_names.size());
+    numbering.fact_of[id] = static_cast<FactId>(result.fact_names.size());
     const auto arguments = atoms_.arguments(id);
     GroundAtom atom{atoms_.predicate(id), {arguments.begin(), arguments.end()}};
     result.fact_names.push_back(atom_name(task_, atom));
-    fact_atoms.push_back(std::move(atom));
-    if (initially_true[id]) result.initial_state.push_back(fact_of[id]);
+    result.fact_atoms.push_back(std::move(atom));
+    if (initially_true[id]) result.initial_state.push_back(numbering.fact_of[id]);
   }
+  return numbering;
+}
 
-  // Pass 2: atom ids to fact ids in place (always-true atoms dropped), useless operators
-  // dropped, the rest moved down to close the gaps.
+// Pass 2: atom ids to fact ids in place (always-true atoms dropped); operators that need an
+// always-true atom false, need p and (not p), or change nothing are dropped, the rest moved
+// down to close the gaps.
+void Grounder::simplify_operators(GroundTask& result, const Numbering& numbering) {
   auto to_facts = [&](FactList& list) {
     FactId* facts = list.data();
     std::size_t kept = 0;
     for (std::size_t k = 0; k < list.size(); ++k) {
       const AtomId id = facts[k];
-      if (!always_true[id]) facts[kept++] = fact_of[id];
+      if (!numbering.always_true[id]) facts[kept++] = numbering.fact_of[id];
     }
     list.resize(kept);
   };
   std::size_t kept = 0;
   for (GroundOperator& ground : result.operators) {
     if (std::any_of(ground.negative_preconditions.begin(), ground.negative_preconditions.end(),
-                    [&](AtomId id) { return always_true[id] != 0; })) {
+                    [&](AtomId id) { return numbering.always_true[id] != 0; })) {
       continue;  // requires an always-true atom to be false
     }
     to_facts(ground.preconditions);
@@ -497,8 +530,7 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
     const bool contradictory =
         std::find_first_of(ground.preconditions.begin(), ground.preconditions.end(),
                            ground.negative_preconditions.begin(),
-                           ground.negative_preconditions.end()) !=
-        ground.preconditions.end();  // p and (not p)
+                           ground.negative_preconditions.end()) != ground.preconditions.end();
     const bool no_effect = ground.add_effects.empty() && ground.delete_effects.empty();
     if (contradictory || no_effect) continue;
     if (&ground != &result.operators[kept]) result.operators[kept] = std::move(ground);
@@ -506,77 +538,84 @@ GroundTask Grounder::build(GroundingStatistics* statistics) {
   }
   result.operators.erase(result.operators.begin() + static_cast<std::ptrdiff_t>(kept),
                          result.operators.end());
+}
 
-  // The goal: atoms known true vanish, atoms that can never (not) hold make it unreachable.
+// The goal: atoms known true vanish, atoms that can never (not) hold make it unreachable.
+// Returns whether the goal is reachable in the delete relaxation.
+bool Grounder::ground_goal(GroundTask& result, const Numbering& numbering) {
   bool reachable = true;
   for (const auto& [a, b] : task_.goal.equal) reachable = reachable && a.index == b.index;
   for (const auto& [a, b] : task_.goal.not_equal) reachable = reachable && a.index != b.index;
-  auto goal_atom = [&](const LiftedAtom& atom) {
-    const ObjectId* none = nullptr;
-    return lookup(atom, none);
-  };
+  const ObjectId* none = nullptr;
   for (const auto& atom : task_.goal.positive) {
-    const AtomId id = goal_atom(atom);
+    const AtomId id = lookup(atom, none);
     if (id == kNoAtom) {
       reachable = false;
-    } else if (fluent(atom.predicate) && !always_true[id]) {
-      result.goal.push_back(fact_of[id]);
+    } else if (fluent(atom.predicate) && !numbering.always_true[id]) {
+      result.goal.push_back(numbering.fact_of[id]);
     }
   }
   for (const auto& atom : task_.goal.negative) {
-    const AtomId id = goal_atom(atom);
+    const AtomId id = lookup(atom, none);
     if (id == kNoAtom) continue;
-    if (!fluent(atom.predicate) || always_true[id]) {
+    if (!fluent(atom.predicate) || numbering.always_true[id]) {
       reachable = false;
     } else {
-      result.negative_goal.push_back(fact_of[id]);
+      result.negative_goal.push_back(numbering.fact_of[id]);
     }
   }
-  std::sort(result.goal.begin(), result.goal.end());
-  result.goal.erase(std::unique(result.goal.begin(), result.goal.end()), result.goal.end());
-  std::sort(result.negative_goal.begin(), result.negative_goal.end());
-  result.negative_goal.erase(std::unique(result.negative_goal.begin(), result.negative_goal.end()),
-                             result.negative_goal.end());
+  auto sort_unique = [](std::vector<FactId>& facts) {
+    std::sort(facts.begin(), facts.end());
+    facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
+  };
+  sort_unique(result.goal);
+  sort_unique(result.negative_goal);
+  return reachable;
+}
 
-  if (statistics) {
-    statistics->lifted_actions = task_.schemas.size();
-    statistics->reachable_atoms = num_atoms;
-    statistics->goal_relaxed_reachable = reachable;
-  }
-  if (!reachable) {
-    // A task whose goal is one fact that nothing adds: any search proves it unsolvable at
-    // once, and no caller can mistake it for the original task.
-    GroundTask dead;
-    dead.has_action_costs = task_.has_action_costs;
-    dead.fact_names.push_back("<goal unreachable in the delete relaxation>");
-    dead.goal.push_back(0);
-    if (statistics) {
-      statistics->fluent_facts = 0;
-      statistics->operators = 0;
-    }
-    return dead;
-  }
-  auto groups = verified_mutex_groups(task_, result, fact_atoms);
+// Mutex groups from the invariants, verified on the task; operators that need two facts of
+// one group are dropped; the disjoint groups pack states.
+void Grounder::attach_mutex_groups(GroundTask& result) {
+  auto groups = verified_mutex_groups(task_, result, result.fact_atoms);
   remove_operators_needing_mutex_facts(result, groups);
   result.mutex_groups = disjoint_mutex_groups(groups, result.num_facts());
-  if (statistics) {
-    statistics->fluent_facts = result.fact_names.size();
-    statistics->operators = result.operators.size();
+}
+
+GroundingResult Grounder::build() {
+  GroundingResult grounded;
+  GroundTask& result = grounded.task.emplace();
+  result.has_action_costs = task_.has_action_costs;
+  for (const auto& predicate : task_.predicates) result.symbols.predicates.push_back(predicate.name);
+  for (const auto& object : task_.objects) result.symbols.objects.push_back(object.name);
+  for (const auto& schema : task_.schemas) result.symbols.schemas.push_back(schema.name);
+  std::vector<char> deleted(atoms_.size(), 0);
+  instantiate_operators(result, deleted);
+  const Numbering numbering = number_facts(result, deleted);
+  simplify_operators(result, numbering);
+  grounded.goal_relaxed_reachable = ground_goal(result, numbering);
+  auto& statistics = grounded.statistics;
+  statistics.lifted_actions = task_.schemas.size();
+  statistics.reachable_atoms = atoms_.size();
+  statistics.goal_relaxed_reachable = grounded.goal_relaxed_reachable;
+  if (!grounded.goal_relaxed_reachable) {
+    grounded.task.reset();  // nothing to search
+    return grounded;
   }
-  return result;
+  attach_mutex_groups(result);
+  statistics.fluent_facts = result.num_facts();
+  statistics.operators = result.operators.size();
+  return grounded;
 }
 
 }  // namespace
 
-GroundTask ground(const LiftedTask& task, GroundingStatistics* statistics) {
+GroundingResult ground(const LiftedTask& task) {
   const auto start = std::chrono::steady_clock::now();
   Grounder grounder(task);
   grounder.run();
-  GroundTask result = grounder.build(statistics);
-  if (statistics) {
-    statistics->ground_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
+  GroundingResult result = grounder.build();
+  result.statistics.ground_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

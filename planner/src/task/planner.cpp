@@ -107,12 +107,17 @@ PlanningProblem make_problem(const grammar::ast::Domain& domain, const std::stri
   return result;
 }
 
-GroundTask ground(const PlanningProblem& problem, GroundingStatistics* statistics) {
+GroundingResult ground(const PlanningProblem& problem) {
   const auto start = Clock::now();
-  const LiftedTask task = translate(problem.domain, problem.problem);
+  LiftedTask task;
+  try {
+    task = translate(problem.domain, problem.problem);
+  } catch (const grammar::ParseError& error) {
+    throw LoadError(error, problem.sources);
+  }
   const double translate_seconds = seconds_since(start);
-  GroundTask result = ground(task, statistics);
-  if (statistics) statistics->translate_seconds = translate_seconds;
+  GroundingResult result = ground(task);
+  result.statistics.translate_seconds = translate_seconds;
   return result;
 }
 

@@ -56,9 +56,11 @@ class Pipeline {
     end(SolvePhase::Translate);
     start(SolvePhase::Ground);
     const double translate_seconds = result.grounding_statistics.translate_seconds;
-    set_task(std::make_shared<const GroundTask>(planner::ground(lifted, &result.grounding_statistics)));
+    GroundingResult grounded = planner::ground(lifted);
+    result.grounding_statistics = grounded.statistics;
     result.grounding_statistics.translate_seconds = translate_seconds;
-    result.unsolvable_by_grounding = !result.grounding_statistics.goal_relaxed_reachable;
+    result.unsolvable_by_grounding = !grounded.goal_relaxed_reachable;
+    if (grounded.task) set_task(std::make_shared<const GroundTask>(std::move(*grounded.task)));
     end(SolvePhase::Ground);
   }
 

@@ -257,7 +257,7 @@ TEST(IpcExtraStrips, EqualityConstantsAndZeroParameterActions) {
                    "(define (problem q) (:domain details) (:objects a b - thing) (:init)"
                    " (:goal (pair a b)))");
   GroundingStatistics statistics;
-  ground(unreachable, &statistics);
+  statistics = ground(unreachable).statistics;
   EXPECT_FALSE(statistics.goal_relaxed_reachable);
 }
 

@@ -108,7 +108,7 @@ class EndToEnd : public ::testing::TestWithParam<Case> {};
 TEST_P(EndToEnd, EverySearchAndHeuristicGivesAValidPlan) {
   const Case& c = GetParam();
   const PlanningProblem problem = load_files(kSource + "/" + c.domain, kSource + "/" + c.problem);
-  const GroundTask task = ground(problem);
+  const GroundTask task = ground(problem).task.value();
   const auto optimal = optimal_costs();
   std::optional<Cost> admissible_cost;
   for (const Config& config : configs(c.full)) {
@@ -162,7 +162,7 @@ TEST(EndToEndLimits, UnsolvableOnlyBySearchIsReportedAsUnsolvable) {
       " (:init (clear a) (clear b) (ontable a) (ontable b) (handempty))"
       " (:goal (and (on a b) (on b a))))";
   const PlanningProblem problem = load_strings(text.str(), problem_text);
-  const GroundTask task = ground(problem);
+  const GroundTask task = ground(problem).task.value();
   for (auto a :
        {SearchAlgorithm::BreadthFirst, SearchAlgorithm::AStar, SearchAlgorithm::EagerGreedy,
         SearchAlgorithm::LazyGreedy, SearchAlgorithm::WeightedAStar}) {

@@ -81,7 +81,7 @@ TEST(Facade, OnlyExhaustiveSearchProvesUnsolvability) {
   for (const std::string name : {"one-way.pddl"}) {
     const auto problem = islands(name);
     GroundingStatistics stats;
-    ground(problem, &stats);
+    stats = ground(problem).statistics;
     EXPECT_TRUE(stats.goal_relaxed_reachable);
     SolveOptions options;
     options.search.algorithm = SearchAlgorithm::AStar;
@@ -100,7 +100,7 @@ TEST(Facade, SolveAGroundTaskDirectly) {
   // Change the goal to something reachable: visit c only.
   auto reachable = problem;
   reachable.problem.goal.children.pop_back();
-  const GroundTask task = ground(reachable);
+  const GroundTask task = ground(reachable).task.value();
   const SolveResult result = solve(task);
   ASSERT_EQ(result.status, SearchStatus::Solved);
   EXPECT_EQ(result.plan.steps, steps("(walk a b)\n(walk b c)\n"));

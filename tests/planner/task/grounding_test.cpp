@@ -39,7 +39,9 @@ TEST(Grounding, ReachableOperatorsOnlyStaticsGoneEqualityPruned) {
                                      {{"l1", "l2"}, {"l2", "l3"}, {"l2", "l2"}, {"l4", "l1"}},
                                      "l1", "l3");
   GroundingStatistics stats;
-  const GroundTask task = ground(translate(robot_domain(), problem), &stats);
+  const GroundingResult grounded_task = ground(translate(robot_domain(), problem));
+  stats = grounded_task.statistics;
+  const GroundTask& task = grounded_task.task.value();
   EXPECT_EQ(operator_names(task), (std::vector<std::string>{"move r l1 l2", "move r l2 l3"}));
   // Only (at r l1..l3): adjacent is static and gone, (at r l4) is unreachable.
   EXPECT_EQ(task.fact_names,
@@ -64,24 +66,25 @@ TEST(Grounding, ReachableOperatorsOnlyStaticsGoneEqualityPruned) {
 TEST(Grounding, UnreachableGoalIsDetected) {
   const auto problem =
       robot_problem({"l1", "l2", "l3"}, {{"l1", "l2"}, {"l3", "l1"}}, "l1", "l3");
-  GroundingStatistics stats;
-  const GroundTask task = ground(translate(robot_domain(), problem), &stats);
-  EXPECT_FALSE(stats.goal_relaxed_reachable);
-  // The returned task is trivially dead: its goal fact is added by nothing.
-  EXPECT_TRUE(task.operators.empty());
-  ASSERT_EQ(task.goal.size(), 1u);
-  EXPECT_TRUE(task.initial_state.empty());
+  const GroundingResult grounded = ground(translate(robot_domain(), problem));
+  EXPECT_FALSE(grounded.goal_relaxed_reachable);
+  EXPECT_FALSE(grounded.statistics.goal_relaxed_reachable);
+  // No task comes back: nothing a search could mistake for the original task.
+  EXPECT_FALSE(grounded.task.has_value());
+  EXPECT_EQ(grounded.statistics.operators, 0u);
 }
 
 TEST(Grounding, StaticGoalAndEqualityGoalAreEvaluated) {
   auto problem = robot_problem({"l1", "l2"}, {{"l1", "l2"}}, "l1", "l2");
   problem.goal.children.push_back(c_atom("adjacent", {obj("l1"), obj("l2")}));  // static, true
   GroundingStatistics stats;
-  GroundTask task = ground(translate(robot_domain(), problem), &stats);
+  const GroundingResult grounded_task = ground(translate(robot_domain(), problem));
+  stats = grounded_task.statistics;
+  GroundTask task = grounded_task.task.value();
   EXPECT_TRUE(stats.goal_relaxed_reachable);
   EXPECT_EQ(task.goal.size(), 1u);
   problem.goal.children.push_back(c_atom("adjacent", {obj("l2"), obj("l1")}));  // static, false
-  task = ground(translate(robot_domain(), problem), &stats);
+  stats = ground(translate(robot_domain(), problem)).statistics;
   EXPECT_FALSE(stats.goal_relaxed_reachable);
 }
 
@@ -105,7 +108,9 @@ TEST(Grounding, AlwaysTrueFactsDroppedNegativePreconditionsKept) {
   problem.init.push_back(init_atom("at", {"r2", "l2"}));
   problem.goal = c_and({c_atom("visited", {obj("l2")}), c_atom("at", {obj("r"), obj("l1")})});
   GroundingStatistics stats;
-  const GroundTask task = ground(translate(visit_domain(), problem), &stats);
+  const GroundingResult grounded_task = ground(translate(visit_domain(), problem));
+  stats = grounded_task.statistics;
+  const GroundTask& task = grounded_task.task.value();
   // move r l1 l2 is blocked in reality (r2 is at l2) but the relaxation ignores fluent
   // negative preconditions; r2 can also move: move r2 l2 l1.
   EXPECT_EQ(operator_names(task), (std::vector<std::string>{"move r l1 l2", "move r l2 l1",
@@ -140,7 +145,9 @@ TEST(Grounding, ParametersWithoutPositivePreconditionComeFromTheirType) {
                              e_add("at", {var("r"), var("to")})));
   const auto problem = robot_problem({"l1", "l2", "l3"}, {}, "l1", "l3");
   GroundingStatistics stats;
-  const GroundTask task = ground(translate(d, problem), &stats);
+  const GroundingResult grounded_task = ground(translate(d, problem));
+  stats = grounded_task.statistics;
+  const GroundTask& task = grounded_task.task.value();
   // teleport r l1 needs (at r l1) false, but nothing ever deletes it: dropped. move has no
   // adjacent atom to join with: never instantiated.
   EXPECT_EQ(operator_names(task), (std::vector<std::string>{"teleport r l2", "teleport r l3"}));
@@ -167,7 +174,9 @@ TEST(Grounding, JoinsOverSeveralPreconditions) {
   for (int i = 0; i < k; ++i) edges.emplace_back(locations[i], locations[i + 1]);
   const auto problem = robot_problem(locations, edges, "l0", "l" + std::to_string(k));
   GroundingStatistics stats;
-  const GroundTask task = ground(translate(d, problem), &stats);
+  const GroundingResult grounded_task = ground(translate(d, problem));
+  stats = grounded_task.statistics;
+  const GroundTask& task = grounded_task.task.value();
   // k moves and k-1 hops, each exactly once.
   EXPECT_EQ(task.operators.size(), static_cast<std::size_t>(2 * k - 1));
   const auto names = operator_names(task);
@@ -189,7 +198,9 @@ TEST(Grounding, StaticNegativePreconditionAndContradictionPrune) {
   auto problem = robot_problem({"l1", "l2", "l3"}, {{"l1", "l2"}, {"l1", "l3"}}, "l1", "l3");
   problem.init.push_back(init_atom("blocked", {"l2"}));
   GroundingStatistics stats;
-  const GroundTask task = ground(translate(d, problem), &stats);
+  const GroundingResult grounded_task = ground(translate(d, problem));
+  stats = grounded_task.statistics;
+  const GroundTask& task = grounded_task.task.value();
   EXPECT_EQ(operator_names(task), (std::vector<std::string>{"move r l1 l3"}));
   EXPECT_EQ(task.num_facts(), 2u);
 }
@@ -216,7 +227,9 @@ TEST(Grounding, ParameterlessSchemasJoinInAnyReachOrder) {
     (define (problem p) (:domain nullary) (:init (s) (a)) (:goal (done)))
   )");
   GroundingStatistics stats;
-  const GroundTask task = ground(problem, &stats);
+  const GroundingResult grounded_task = ground(problem);
+  stats = grounded_task.statistics;
+  const GroundTask& task = grounded_task.task.value();
   EXPECT_EQ(operator_names(task),
             (std::vector<std::string>{"finish", "make-b", "make-c", "make-d", "make-e", "make-f"}));
   EXPECT_TRUE(stats.goal_relaxed_reachable);

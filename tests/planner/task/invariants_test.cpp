@@ -49,7 +49,7 @@ Loaded load(const std::string& domain, const std::string& problem) {
       load_files((kIpc / domain / "domain.pddl").string(), (kIpc / domain / problem).string());
   Loaded result;
   result.lifted = translate(parsed.domain, parsed.problem);
-  result.task = ground(result.lifted);
+  result.task = ground(result.lifted).task.value();
   result.fact_atoms = atoms_of(result.lifted, result.task);
   return result;
 }
@@ -242,7 +242,7 @@ TEST(Invariants, GroundCheckRejectsAGroupTrueTwiceInitially) {
   const auto parsed = load_strings(domain, problem);
   Loaded loaded;
   loaded.lifted = translate(parsed.domain, parsed.problem);
-  loaded.task = ground(loaded.lifted);
+  loaded.task = ground(loaded.lifted).task.value();
   loaded.fact_atoms = atoms_of(loaded.lifted, loaded.task);
   const auto lifted = rendered(loaded.lifted, synthesize_lifted_invariants(loaded.lifted));
   EXPECT_TRUE(lifted.count("at[0,c1] carry[0]"));

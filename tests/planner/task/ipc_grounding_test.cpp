@@ -55,7 +55,9 @@ TEST(IpcGrounding, EveryProblemGroundsToAWellFormedTask) {
     SCOPED_TRACE(path.string());
     const PlanningProblem problem = load_files(domain_of(path).string(), path.string());
     GroundingStatistics stats;
-    const GroundTask task = ground(problem, &stats);
+    const GroundingResult grounded_task = ground(problem);
+    stats = grounded_task.statistics;
+    const GroundTask& task = grounded_task.task.value();
     // Every IPC task here is solvable, so no goal may be relaxed-unreachable.
     ASSERT_TRUE(stats.goal_relaxed_reachable);
     ASSERT_GT(task.operators.size(), 0u);
@@ -104,7 +106,7 @@ TEST(IpcGrounding, ExactCountsFollowTheDomainStructure) {
   {
     const auto problem = load_files((kIpc / "gripper/domain.pddl").string(),
                                     (kIpc / "gripper/prob01.pddl").string());
-    const GroundTask task = ground(problem);
+    const GroundTask task = ground(problem).task.value();
     const std::size_t n = 4;
     EXPECT_EQ(task.num_facts(), 4 * n + 4);
     EXPECT_EQ(task.operators.size(), 8 * n + 4);
@@ -127,7 +129,7 @@ TEST(IpcGrounding, ExactCountsFollowTheDomainStructure) {
   {
     const auto problem = load_files((kIpc / "blocks/domain.pddl").string(),
                                     (kIpc / "blocks/probBLOCKS-4-0.pddl").string());
-    const GroundTask task = ground(problem);
+    const GroundTask task = ground(problem).task.value();
     const std::size_t n = 4;
     EXPECT_EQ(task.num_facts(), n * n + 3 * n + 1);
     EXPECT_EQ(task.operators.size(), 2 * n * n);
@@ -136,7 +138,7 @@ TEST(IpcGrounding, ExactCountsFollowTheDomainStructure) {
   {
     const auto problem = load_files((kIpc / "elevators-opt08-strips/domain.pddl").string(),
                                     (kIpc / "elevators-opt08-strips/p01.pddl").string());
-    const GroundTask task = ground(problem);
+    const GroundTask task = ground(problem).task.value();
     EXPECT_TRUE(task.has_action_costs);
     bool some_nonunit = false;
     for (const auto& op : task.operators) some_nonunit = some_nonunit || op.cost > 1;

@@ -26,7 +26,7 @@ struct Recorder {
     observer.on_phase_start = [this](SolvePhase phase) { events.push_back({'s', phase}); };
     observer.on_phase_end = [this](SolvePhase phase, const SolveResult& so_far) {
       events.push_back({'e', phase});
-      if (phase == SolvePhase::Ground) {
+      if (phase == SolvePhase::Ground && !so_far.unsolvable_by_grounding) {
         EXPECT_GT(so_far.facts, 0u);
         EXPECT_TRUE(so_far.task);
       }
@@ -96,6 +96,7 @@ TEST(SolvePipeline, GroundingVerdictStopsBeforeTheSearch) {
             options);
   EXPECT_EQ(result.status, SearchStatus::Unsolvable);
   EXPECT_TRUE(result.unsolvable_by_grounding);
+  EXPECT_FALSE(result.task);
   EXPECT_EQ(recorder.events.back(), (std::pair<char, SolvePhase>{'e', SolvePhase::Ground}));
 }
 

@@ -74,7 +74,9 @@ TEST(Translation, TypeHierarchyAndEither) {
 
 TEST(Translation, GroundsTypedParametersOnly) {
   GroundingStatistics stats;
-  const GroundTask ground_task = ground(translate(typed_domain(), typed_problem()), &stats);
+  const GroundingResult grounded_ground_task = ground(translate(typed_domain(), typed_problem()));
+  stats = grounded_ground_task.statistics;
+  const GroundTask &ground_task = grounded_ground_task.task.value();
   std::vector<std::string> names;
   for (const auto& op : ground_task.operators) names.push_back(op.name);
   std::sort(names.begin(), names.end());
@@ -115,7 +117,7 @@ TEST(Translation, ActionCostsFromFunctionsAndConstants) {
   problem.init.push_back(init_value("road-length", {"l1", "l2"}, 5));
   problem.init.push_back(init_value("road-length", {"l2", "l1"}, 7));
   problem.metric.push_back(minimize_total_cost());
-  const GroundTask task = ground(translate(cost_domain(), problem));
+  const GroundTask task = ground(translate(cost_domain(), problem)).task.value();
   EXPECT_TRUE(task.has_action_costs);
   ASSERT_EQ(task.operators.size(), 2u);
   for (const auto& op : task.operators) {
@@ -128,7 +130,7 @@ TEST(Translation, ActionCostsFromFunctionsAndConstants) {
   }
   // Without the metric the costs are ignored: unit cost.
   problem.metric.clear();
-  const GroundTask unit = ground(translate(cost_domain(), problem));
+  const GroundTask unit = ground(translate(cost_domain(), problem)).task.value();
   EXPECT_FALSE(unit.has_action_costs);
   for (const auto& op : unit.operators) EXPECT_EQ(op.cost, 1);
 }

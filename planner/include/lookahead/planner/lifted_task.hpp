@@ -10,13 +10,14 @@
 // grammar::ParseError "not supported: <construct>" located at the offending node.
 //
 //   LiftedTask task = translate(domain_ast, problem_ast);
-//   GroundingStatistics stats;
-//   GroundTask ground_task = ground(task, &stats);   // relaxed-reachability grounding
+//   GroundingResult grounded = ground(task);        // relaxed-reachability grounding
+//   if (grounded.task) search(*grounded.task, ...);  // none: the goal is unreachable
 //
 // An object of a subtype is an object of every ancestor type; every object is an `object`.
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -28,7 +29,15 @@
 
 namespace lookahead::planner {
 
-struct GroundingStatistics;
+struct GroundingStatistics {
+  std::size_t lifted_actions = 0;
+  std::size_t reachable_atoms = 0;  // before removing static facts
+  std::size_t fluent_facts = 0;
+  std::size_t operators = 0;
+  bool goal_relaxed_reachable = true;  // false: unsolvable without search
+  double translate_seconds = 0.0;
+  double ground_seconds = 0.0;
+};
 
 using TypeId = std::uint32_t;
 using FunctionId = std::uint32_t;  // ObjectId, PredicateId, SchemaId: ground_task.hpp
@@ -141,7 +150,15 @@ std::string atom_name(const LiftedTask& task, const GroundAtom& atom);
 Cost instance_cost(const LiftedTask& task, const LiftedSchema& schema,
                    std::span<const ObjectId> arguments);
 
-// Grounding by relaxed reachability (see grounder.cpp). Fills `statistics` when given.
-GroundTask ground(const LiftedTask& task, GroundingStatistics* statistics = nullptr);
+// What grounding gives, by value: the task, unless the goal is unreachable in the delete
+// relaxation (then there is nothing to search and the task is unsolvable), and statistics.
+struct GroundingResult {
+  std::optional<GroundTask> task;      // none when !goal_relaxed_reachable
+  bool goal_relaxed_reachable = true;
+  GroundingStatistics statistics;
+};
+
+// Grounding by relaxed reachability (see grounder.cpp).
+GroundingResult ground(const LiftedTask& task);
 
 }  // namespace lookahead::planner

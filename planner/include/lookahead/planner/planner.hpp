@@ -23,6 +23,7 @@
 #include "lookahead/grammar/diagnostics.hpp"
 #include "lookahead/grammar/parser.hpp"
 #include "lookahead/planner/ground_task.hpp"
+#include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/plan_step.hpp"
 #include "lookahead/planner/search.hpp"
 
@@ -93,23 +94,11 @@ PlanningProblem make_problem(const grammar::ast::Domain& domain, const std::stri
                              const std::vector<ObjectSpec>& objects,
                              const std::vector<AtomSpec>& init, const std::vector<AtomSpec>& goal);
 
-struct GroundingStatistics {
-  std::size_t lifted_actions = 0;
-  std::size_t reachable_atoms = 0;    // before removing static facts
-  std::size_t fluent_facts = 0;
-  std::size_t operators = 0;
-  bool goal_relaxed_reachable = true;  // false: unsolvable without search
-  double translate_seconds = 0.0;
-  double ground_seconds = 0.0;
-};
-
-// Translation to the lifted task and grounding by relaxed reachability. Throws
-// grammar::ParseError ("not supported: ...") for constructs outside the supported fragment.
-// When the goal is unreachable in the delete relaxation (statistics->goal_relaxed_reachable
-// is false) the returned task is a trivially dead one: no operators and a goal fact nothing
-// adds, so that no search can mistake it for the original task. See lifted_task.hpp for the
-// two steps separately (translate, then ground a LiftedTask).
-GroundTask ground(const PlanningProblem& problem, GroundingStatistics* statistics = nullptr);
+// Translation to the lifted task and grounding by relaxed reachability (GroundingStatistics
+// and GroundingResult: lifted_task.hpp). Throws LoadError (with the problem's source texts)
+// for constructs outside the supported fragment. See lifted_task.hpp for the two steps
+// separately (translate, then ground a LiftedTask).
+GroundingResult ground(const PlanningProblem& problem);
 
 struct Plan {
   std::vector<PlanStep> steps;
