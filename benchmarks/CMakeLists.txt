@@ -1,7 +1,15 @@
 # Google Benchmark micro-benchmarks (planner, grammar, robot) and the `suite` runner.
+# The suite runner: its logic in lookahead_suite_core (also linked by the suite's unit tests),
+# the program a thin main.
 file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cpp)
-if(suite_sources)
-  lookahead_add_program(suite SOURCES ${suite_sources} LINKS Boost::program_options Threads::Threads nlohmann_json::nlohmann_json)
+list(FILTER suite_sources EXCLUDE REGEX "suite_main\\.cpp$")
+if(suite_sources AND TARGET lookahead_support)
+  add_library(lookahead_suite_core STATIC ${suite_sources})
+  target_include_directories(lookahead_suite_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/suite)
+  target_link_libraries(lookahead_suite_core PUBLIC lookahead_support Threads::Threads
+    nlohmann_json::nlohmann_json PRIVATE lookahead_options)
+  lookahead_add_program(suite SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/suite/suite_main.cpp
+    LINKS lookahead_suite_core Boost::program_options)
   if(TARGET suite)
     target_compile_definitions(suite PRIVATE LOOKAHEAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()

@@ -107,6 +107,8 @@ ReturnToService=2
 MinJobAge=600
 SlurmdTimeout=60
 InactiveLimit=0
+# Backfill every second, so that array tasks start soon after others end.
+SchedulerParameters=bf_interval=1,sched_min_interval=200000
 KillWait=5
 $node_line State=UNKNOWN
 PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP

@@ -19,12 +19,23 @@ std::string clock_text(double seconds) {
   return buffer;
 }
 
+std::string counts_text(std::size_t done, std::size_t total, std::size_t solved,
+                        double elapsed_s) {
+  std::string text = std::to_string(done) + "/" + std::to_string(total) + " runs, " +
+                     std::to_string(solved) + " solved, " + clock_text(elapsed_s) +
+                     " elapsed, ETA ";
+  if (done == 0) return text + "?";
+  if (done >= total) return text + "0:00";
+  return text +
+         clock_text(elapsed_s / static_cast<double>(done) * static_cast<double>(total - done));
+}
+
 }  // namespace
 
 Progress::Progress(std::size_t total, bool enabled)
-    : total_(total), enabled_(enabled && ::isatty(2) == 1),
+    : total_(total), enabled_(enabled), terminal_(enabled && ::isatty(2) == 1),
       start_(std::chrono::steady_clock::now()) {
-  if (!enabled_) return;
+  if (!terminal_) return;
   ticker_ = std::thread([this] {
     std::unique_lock lock(mutex_);
     while (!finished_) {
@@ -41,21 +52,36 @@ std::string Progress::render(std::size_t done, std::size_t total, std::size_t so
   std::string bar = "[";
   int filled = total == 0 ? width : static_cast<int>(done * static_cast<std::size_t>(width) / total);
   for (int i = 0; i < width; ++i) bar += i < filled ? '#' : '-';
-  bar += "] " + std::to_string(done) + "/" + std::to_string(total) + " runs, " +
-         std::to_string(solved) + " solved, " + clock_text(elapsed_s) + " elapsed, ETA ";
-  if (done == 0) {
-    bar += "?";
-  } else {
-    bar += clock_text(elapsed_s / static_cast<double>(done) * static_cast<double>(total - done));
-  }
-  return bar;
+  return bar + "] " + counts_text(done, total, solved, elapsed_s);
+}
+
+std::string Progress::render_line(std::size_t done, std::size_t total, std::size_t solved,
+                                  double elapsed_s) {
+  return "suite: " + counts_text(done, total, solved, elapsed_s);
+}
+
+double Progress::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
 void Progress::draw_locked() {
-  if (!enabled_) return;
-  double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::string line = render(done_, total_, solved_, elapsed, 30);
+  if (!terminal_) return;
+  std::string line = render(done_, total_, solved_, elapsed(), 30);
+  if (!note_.empty()) line += " (" + note_ + ")";
   std::fprintf(stderr, "\r\033[K%s", line.c_str());
+  std::fflush(stderr);
+}
+
+// A log line when the count changed and the last line is old enough (or `force`).
+void Progress::line_locked(bool force) {
+  if (!enabled_ || terminal_ || done_ == last_line_done_) return;
+  const double now = elapsed();
+  if (!force && now - last_line_ < kLineInterval) return;
+  last_line_ = now;
+  last_line_done_ = done_;
+  std::string line = render_line(done_, total_, solved_, now);
+  if (!note_.empty()) line += " (" + note_ + ")";
+  std::fprintf(stderr, "%s\n", line.c_str());
   std::fflush(stderr);
 }
 
@@ -64,6 +90,7 @@ void Progress::done(bool solved) {
   ++done_;
   if (solved) ++solved_;
   draw_locked();
+  line_locked(done_ >= total_);
 }
 
 void Progress::skip() {
@@ -72,9 +99,18 @@ void Progress::skip() {
   draw_locked();
 }
 
+void Progress::update(std::size_t done, std::size_t solved, const std::string& note) {
+  std::lock_guard lock(mutex_);
+  done_ = done;
+  solved_ = solved;
+  note_ = note;
+  draw_locked();
+  line_locked(false);
+}
+
 void Progress::message(const std::string& text) {
   std::lock_guard lock(mutex_);
-  if (enabled_) std::fprintf(stderr, "\r\033[K");
+  if (terminal_) std::fprintf(stderr, "\r\033[K");
   std::fprintf(stderr, "%s\n", text.c_str());
   draw_locked();
 }
@@ -84,9 +120,11 @@ void Progress::finish() {
     std::lock_guard lock(mutex_);
     if (finished_) return;
     finished_ = true;
-    if (enabled_) {
+    if (terminal_) {
       draw_locked();
       std::fprintf(stderr, "\n");
+    } else {
+      line_locked(true);
     }
   }
   wake_.notify_all();

@@ -5,10 +5,13 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <system_error>
+
+#include "lookahead/support/output_file.hpp"
 
 namespace lookahead::suite {
 
@@ -106,6 +109,8 @@ std::optional<RunKey> csv_key(const std::string& line) {
 // Cuts a torn last line (no newline at the end) left by a killed runner.
 void drop_torn_tail(const fs::path& file) {
   if (!fs::exists(file)) return;
+  // A device or FIFO in place of a results file could be read forever.
+  if (!fs::is_regular_file(file)) throw SuiteIoError(file.string() + ": not a regular file");
   std::ifstream in(file, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (text.empty() || text.back() == '\n') return;
@@ -134,6 +139,7 @@ nlohmann::json to_json(const RunRecord& r) {
                         {"peak_memory_kb", optional_json(r.peak_memory_kb)},
                         {"size", optional_json(r.size)},
                         {"objects", r.objects},
+                        {"ground_operators", optional_json(r.ground_operators)},
                         {"time_limit", r.time_limit},
                         {"memory_limit_mb", r.memory_limit_mb},
                         {"note", r.note}};
@@ -161,6 +167,7 @@ RunRecord record_from_json(const nlohmann::json& j) {
   r.peak_memory_kb = optional_from<std::uint64_t>(j, "peak_memory_kb");
   r.size = optional_from<long>(j, "size");
   r.objects = j.value("objects", 0);
+  r.ground_operators = optional_from<long>(j, "ground_operators");
   r.time_limit = j.value("time_limit", 0.0);
   r.memory_limit_mb = j.value("memory_limit_mb", std::uint64_t{0});
   r.note = j.value("note", std::string());
@@ -172,8 +179,8 @@ const std::vector<std::string>& csv_columns() {
       "domain",      "problem",     "config",      "status",      "exit_code",
       "plan_length", "cost",        "expansions",  "generations", "evaluations",
       "parse_time",  "ground_time", "search_time", "total_time",  "wall_time",
-      "peak_memory_kb", "size",     "objects",     "time_limit",  "memory_limit_mb",
-      "note"};
+      "peak_memory_kb", "size",     "objects",     "ground_operators", "time_limit",
+      "memory_limit_mb", "note"};
   return columns;
 }
 
@@ -196,6 +203,7 @@ std::string to_csv_line(const RunRecord& r) {
                                 optional_text(r.peak_memory_kb),
                                 optional_text(r.size),
                                 std::to_string(r.objects),
+                                optional_text(r.ground_operators),
                                 number_text(r.time_limit),
                                 std::to_string(r.memory_limit_mb),
                                 csv_field(r.note)};
@@ -227,13 +235,118 @@ std::vector<RunRecord> load_results(const fs::path& dir) {
   return records;
 }
 
-ResultStore::ResultStore(fs::path dir) : dir_(std::move(dir)) {
-  fs::create_directories(dir_);
-  drop_torn_tail(dir_ / "results.jsonl");
-  drop_torn_tail(dir_ / "results.csv");
-  records_ = load_results(dir_);
-  for (const auto& r : records_) keys_.insert(key_of(r));
+fs::path run_folder(const fs::path& out_dir, const std::string& domain, const std::string& config,
+                    const std::string& problem) {
+  return out_dir / "runs" / domain / config / fs::path(problem).stem();
+}
 
+fs::path receipt_path(const fs::path& out_dir, const RunRecord& r) {
+  return run_folder(out_dir, r.domain, r.config, r.problem) / "run.json";
+}
+
+void write_receipt(const fs::path& out_dir, const RunRecord& r) {
+  try {
+    support::write_output_file(receipt_path(out_dir, r).string(), to_json(r).dump(2) + "\n");
+  } catch (const support::OutputFileError& e) {
+    throw SuiteIoError(e.what());
+  }
+}
+
+bool has_receipt(const fs::path& out_dir, const RunRecord& r) {
+  std::ifstream in(receipt_path(out_dir, r));
+  if (!in) return false;
+  try {
+    RunRecord receipt = record_from_json(nlohmann::json::parse(in));
+    return key_of(receipt) == key_of(r) && receipt.status == r.status;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+namespace {
+
+void append_line(const fs::path& file, const std::string& line) {
+  int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  auto fail = [&file](int error) {
+    throw SuiteIoError("cannot write " + file.string() + ": " + std::strerror(error));
+  };
+  if (fd < 0) fail(errno);
+  std::size_t written = 0;
+  while (written < line.size()) {
+    ssize_t n = ::write(fd, line.data() + written, line.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      int e = errno;
+      ::close(fd);
+      fail(e);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    int e = errno;
+    ::close(fd);
+    fail(e);
+  }
+  if (::close(fd) != 0) fail(errno);
+}
+
+std::string csv_header() {
+  std::string header;
+  for (std::size_t i = 0; i < csv_columns().size(); ++i) {
+    header += (i ? "," : "") + csv_columns()[i];
+  }
+  return header + "\n";
+}
+
+void rewrite(const fs::path& file, const std::string& text) {
+  try {
+    support::write_output_file(file.string(), text);
+  } catch (const support::OutputFileError& e) {
+    throw SuiteIoError(e.what());
+  }
+}
+
+}  // namespace
+
+ResultStore::ResultStore(fs::path dir, bool check_receipts, fs::path runs_root)
+    : dir_(std::move(dir)) {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw SuiteIoError("cannot create " + dir_.string() + ": " + ec.message());
+  try {
+    drop_torn_tail(dir_ / "results.jsonl");
+    drop_torn_tail(dir_ / "results.csv");
+  } catch (const fs::filesystem_error& e) {
+    throw SuiteIoError(e.what());
+  }
+  records_ = load_results(dir_);
+  if (check_receipts) drop_incomplete(runs_root.empty() ? dir_ : runs_root);
+  for (const auto& r : records_) keys_.insert(key_of(r));
+  repair_csv();
+}
+
+void ResultStore::drop_incomplete(const fs::path& runs_root) {
+  std::vector<RunRecord> kept;
+  for (auto& r : records_) {
+    if (has_receipt(runs_root, r)) {
+      kept.push_back(std::move(r));
+    } else {
+      dropped_.push_back(key_of(r));
+    }
+  }
+  records_ = std::move(kept);
+  if (dropped_.empty()) return;
+  std::string jsonl;
+  std::string csv = csv_header();
+  for (const auto& r : records_) {
+    jsonl += to_json(r).dump() + "\n";
+    csv += to_csv_line(r);
+  }
+  rewrite(dir_ / "results.jsonl", jsonl);
+  rewrite(dir_ / "results.csv", csv);
+}
+
+void ResultStore::repair_csv() {
   const fs::path csv = dir_ / "results.csv";
   std::set<RunKey> in_csv;
   bool has_header = false;
@@ -248,13 +361,7 @@ ResultStore::ResultStore(fs::path dir) : dir_(std::move(dir)) {
       if (auto k = csv_key(line)) in_csv.insert(*k);
     }
   }
-  if (!has_header) {
-    std::string header;
-    for (std::size_t i = 0; i < csv_columns().size(); ++i) {
-      header += (i ? "," : "") + csv_columns()[i];
-    }
-    append_line(csv, header + "\n");
-  }
+  if (!has_header) append_line(csv, csv_header());
   for (const auto& r : records_) {
     if (!in_csv.count(key_of(r))) append_line(csv, to_csv_line(r));
   }
@@ -263,24 +370,6 @@ ResultStore::ResultStore(fs::path dir) : dir_(std::move(dir)) {
 bool ResultStore::contains(const RunKey& key) const {
   std::lock_guard lock(mutex_);
   return keys_.count(key) > 0;
-}
-
-void ResultStore::append_line(const fs::path& file, const std::string& line) {
-  int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::system_error(errno, std::generic_category(), "open " + file.string());
-  std::size_t written = 0;
-  while (written < line.size()) {
-    ssize_t n = ::write(fd, line.data() + written, line.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      int e = errno;
-      ::close(fd);
-      throw std::system_error(e, std::generic_category(), "write " + file.string());
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  ::fsync(fd);
-  ::close(fd);
 }
 
 void ResultStore::append(const RunRecord& record) {

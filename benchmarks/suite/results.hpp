@@ -3,7 +3,10 @@
 // Every finished run is appended at once to DIR/results.jsonl (the record of truth) and to
 // DIR/results.csv, each line written with a single write() and fsync'd, so that a runner
 // killed at any moment leaves at most one torn last line, which loading ignores. Resuming
-// reads the JSON lines and skips (domain, problem, config) triples already there.
+// reads the JSON lines and skips (domain, problem, config) triples already there, except rows
+// whose run folder lacks its receipt (DIR/runs/.../run.json, written before the row): those
+// are dropped and redone. A failure to write the suite's own files throws SuiteIoError, never
+// a verdict.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +14,7 @@
 #include <mutex>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -18,6 +22,13 @@
 #include <nlohmann/json.hpp>
 
 namespace lookahead::suite {
+
+// The suite could not write its own files (full disk, lost folder): the run stops, nothing
+// about the planner is concluded from it.
+class SuiteIoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // The statuses of issue 4, in one place.
 enum class RunStatus { solved, unsolvable, timeout, memout, invalid, error };
@@ -44,6 +55,7 @@ struct RunRecord {
   std::optional<std::uint64_t> peak_memory_kb;
   std::optional<long> size;  // number in the problem's name
   int objects = 0;
+  std::optional<long> ground_operators;  // from our planner's statistics
   double time_limit = 0;
   std::uint64_t memory_limit_mb = 0;
   std::string note;  // why it failed, in words (empty when solved)
@@ -61,19 +73,34 @@ std::string to_csv_line(const RunRecord& r);  // with the trailing newline
 // are skipped; later records of the same key replace earlier ones.
 std::vector<RunRecord> load_results(const std::filesystem::path& dir);
 
+// DIR/runs/DOMAIN/CONFIG/PROBLEM_STEM: where a run keeps its command, logs, plan and receipt.
+std::filesystem::path run_folder(const std::filesystem::path& out_dir, const std::string& domain,
+                                 const std::string& config, const std::string& problem);
+// The receipt: the record as JSON in the run folder, written (checked, fsync'd) before the
+// results row. A row without a matching receipt was not completely written.
+std::filesystem::path receipt_path(const std::filesystem::path& out_dir, const RunRecord& r);
+void write_receipt(const std::filesystem::path& out_dir, const RunRecord& r);  // SuiteIoError
+bool has_receipt(const std::filesystem::path& out_dir, const RunRecord& r);
+
 class ResultStore {
  public:
-  // Creates DIR if needed, loads what is there and repairs the CSV from the JSON lines when
-  // an interruption left it behind.
-  explicit ResultStore(std::filesystem::path dir);
+  // Creates DIR if needed, loads what is there, drops rows whose receipt under `runs_root`
+  // is missing (when `check_receipts`; the files are rewritten without them) and repairs the
+  // CSV from the JSON lines when an interruption left it behind. Throws SuiteIoError.
+  explicit ResultStore(std::filesystem::path dir, bool check_receipts = true,
+                       std::filesystem::path runs_root = {});
   bool contains(const RunKey& key) const;
   const std::vector<RunRecord>& records() const { return records_; }
-  void append(const RunRecord& record);  // thread-safe, durable when it returns
+  // Rows dropped on loading because their files were incomplete (to be redone).
+  const std::vector<RunKey>& dropped() const { return dropped_; }
+  void append(const RunRecord& record);  // thread-safe, durable when it returns; SuiteIoError
 
  private:
-  void append_line(const std::filesystem::path& file, const std::string& line);
+  void drop_incomplete(const std::filesystem::path& runs_root);
+  void repair_csv();
   std::filesystem::path dir_;
   std::vector<RunRecord> records_;
+  std::vector<RunKey> dropped_;
   std::set<RunKey> keys_;
   mutable std::mutex mutex_;
 };

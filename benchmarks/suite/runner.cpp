@@ -13,9 +13,12 @@
 #include <sstream>
 #include <system_error>
 #include <thread>
+#include <cerrno>
+#include <exception>
 
 #include <nlohmann/json.hpp>
 
+#include "lookahead/support/output_file.hpp"
 #include "process.hpp"
 #include "progress.hpp"
 
@@ -156,6 +159,7 @@ void read_stats(const fs::path& stats, RunRecord& r) {
     if (!v) return std::nullopt;
     return static_cast<long>(*v);
   };
+  r.ground_operators = integer("operators");
   r.expansions = integer("expanded");
   r.generations = integer("generated");
   r.evaluations = integer("evaluated");
@@ -171,17 +175,34 @@ void read_stats(const fs::path& stats, RunRecord& r) {
   }
 }
 
+// Planner exit codes that are verdicts (Fast Downward's ranges), in one table. Codes not
+// listed are errors, or memouts when the output says the memory ran out.
+struct ExitCodeVerdict {
+  int first;
+  int last;
+  RunStatus status;
+  const char* note;  // empty: none
+};
+constexpr ExitCodeVerdict kExitCodeVerdicts[] = {
+    {10, 11, RunStatus::unsolvable, ""},
+    {12, 12, RunStatus::unsolvable, "search space exhausted by an incomplete search"},
+    {13, 19, RunStatus::unsolvable, ""},
+    {20, 20, RunStatus::memout, "planner reported out of memory"},
+    {21, 21, RunStatus::timeout, "planner reported out of time"},
+    {22, 22, RunStatus::memout, "planner reported out of memory"},
+    {23, 23, RunStatus::timeout, "planner reported out of time"},
+    {24, 24, RunStatus::memout, "planner reported out of memory"},
+};
+
 void set_status_from_exit(int code, const std::string& err_text, RunRecord& r) {
-  if (code >= 10 && code <= 19) {
-    r.status = RunStatus::unsolvable;
-    if (code == 12) r.note = "search space exhausted by an incomplete search";
-  } else if (code == 20 || code == 22 || code == 24) {
-    r.status = RunStatus::memout;
-    r.note = "planner reported out of memory (exit " + std::to_string(code) + ")";
-  } else if (code == 21 || code == 23) {
-    r.status = RunStatus::timeout;
-    r.note = "planner reported out of time (exit " + std::to_string(code) + ")";
-  } else if (mentions_out_of_memory(err_text)) {
+  for (const auto& v : kExitCodeVerdicts) {
+    if (code < v.first || code > v.last) continue;
+    r.status = v.status;
+    r.note = v.note;
+    if (v.status != RunStatus::unsolvable) r.note += " (exit " + std::to_string(code) + ")";
+    return;
+  }
+  if (mentions_out_of_memory(err_text)) {
     r.status = RunStatus::memout;
     r.note = "out of memory: " + out_of_memory_line(err_text);
   } else {
@@ -190,26 +211,32 @@ void set_status_from_exit(int code, const std::string& err_text, RunRecord& r) {
   }
 }
 
-}  // namespace
+// errno values that mean the suite's own file system failed, not the planner.
+bool is_storage_failure(int error) {
+  return error == ENOSPC || error == EDQUOT || error == EROFS || error == EIO;
+}
 
-std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
-                                 const RunOptions& options, const std::atomic<bool>* interrupt) {
-  RunRecord r;
-  r.domain = problem.domain;
-  r.problem = problem.name;
-  r.config = config.name;
-  r.size = problem.size;
-  r.objects = problem.objects;
-  r.time_limit = options.time_limit_s;
-  r.memory_limit_mb = options.memory_limit_mb;
+// A fresh run folder; its failure is the suite's (SuiteIoError).
+void make_run_folder(const fs::path& run_dir) {
+  std::error_code ec;
+  fs::remove_all(run_dir, ec);  // leftovers of an interrupted attempt
+  if (!ec) fs::create_directories(run_dir, ec);
+  if (ec) throw SuiteIoError("cannot create " + run_dir.string() + ": " + ec.message());
+}
 
-  const fs::path run_dir =
-      options.out_dir / "runs" / problem.domain / config.name / problem.problem_file.stem();
-  fs::remove_all(run_dir);  // leftovers of an interrupted attempt
-  fs::create_directories(run_dir);
+void write_suite_file(const fs::path& file, const std::string& text) {
+  try {
+    support::write_output_file(file.string(), text);
+  } catch (const support::OutputFileError& e) {
+    throw SuiteIoError(e.what());
+  }
+}
+
+// The planner's command: our planner with the files, limits and statistics file, or an
+// external template through /bin/sh.
+ProcessSpec planner_spec(const Problem& problem, const Config& config, const RunOptions& options,
+                         const fs::path& run_dir) {
   const fs::path plan = run_dir / "plan";
-  const fs::path stats = run_dir / "stats.json";
-
   ProcessSpec spec;
   spec.stdout_path = (run_dir / "stdout.log").string();
   spec.stderr_path = (run_dir / "stderr.log").string();
@@ -226,8 +253,8 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
     for (const std::string& a :
          {std::string("--plan-file"), plan.string(), std::string("--time-limit"),
           seconds_text(options.time_limit_s), std::string("--memory-limit"),
-          std::to_string(options.memory_limit_mb), std::string("--stats-json"), stats.string(),
-          std::string("--quiet")}) {
+          std::to_string(options.memory_limit_mb), std::string("--stats-json"),
+          (run_dir / "stats.json").string(), std::string("--quiet")}) {
       spec.argv.push_back(a);
     }
   } else {
@@ -240,33 +267,12 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
                                   {"planner", options.planner.string()}});
     spec.argv = {"/bin/sh", "-c", command};
   }
-  {
-    std::ofstream command_file(run_dir / "command");
-    for (const auto& a : spec.argv) command_file << shell_quote(a) << ' ';
-    command_file << '\n';
-  }
+  return spec;
+}
 
-  ProcessResult process;
-  try {
-    process = run_process(spec, interrupt);
-  } catch (const std::exception& e) {
-    r.status = RunStatus::error;
-    r.exit_code = -1;
-    r.note = e.what();
-    return r;
-  }
-  if (process.termination == Termination::interrupted) return std::nullopt;
-  if (process.termination == Termination::exited && process.wall_time_s > options.time_limit_s) {
-    process.termination = Termination::time_limit;
-  }
-  r.exit_code = process.exit_code;
-  r.wall_time = process.wall_time_s;
-  r.total_time = process.wall_time_s;
-  if (process.peak_rss_kb > 0) r.peak_memory_kb = process.peak_rss_kb;
-  if (config.kind == Config::Kind::planner) read_stats(stats, r);
-  const std::string err_text = read_text(spec.stderr_path) + "\n" + read_text(spec.stdout_path);
-
-  bool candidate = false;
+// The status of a run that did not exit 0 by itself; true when it did (a plan to check).
+bool classify(const ProcessResult& process, const std::string& err_text,
+              const RunOptions& options, RunRecord& r) {
   switch (process.termination) {
     case Termination::time_limit:
       r.status = RunStatus::timeout;
@@ -277,12 +283,12 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
       } else {
         r.note = "ended after the time limit of " + seconds_text(options.time_limit_s) + " s";
       }
-      break;
+      return false;
     case Termination::memory_limit:
       r.status = RunStatus::memout;
-      r.note = "killed past the memory limit of " + std::to_string(options.memory_limit_mb) +
-               " MB";
-      break;
+      r.note =
+          "killed past the memory limit of " + std::to_string(options.memory_limit_mb) + " MB";
+      return false;
     case Termination::signaled:
       if (mentions_out_of_memory(err_text)) {
         r.status = RunStatus::memout;
@@ -291,28 +297,31 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
         r.status = RunStatus::error;
         r.note = "killed by signal " + std::to_string(process.signal) + ": " + last_line(err_text);
       }
-      break;
+      return false;
     case Termination::exited:
-      if (process.exit_code == 0) {
-        candidate = true;
-      } else {
-        set_status_from_exit(process.exit_code, err_text, r);
-      }
-      break;
+      if (process.exit_code == 0) return true;
+      set_status_from_exit(process.exit_code, err_text, r);
+      return false;
     case Termination::interrupted:
-      return std::nullopt;
+      return false;
   }
-  // Plan lengths belong to solved (or invalid) runs only.
-  if (!candidate) {
-    r.plan_length.reset();
-    r.cost.reset();
-    return r;
-  }
+  return false;
+}
 
-  auto plan_file = find_plan_file(plan);
+// Runs the validator on the plan of a run that exited 0; nullopt when interrupted.
+std::optional<RunRecord> check_plan(const Problem& problem, const RunOptions& options,
+                                    const fs::path& run_dir, RunRecord r,
+                                    const std::atomic<bool>* interrupt) {
+  auto plan_file = find_plan_file(run_dir / "plan");
   if (!plan_file) {
     r.status = RunStatus::error;
     r.note = "exit 0 but no plan file was written";
+    return r;
+  }
+  std::error_code ec;
+  if (fs::file_size(*plan_file, ec) == 0 && !ec) {
+    r.status = RunStatus::error;
+    r.note = "exit 0 but the plan file is empty";
     return r;
   }
   PlanSummary summary = summarize_plan(*plan_file);
@@ -328,7 +337,8 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
   ProcessResult validation;
   try {
     validation = run_process(check, interrupt);
-  } catch (const std::exception& e) {
+  } catch (const std::system_error& e) {
+    if (is_storage_failure(e.code().value())) throw SuiteIoError(e.what());
     r.status = RunStatus::error;
     r.note = std::string("plan could not be validated: ") + e.what();
     return r;
@@ -349,6 +359,59 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
   r.status = RunStatus::invalid;
   r.note = "INVALID PLAN: " + why;
   return r;
+}
+
+RunRecord blank_record(const Problem& problem, const Config& config, const RunOptions& options) {
+  RunRecord r;
+  r.domain = problem.domain;
+  r.problem = problem.name;
+  r.config = config.name;
+  r.size = problem.size;
+  r.objects = problem.objects;
+  r.time_limit = options.time_limit_s;
+  r.memory_limit_mb = options.memory_limit_mb;
+  return r;
+}
+
+}  // namespace
+
+std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
+                                 const RunOptions& options, const std::atomic<bool>* interrupt) {
+  RunRecord r = blank_record(problem, config, options);
+  const fs::path run_dir = run_folder(options.out_dir, problem.domain, config.name, problem.name);
+  make_run_folder(run_dir);
+  ProcessSpec spec = planner_spec(problem, config, options, run_dir);
+  std::string command_line;
+  for (const auto& a : spec.argv) command_line += shell_quote(a) + ' ';
+  write_suite_file(run_dir / "command", command_line + "\n");
+
+  ProcessResult process;
+  try {
+    process = run_process(spec, interrupt);
+  } catch (const std::system_error& e) {
+    if (is_storage_failure(e.code().value())) throw SuiteIoError(e.what());
+    r.status = RunStatus::error;
+    r.exit_code = -1;
+    r.note = e.what();
+    return r;
+  }
+  if (process.termination == Termination::interrupted) return std::nullopt;
+  if (process.termination == Termination::exited && process.wall_time_s > options.time_limit_s) {
+    process.termination = Termination::time_limit;
+  }
+  r.exit_code = process.exit_code;
+  r.wall_time = process.wall_time_s;
+  r.total_time = process.wall_time_s;
+  if (process.peak_rss_kb > 0) r.peak_memory_kb = process.peak_rss_kb;
+  if (config.kind == Config::Kind::planner) read_stats(run_dir / "stats.json", r);
+  const std::string err_text = read_text(spec.stderr_path) + "\n" + read_text(spec.stdout_path);
+  if (!classify(process, err_text, options, r)) {
+    // Plan lengths belong to solved (or invalid) runs only.
+    r.plan_length.reset();
+    r.cost.reset();
+    return r;
+  }
+  return check_plan(problem, options, run_dir, std::move(r), interrupt);
 }
 
 // Records the configurations' names and commands in DIR/configs.json (merged with those of
@@ -376,24 +439,12 @@ void write_configs(const fs::path& dir, const std::vector<Config>& configs) {
     }
     if (!known) list.push_back({{"name", c.name}, {"command", c.command_text()}});
   }
-  const fs::path tmp = dir / "configs.json.tmp";
-  {
-    std::ofstream out(tmp);
-    out << list.dump(2) << "\n";
-  }
-  fs::rename(tmp, dir / "configs.json");
+  write_suite_file(dir / "configs.json", list.dump(2) + "\n");
 }
 
-RunSummary run_suite(const RunOptions& options, const std::atomic<bool>* interrupt) {
-  ResultStore store(options.out_dir);
-  write_configs(options.out_dir, options.configs);
-  RunSummary summary;
-
-  struct Job {
-    const Problem* problem;
-    const Config* config;
-  };
-  std::vector<Job> jobs;
+std::vector<RunRef> pending_runs(const RunOptions& options, const ResultStore& store,
+                                 RunSummary& summary) {
+  std::vector<RunRef> runs;
   for (const auto& p : options.problems) {
     for (const auto& c : options.configs) {
       ++summary.planned;
@@ -401,79 +452,124 @@ RunSummary run_suite(const RunOptions& options, const std::atomic<bool>* interru
         ++summary.already_done;
         continue;
       }
-      jobs.push_back({&p, &c});
+      runs.push_back({&p, &c});
+    }
+  }
+  return runs;
+}
+
+namespace {
+
+// The shared state of the worker threads: the next run to hand out, stop-after-failure, the
+// counts, and the first failure of the suite's own (which stops every worker).
+class Dispatcher {
+ public:
+  Dispatcher(const RunOptions& options, const std::vector<RunRef>& runs, ResultStore& store,
+             RunSummary& summary, const std::atomic<bool>* interrupt)
+      : options_(options), runs_(runs), store_(store), summary_(summary), interrupt_(interrupt),
+        progress_(runs.size(), options.progress) {
+    for (const auto& r : store.records()) note_failure(r);
+  }
+
+  void work() {
+    while (auto run = next()) {
+      try {
+        std::optional<RunRecord> record = run_one(*run->problem, *run->config, options_, interrupt_);
+        if (!record) return;  // interrupted: not recorded, redone on resume
+        write_receipt(options_.out_dir, *record);
+        store_.append(*record);
+        finished(*record);
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        if (!failure_) failure_ = std::current_exception();
+        return;
+      }
     }
   }
 
-  // The first failing problem (by order) of each (domain, config), for stop-after-failure.
-  std::map<std::pair<std::string, std::string>, std::size_t> first_failure;
-  auto note_failure = [&](const RunRecord& r) {
-    if (r.status == RunStatus::solved) return;
-    for (const auto& p : options.problems) {
-      if (p.domain == r.domain && p.name == r.problem) {
-        auto key = std::make_pair(r.domain, r.config);
-        auto it = first_failure.find(key);
-        if (it == first_failure.end() || p.order < it->second) first_failure[key] = p.order;
-      }
-    }
-  };
-  for (const auto& r : store.records()) note_failure(r);
+  void finish() {
+    progress_.finish();
+    if (failure_) std::rethrow_exception(failure_);
+  }
 
-  Progress progress(jobs.size(), options.progress);
-  std::mutex mutex;
-  std::size_t next = 0;
-  auto worker = [&]() {
-    for (;;) {
-      Job job{};
-      {
-        std::lock_guard lock(mutex);
-        for (;;) {
-          if (next >= jobs.size() || (interrupt != nullptr && interrupt->load())) return;
-          job = jobs[next++];
-          if (options.stop_after_failure) {
-            auto it = first_failure.find({job.problem->domain, job.config->name});
-            if (it != first_failure.end() && job.problem->order > it->second) {
-              ++summary.skipped_after_failure;
-              progress.skip();
-              continue;
-            }
-          }
-          break;
+ private:
+  bool stopping() const {
+    return failure_ != nullptr || (interrupt_ != nullptr && interrupt_->load());
+  }
+
+  std::optional<RunRef> next() {
+    std::lock_guard lock(mutex_);
+    while (next_ < runs_.size() && !stopping()) {
+      RunRef run = runs_[next_++];
+      if (options_.stop_after_failure) {
+        auto it = first_failure_.find({run.problem->domain, run.config->name});
+        if (it != first_failure_.end() && run.problem->order > it->second) {
+          ++summary_.skipped_after_failure;
+          progress_.skip();
+          continue;
         }
       }
-      std::optional<RunRecord> record;
-      try {
-        record = run_one(*job.problem, *job.config, options, interrupt);
-      } catch (const std::exception& e) {
-        RunRecord r;
-        r.domain = job.problem->domain;
-        r.problem = job.problem->name;
-        r.config = job.config->name;
-        r.status = RunStatus::error;
-        r.exit_code = -1;
-        r.note = std::string("runner error: ") + e.what();
-        record = r;
-      }
-      if (!record) return;  // interrupted: not recorded, redone on resume
-      store.append(*record);
-      std::lock_guard lock(mutex);
-      ++summary.ran;
-      if (record->status == RunStatus::solved) ++summary.solved;
-      if (record->status == RunStatus::invalid) {
-        ++summary.invalid;
-        progress.message("suite: " + record->note + " (config " + record->config + ", " +
-                         record->domain + "/" + record->problem + ")");
-      }
-      note_failure(*record);
-      progress.done(record->status == RunStatus::solved);
+      return run;
     }
-  };
-  const int thread_count = std::max(1, std::min<int>(options.jobs, static_cast<int>(jobs.size())));
+    return std::nullopt;
+  }
+
+  // The first failing problem (by order) of each (domain, config), for stop-after-failure.
+  void note_failure(const RunRecord& r) {
+    if (r.status == RunStatus::solved) return;
+    for (const auto& p : options_.problems) {
+      if (p.domain != r.domain || p.name != r.problem) continue;
+      auto key = std::make_pair(r.domain, r.config);
+      auto it = first_failure_.find(key);
+      if (it == first_failure_.end() || p.order < it->second) first_failure_[key] = p.order;
+    }
+  }
+
+  void finished(const RunRecord& record) {
+    std::lock_guard lock(mutex_);
+    ++summary_.ran;
+    if (record.status == RunStatus::solved) ++summary_.solved;
+    if (record.status == RunStatus::invalid) {
+      ++summary_.invalid;
+      progress_.message("suite: " + record.note + " (config " + record.config + ", " +
+                        record.domain + "/" + record.problem + ")");
+    }
+    note_failure(record);
+    progress_.done(record.status == RunStatus::solved);
+  }
+
+  const RunOptions& options_;
+  const std::vector<RunRef>& runs_;
+  ResultStore& store_;
+  RunSummary& summary_;
+  const std::atomic<bool>* interrupt_;
+  Progress progress_;
+  std::mutex mutex_;
+  std::size_t next_ = 0;
+  std::map<std::pair<std::string, std::string>, std::size_t> first_failure_;
+  std::exception_ptr failure_;
+};
+
+}  // namespace
+
+void execute_runs(const RunOptions& options, const std::vector<RunRef>& runs, ResultStore& store,
+                  RunSummary& summary, const std::atomic<bool>* interrupt) {
+  Dispatcher dispatcher(options, runs, store, summary, interrupt);
+  const int thread_count = std::max(1, std::min<int>(options.jobs, static_cast<int>(runs.size())));
   std::vector<std::thread> threads;
-  for (int i = 0; i < thread_count; ++i) threads.emplace_back(worker);
+  for (int i = 0; i < thread_count; ++i) threads.emplace_back([&dispatcher] { dispatcher.work(); });
   for (auto& t : threads) t.join();
-  progress.finish();
+  dispatcher.finish();
   summary.interrupted = interrupt != nullptr && interrupt->load();
+}
+
+RunSummary run_suite(const RunOptions& options, const std::atomic<bool>* interrupt) {
+  ResultStore store(options.out_dir);
+  RunSummary summary;
+  summary.redone = store.dropped().size();
+  write_configs(options.out_dir, options.configs);
+  std::vector<RunRef> runs = pending_runs(options, store, summary);
+  execute_runs(options, runs, store, summary, interrupt);
   return summary;
 }
 

@@ -50,9 +50,10 @@ TEST(SuiteRun, TinySuiteWithOurPlannerSolvesAndRecordsStatistics) {
                          "generations,evaluations,parse_time,ground_time,search_time,total_time,",
                          0),
             0u);
-  // Not a terminal: no progress bar.
-  EXPECT_EQ(result.err.find("ETA"), std::string::npos);
+  // Not a terminal: progress lines (the last one with the final counts), no bar.
+  EXPECT_NE(result.err.find("suite: 6/6 runs, 6 solved, "), std::string::npos) << result.err;
   EXPECT_EQ(result.err.find('\r'), std::string::npos);
+  EXPECT_EQ(result.err.find("[#"), std::string::npos);
 }
 
 TEST(SuiteRun, ExternalTemplateScriptCallingOurPlanner) {
@@ -201,6 +202,23 @@ TEST(SuiteRun, ProgressBarOnlyOnATerminal) {
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   EXPECT_NE(result.out.find("3/3 runs, 3 solved"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("ETA"), std::string::npos);
+  EXPECT_NE(result.out.find("[###"), std::string::npos) << result.out;
+}
+
+TEST(SuiteRun, ProgressLinesWhenNotATerminal) {
+  TempDir dir("lines");
+  auto suite = write_suite(dir.path, "config slow = command " + fake("slow") + "\n");
+  auto result = run_suite(dir.path, {"--suite", suite.string(), "--out", (dir.path / "out").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  // A line for the first run and the last (the runs are 0.4 s apart, lines at most every 2 s).
+  EXPECT_NE(result.err.find("suite: 1/3 runs, 1 solved, 0:0"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("suite: 3/3 runs, 3 solved, 0:0"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("ETA"), std::string::npos);
+  EXPECT_EQ(result.err.find('\r'), std::string::npos);
+  auto quiet = run_suite(dir.path, {"--suite", suite.string(), "--out",
+                                    (dir.path / "quiet").string(), "--no-progress"});
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("ETA"), std::string::npos) << quiet.err;
 }
 
 TEST(SuiteRun, SuiteFileErrorsNameTheLine) {
