@@ -109,6 +109,8 @@ SlurmdTimeout=60
 InactiveLimit=0
 # Backfill every second, so that array tasks start soon after others end.
 SchedulerParameters=bf_interval=1,sched_min_interval=200000
+# `nice suite run --backend slurm` gives the tasks the same niceness (a shared machine).
+PropagatePrioProcess=1
 KillWait=5
 $node_line State=UNKNOWN
 PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP

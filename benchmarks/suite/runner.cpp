@@ -343,7 +343,10 @@ std::optional<RunRecord> check_plan(const Problem& problem, const RunOptions& op
     r.note = std::string("plan could not be validated: ") + e.what();
     return r;
   }
-  if (validation.termination == Termination::interrupted) return std::nullopt;
+  if (validation.termination == Termination::interrupted ||
+      (interrupt != nullptr && interrupt->load())) {
+    return std::nullopt;
+  }
   if (validation.termination == Termination::exited && validation.exit_code == 0) {
     r.status = RunStatus::solved;
     return r;
@@ -395,7 +398,10 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
     r.note = e.what();
     return r;
   }
-  if (process.termination == Termination::interrupted) return std::nullopt;
+  // A signal to the whole job (Slurm's scancel, a lost node's kill) reaches the planner
+  // directly too: whatever it then did is no verdict.
+  const bool runner_stopped = interrupt != nullptr && interrupt->load();
+  if (process.termination == Termination::interrupted || runner_stopped) return std::nullopt;
   if (process.termination == Termination::exited && process.wall_time_s > options.time_limit_s) {
     process.termination = Termination::time_limit;
   }

@@ -41,7 +41,10 @@ MissingRun explain(const fs::path& out_dir, int submission, const std::string& j
                                 (end.empty() ? "killed by Slurm, cancelled, or its node was lost"
                                              : end);
   } else if (finished->interrupted) {
-    m.reason = task + " was stopped before this run";
+    // The runner got a signal (scancel, Slurm's time limit, a shutdown) and stopped cleanly.
+    const std::string end = slurm_end_line(task_log(out_dir, submission, task_index));
+    m.reason = task + " started on " + started->host + " and was stopped before this run ended: " +
+               (end.empty() ? "the task was signalled (cancelled or preempted)" : end);
   } else {
     m.reason = task + " finished without a complete record of this run";
   }

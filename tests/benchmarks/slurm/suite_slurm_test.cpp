@@ -64,7 +64,7 @@ TEST_F(SuiteSlurm, SubmittedSuiteEqualsTheLocalOne) {
                                     (dir.path / "slurm").string(), "--backend", "slurm",
                                     "--runs-per-task", "3"});
   ASSERT_EQ(slurm.exit_code, 0) << slurm.err;
-  // 6 problems x 2 configurations in one array job of 4 tasks.
+  // 6 problems (line, blocks, gripper: 2 each) x 2 configurations: one array job of 4 tasks.
   EXPECT_NE(slurm.err.find(": 4 array tasks of 3 runs (--time="), std::string::npos) << slurm.err;
   EXPECT_FALSE(fs::exists(dir.path / "slurm" / "slurm" / "submission-2.json"));
 
@@ -78,9 +78,9 @@ TEST_F(SuiteSlurm, SubmittedSuiteEqualsTheLocalOne) {
   };
   auto here = by_key(dir.path / "local" / "results.jsonl");
   auto there = by_key(dir.path / "slurm" / "results.jsonl");
-  ASSERT_EQ(here.size(), 8u);
+  ASSERT_EQ(here.size(), 12u);
   ASSERT_EQ(there.size(), here.size());
-  EXPECT_EQ(read_lines(dir.path / "slurm" / "results.csv").size(), 9u);
+  EXPECT_EQ(read_lines(dir.path / "slurm" / "results.csv").size(), 13u);
   for (const auto& [key, r] : here) {
     ASSERT_TRUE(there.count(key)) << key;
     EXPECT_EQ(there[key].at("status"), r.at("status")) << key;
@@ -92,7 +92,7 @@ TEST_F(SuiteSlurm, SubmittedSuiteEqualsTheLocalOne) {
   auto again = run_suite(dir.path, {"--suite", suite.string(), "--out",
                                     (dir.path / "slurm").string(), "--backend", "slurm"});
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_NE(again.err.find("0 runs done (0 solved), 8 already in"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("0 runs done (0 solved), 12 already in"), std::string::npos) << again.err;
   EXPECT_EQ(again.err.find("submitted job"), std::string::npos) << again.err;
 }
 
