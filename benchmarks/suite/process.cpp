@@ -106,19 +106,20 @@ std::uint64_t process_group_rss_kb(int pgid) {
   return total;
 }
 
-ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>* interrupt) {
-  if (spec.argv.empty()) throw std::invalid_argument("run_process: empty command");
+namespace {
+
+// Forks and execs the child; throws std::system_error when it cannot be started (the child
+// reports the exec errno through a close-on-exec pipe).
+pid_t start_child(const ProcessSpec& spec) {
   std::vector<std::string> args = spec.argv;
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-
   int error_pipe[2];
   if (::pipe2(error_pipe, O_CLOEXEC) != 0) {
     throw std::system_error(errno, std::generic_category(), "pipe");
   }
   const pid_t parent = ::getpid();
-  const auto start = Clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) {
     int e = errno;
@@ -138,59 +139,92 @@ ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>* inte
     ::waitpid(pid, &status, 0);
     throw std::system_error(child_errno, std::generic_category(), "cannot run " + spec.argv[0]);
   }
+  return pid;
+}
 
-  ProcessResult result;
-  const int pidfd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
-  bool stopping = false;
-  bool killed = false;
-  Clock::time_point stop_time{};
-  Clock::time_point last_sample = start;
-  const double sample_period = spec.memory_limit_bytes > 0 ? 0.05 : 0.25;
-  const std::uint64_t limit_kb = spec.memory_limit_bytes / 1024;
+// Watches the running child until it exits: the limits, the memory samples, the interrupt,
+// and SIGTERM then SIGKILL once it is to stop. Leaves the child unreaped (a zombie).
+class Supervisor {
+ public:
+  Supervisor(const ProcessSpec& spec, pid_t pid, const std::atomic<bool>* interrupt,
+             Clock::time_point start, ProcessResult& result)
+      : spec_(spec), pid_(pid), interrupt_(interrupt), start_(start), result_(result),
+        last_sample_(start), sample_period_(spec.memory_limit_bytes > 0 ? 0.05 : 0.25),
+        limit_kb_(spec.memory_limit_bytes / 1024) {}
 
-  auto stop = [&](Termination why) {
-    result.termination = why;
-    stopping = true;
-    stop_time = Clock::now();
-    ::killpg(pid, SIGTERM);
-    ::killpg(pid, SIGCONT);
-  };
+  bool stopping() const { return stopping_; }
 
-  for (;;) {
-    siginfo_t info{};
-    if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
-        info.si_pid == pid) {
-      break;
-    }
-    const double elapsed = seconds_since(start);
-    if (!stopping) {
-      if (interrupt != nullptr && interrupt->load()) {
-        stop(Termination::interrupted);
-      } else if (spec.time_limit_s > 0 && elapsed > spec.time_limit_s) {
-        stop(Termination::time_limit);
-      } else if (std::chrono::duration<double>(Clock::now() - last_sample).count() >=
-                 sample_period) {
-        last_sample = Clock::now();
-        std::uint64_t rss = process_group_rss_kb(pid);
-        result.peak_rss_kb = std::max(result.peak_rss_kb, rss);
-        if (limit_kb > 0 && rss > limit_kb) stop(Termination::memory_limit);
+  void watch() {
+    const int pidfd = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
+    for (;;) {
+      siginfo_t info{};
+      if (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+          info.si_pid == pid_) {
+        break;
       }
-    } else if (!killed && seconds_since(stop_time) > spec.kill_grace_s) {
-      ::killpg(pid, SIGKILL);
-      killed = true;
+      const int wait_ms = check(seconds_since(start_));
+      if (pidfd >= 0) {
+        pollfd fd{pidfd, POLLIN, 0};
+        ::poll(&fd, 1, wait_ms);
+      } else {
+        ::usleep(static_cast<useconds_t>(wait_ms) * 1000);
+      }
     }
-    int wait_ms = 20;
-    if (!stopping && spec.time_limit_s > 0) {
-      double left = spec.time_limit_s - elapsed;
-      wait_ms = std::clamp(static_cast<int>(left * 1000) + 1, 1, 20);
-    }
-    if (pidfd >= 0) {
-      pollfd fd{pidfd, POLLIN, 0};
-      ::poll(&fd, 1, wait_ms);
-    } else {
-      ::usleep(static_cast<useconds_t>(wait_ms) * 1000);
-    }
+    if (pidfd >= 0) ::close(pidfd);
   }
+
+ private:
+  void stop(Termination why) {
+    result_.termination = why;
+    stopping_ = true;
+    stop_time_ = Clock::now();
+    ::killpg(pid_, SIGTERM);
+    ::killpg(pid_, SIGCONT);
+  }
+
+  // One round of checks; returns how long to wait for the child before the next.
+  int check(double elapsed) {
+    if (!stopping_) {
+      if (interrupt_ != nullptr && interrupt_->load()) {
+        stop(Termination::interrupted);
+      } else if (spec_.time_limit_s > 0 && elapsed > spec_.time_limit_s) {
+        stop(Termination::time_limit);
+      } else if (seconds_since(last_sample_) >= sample_period_) {
+        last_sample_ = Clock::now();
+        std::uint64_t rss = process_group_rss_kb(pid_);
+        result_.peak_rss_kb = std::max(result_.peak_rss_kb, rss);
+        if (limit_kb_ > 0 && rss > limit_kb_) stop(Termination::memory_limit);
+      }
+    } else if (!killed_ && seconds_since(stop_time_) > spec_.kill_grace_s) {
+      ::killpg(pid_, SIGKILL);
+      killed_ = true;
+    }
+    if (stopping_ || spec_.time_limit_s <= 0) return 20;
+    return std::clamp(static_cast<int>((spec_.time_limit_s - elapsed) * 1000) + 1, 1, 20);
+  }
+
+  const ProcessSpec& spec_;
+  pid_t pid_;
+  const std::atomic<bool>* interrupt_;
+  Clock::time_point start_;
+  ProcessResult& result_;
+  Clock::time_point last_sample_;
+  double sample_period_;
+  std::uint64_t limit_kb_;
+  bool stopping_ = false;
+  bool killed_ = false;
+  Clock::time_point stop_time_{};
+};
+
+}  // namespace
+
+ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>* interrupt) {
+  if (spec.argv.empty()) throw std::invalid_argument("run_process: empty command");
+  const auto start = Clock::now();
+  const pid_t pid = start_child(spec);
+  ProcessResult result;
+  Supervisor supervisor(spec, pid, interrupt, start, result);
+  supervisor.watch();
   result.wall_time_s = seconds_since(start);
   // The leader is a zombie now, so its pid (the group id) cannot be reused yet: clean up
   // any member still alive, then reap.
@@ -199,17 +233,16 @@ ProcessResult run_process(const ProcessSpec& spec, const std::atomic<bool>* inte
   struct rusage usage {};
   while (::wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
   }
-  if (pidfd >= 0) ::close(pidfd);
   result.cpu_time_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
                       static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
   result.peak_rss_kb = std::max(result.peak_rss_kb, static_cast<std::uint64_t>(usage.ru_maxrss));
   if (WIFEXITED(status)) {
     result.exit_code = WEXITSTATUS(status);
-    if (!stopping) result.termination = Termination::exited;
+    if (!supervisor.stopping()) result.termination = Termination::exited;
   } else if (WIFSIGNALED(status)) {
     result.signal = WTERMSIG(status);
     result.exit_code = 128 + result.signal;
-    if (!stopping) result.termination = Termination::signaled;
+    if (!supervisor.stopping()) result.termination = Termination::signaled;
   }
   // A run that ended by itself but only after the limit still counts as over the limit.
   if (result.termination == Termination::exited && spec.time_limit_s > 0 &&

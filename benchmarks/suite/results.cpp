@@ -372,12 +372,23 @@ bool ResultStore::contains(const RunKey& key) const {
   return keys_.count(key) > 0;
 }
 
-void ResultStore::append(const RunRecord& record) {
+void ResultStore::append(const RunRecord& record) { append_all({record}); }
+
+void ResultStore::append_all(const std::vector<RunRecord>& records) {
+  if (records.empty()) return;
+  std::string jsonl;
+  std::string csv;
+  for (const auto& r : records) {
+    jsonl += to_json(r).dump() + "\n";
+    csv += to_csv_line(r);
+  }
   std::lock_guard lock(mutex_);
-  append_line(dir_ / "results.jsonl", to_json(record).dump() + "\n");
-  append_line(dir_ / "results.csv", to_csv_line(record));
-  keys_.insert(key_of(record));
-  records_.push_back(record);
+  append_line(dir_ / "results.jsonl", jsonl);
+  append_line(dir_ / "results.csv", csv);
+  for (const auto& r : records) {
+    keys_.insert(key_of(r));
+    records_.push_back(r);
+  }
 }
 
 }  // namespace lookahead::suite

@@ -94,6 +94,8 @@ class ResultStore {
   // Rows dropped on loading because their files were incomplete (to be redone).
   const std::vector<RunKey>& dropped() const { return dropped_; }
   void append(const RunRecord& record);  // thread-safe, durable when it returns; SuiteIoError
+  // Many rows with one write and one fsync per file (merging shards).
+  void append_all(const std::vector<RunRecord>& records);
 
  private:
   void drop_incomplete(const std::filesystem::path& runs_root);

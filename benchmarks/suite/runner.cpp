@@ -1,5 +1,6 @@
 #include "runner.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -364,6 +365,22 @@ std::optional<RunRecord> check_plan(const Problem& problem, const RunOptions& op
   return r;
 }
 
+// Whether the runner itself is being stopped. A planner ended by SIGTERM, SIGINT or SIGKILL
+// that the runner did not send (or a shell reporting one as 128+N) may have been hit by a
+// signal to the whole job first: the runner's own signal is then waited for a moment.
+bool stopped_with_the_runner(const ProcessResult& process, const std::atomic<bool>* interrupt) {
+  if (interrupt == nullptr) return false;
+  if (interrupt->load()) return true;
+  const int code = process.termination == Termination::signaled ? 128 + process.signal
+                   : process.termination == Termination::exited ? process.exit_code
+                                                                 : 0;
+  if (code != 128 + SIGTERM && code != 128 + SIGINT && code != 128 + SIGKILL) return false;
+  for (int i = 0; i < 40 && !interrupt->load(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return interrupt->load();
+}
+
 RunRecord blank_record(const Problem& problem, const Config& config, const RunOptions& options) {
   RunRecord r;
   r.domain = problem.domain;
@@ -399,8 +416,8 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
     return r;
   }
   // A signal to the whole job (Slurm's scancel, a lost node's kill) reaches the planner
-  // directly too: whatever it then did is no verdict.
-  const bool runner_stopped = interrupt != nullptr && interrupt->load();
+  // directly too, sometimes before the runner: whatever the planner then did is no verdict.
+  const bool runner_stopped = stopped_with_the_runner(process, interrupt);
   if (process.termination == Termination::interrupted || runner_stopped) return std::nullopt;
   if (process.termination == Termination::exited && process.wall_time_s > options.time_limit_s) {
     process.termination = Termination::time_limit;

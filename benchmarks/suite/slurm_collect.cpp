@@ -53,13 +53,14 @@ MissingRun explain(const fs::path& out_dir, int submission, const std::string& j
 
 // Adds the shard's rows that the results do not have yet (and whose receipt is there).
 std::size_t merge_shard(const fs::path& out_dir, const fs::path& dir, ResultStore& store) {
-  std::size_t merged = 0;
-  for (const auto& r : load_results(dir)) {
+  std::vector<RunRecord> fresh;
+  std::set<RunKey> keys;
+  for (auto& r : load_results(dir)) {
     if (store.contains(key_of(r)) || !has_receipt(out_dir, r)) continue;
-    store.append(r);
-    ++merged;
+    if (keys.insert(key_of(r)).second) fresh.push_back(std::move(r));
   }
-  return merged;
+  store.append_all(fresh);
+  return fresh.size();
 }
 
 bool job_is_active(const std::string& job_id, bool query_slurm) {

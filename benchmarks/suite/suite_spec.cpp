@@ -75,6 +75,40 @@ void add_problems_of_folder(const fs::path& folder, std::vector<Problem>& out) {
   for (const auto& f : files) out.push_back(make_problem(f, find_domain_file(f)));
 }
 
+// `config NAME`, `config NAME = planner OPTIONS...` or `config NAME = command TEMPLATE`
+// (the template is the rest of `line`). Throws std::invalid_argument with the problem.
+Config parse_config_directive(const std::vector<std::string>& words, const std::string& line) {
+  const std::string& name = words[1];
+  if (words.size() == 2) {
+    auto c = find_builtin_config(name);
+    if (!c) throw std::invalid_argument("unknown configuration " + name + " (see `suite configs`)");
+    return *c;
+  }
+  if (words[2] != "=" || words.size() < 4) {
+    throw std::invalid_argument("expected `config NAME`, `config NAME = planner OPTIONS` or "
+                                "`config NAME = command TEMPLATE`");
+  }
+  Config c;
+  c.name = name;
+  if (words[3] == "planner") {
+    c.kind = Config::Kind::planner;
+    c.planner_args.assign(words.begin() + 4, words.end());
+    c.description = "planner with custom options";
+  } else if (words[3] == "command") {
+    if (words.size() < 5) throw std::invalid_argument("command needs a template");
+    auto pos = line.find("command", line.find('=')) + 7;
+    c.kind = Config::Kind::external;
+    c.command_template = trim(line.substr(pos));
+    c.description = "external command";
+    expand_template(c.command_template, {{"domain", ""}, {"problem", ""}, {"plan", ""},
+                                         {"time_limit", ""}, {"memory_limit", ""},
+                                         {"planner", ""}});
+  } else {
+    throw std::invalid_argument("after `=`, expected `planner` or `command`, got " + words[3]);
+  }
+  return c;
+}
+
 }  // namespace
 
 bool natural_less(const std::string& a, const std::string& b) {
@@ -258,37 +292,8 @@ Suite load_suite_file(const fs::path& file) {
         problems.push_back(make_problem(problem, domain));
       } else if (directive == "config") {
         if (words.size() < 2) throw fail("config needs a name");
-        const std::string& name = words[1];
-        if (!config_names.insert(name).second) throw fail("config " + name + " defined twice");
-        if (words.size() == 2) {
-          auto c = find_builtin_config(name);
-          if (!c) throw fail("unknown configuration " + name + " (see `suite configs`)");
-          suite.configs.push_back(*c);
-          continue;
-        }
-        if (words[2] != "=" || words.size() < 4) {
-          throw fail("expected `config NAME`, `config NAME = planner OPTIONS` or "
-                     "`config NAME = command TEMPLATE`");
-        }
-        Config c;
-        c.name = name;
-        if (words[3] == "planner") {
-          c.kind = Config::Kind::planner;
-          c.planner_args.assign(words.begin() + 4, words.end());
-          c.description = "planner with custom options";
-        } else if (words[3] == "command") {
-          if (words.size() < 5) throw fail("command needs a template");
-          auto pos = line.find("command", line.find('=')) + 7;
-          c.kind = Config::Kind::external;
-          c.command_template = trim(line.substr(pos));
-          c.description = "external command";
-          expand_template(c.command_template, {{"domain", ""}, {"problem", ""}, {"plan", ""},
-                                               {"time_limit", ""}, {"memory_limit", ""},
-                                               {"planner", ""}});
-        } else {
-          throw fail("after `=`, expected `planner` or `command`, got " + words[3]);
-        }
-        suite.configs.push_back(std::move(c));
+        if (!config_names.insert(words[1]).second) throw fail("config " + words[1] + " defined twice");
+        suite.configs.push_back(parse_config_directive(words, line));
       } else {
         throw fail("unknown directive " + directive);
       }

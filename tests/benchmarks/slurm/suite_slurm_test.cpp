@@ -98,7 +98,7 @@ TEST_F(SuiteSlurm, SubmittedSuiteEqualsTheLocalOne) {
 
 TEST_F(SuiteSlurm, CancelledTaskIsRedoneOnResumeAndNothingCountsTwice) {
   TempDir dir("slurm-cancel");
-  const fs::path suite = write_suite(dir.path, "config nap = command " + fake("slow:4") + "\n");
+  const fs::path suite = write_suite(dir.path, "config nap = command " + fake("slow-first:15") + "\n");
   const fs::path out = dir.path / "out";
   const std::vector<std::string> args = {"--suite", suite.string(), "--out", out.string(),
                                          "--backend", "slurm", "--runs-per-task", "1"};
