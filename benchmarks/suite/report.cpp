@@ -37,12 +37,20 @@ void draw_plots(const ReportContext& c, ReportFiles& files) {
       files.plots.push_back(draw(gnuplot, plot_dir, scatter_plot(c.index, a, b, metric, kTimeFloor)));
     }
   } else {
-    files.plots_not_drawn.push_back("scatter plots: only one configuration in the results");
+    files.plots_not_drawn.push_back("Not drawn: scatter plots (only one configuration in the results)");
   }
   for (const auto& d : c.index.domains) {
     std::string why;
     auto specs = domain_plots(c.index, d, c.options.size_axis, kTimeFloor, why);
-    if (specs.empty()) files.plots_not_drawn.push_back(d + ": " + why);
+    if (specs.empty() && c.options.size_axis == SizeAxis::objects) {
+      // Problems that declare no objects (constants in the domain): ground operators instead.
+      std::string why_not_operators;
+      specs = domain_plots(c.index, d, SizeAxis::operators, kTimeFloor, why_not_operators);
+      if (!specs.empty()) {
+        files.plots_not_drawn.push_back(d + ": plotted by ground operators (" + why + ")");
+      }
+    }
+    if (specs.empty()) files.plots_not_drawn.push_back("Not drawn: " + d + ": " + why);
     for (const auto& spec : specs) files.plots.push_back(draw(gnuplot, plot_dir, spec));
   }
 }

@@ -41,7 +41,7 @@ struct ReportOptions {
 struct ReportFiles {
   std::filesystem::path markdown;
   std::vector<std::filesystem::path> plots;
-  std::vector<std::string> plots_not_drawn;  // "DOMAIN: why"
+  std::vector<std::string> plots_not_drawn;  // plots not drawn, or drawn otherwise, and why
 };
 
 // Throws std::runtime_error with the cause (no results, gnuplot missing or failing, unknown

@@ -53,7 +53,8 @@ void score_row(std::ostream& md, const std::string& leading, const std::vector<d
   md << "| " << leading << " |";
   for (double v : values) {
     const std::string text = fmt(v, format);
-    md << " " << (best > 0 && std::abs(v - best) < 1e-9 ? "**" + text + "**" : text) << " |";
+    const bool bold = values.size() > 1 && best > 0 && std::abs(v - best) < 1e-9;
+    md << " " << (bold ? "**" + text + "**" : text) << " |";
   }
   md << "\n";
 }
@@ -284,7 +285,7 @@ void write_plot_list(std::ostream& md, const ReportContext& c, const ReportFiles
     md << "![" << p.stem().string() << "](" << fs::relative(p, c.options.dir).string() << ")\n";
   }
   md << "\n";
-  for (const auto& why : files.plots_not_drawn) md << "- Not drawn: " << why << "\n";
+  for (const auto& note : files.plots_not_drawn) md << "- " << note << "\n";
   if (!files.plots_not_drawn.empty()) md << "\n";
 }
 

@@ -1,4 +1,5 @@
 // Merging the array tasks' shards into the results, and why a submitted run is missing.
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -17,6 +18,16 @@ fs::path task_log(const fs::path& out_dir, int submission, std::size_t task_inde
          (std::to_string(task_index) + ".log");
 }
 
+std::string last_log_line(const fs::path& log) {
+  std::ifstream in(log);
+  std::string line;
+  std::string last;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  }
+  return last.size() > 200 ? last.substr(0, 200) + "..." : last;
+}
+
 // Why a run of task `task_index` is not in the results, given whether its job still has tasks
 // in the queue.
 MissingRun explain(const fs::path& out_dir, int submission, const std::string& job_id,
@@ -31,8 +42,12 @@ MissingRun explain(const fs::path& out_dir, int submission, const std::string& j
   auto finished = task_finished(dir);
   if (!started) {
     m.still_queued = job_active;
-    m.reason = job_active ? task + " is still queued"
-                          : task + " never started (cancelled before it ran)";
+    // A task that ran but never reached the runner (its program missing or being rebuilt)
+    // left its error in the log; one with no log was cancelled before it ran.
+    const std::string last = last_log_line(task_log(out_dir, submission, task_index));
+    m.reason = job_active      ? task + " is still queued"
+               : last.empty()  ? task + " never started (cancelled before it ran)"
+                               : task + " did not start the suite: " + last;
   } else if (!finished) {
     m.still_queued = job_active;
     const std::string end = slurm_end_line(task_log(out_dir, submission, task_index));
@@ -51,16 +66,13 @@ MissingRun explain(const fs::path& out_dir, int submission, const std::string& j
   return m;
 }
 
-// Adds the shard's rows that the results do not have yet (and whose receipt is there).
-std::size_t merge_shard(const fs::path& out_dir, const fs::path& dir, ResultStore& store) {
-  std::vector<RunRecord> fresh;
-  std::set<RunKey> keys;
+// The shard's rows that the results do not have yet (and whose receipt is there).
+void fresh_rows(const fs::path& out_dir, const fs::path& dir, const ResultStore& store,
+                std::set<RunKey>& keys, std::vector<RunRecord>& fresh) {
   for (auto& r : load_results(dir)) {
     if (store.contains(key_of(r)) || !has_receipt(out_dir, r)) continue;
     if (keys.insert(key_of(r)).second) fresh.push_back(std::move(r));
   }
-  store.append_all(fresh);
-  return fresh.size();
 }
 
 bool job_is_active(const std::string& job_id, bool query_slurm) {
@@ -74,12 +86,21 @@ CollectSummary collect(const fs::path& out_dir, ResultStore& store, bool query_s
   CollectSummary summary;
   // The latest submission of each run decides why it is missing.
   std::map<RunKey, MissingRun> latest;
-  for (int submission : submissions(out_dir)) {
-    const RunList list = load_run_list(out_dir, submission);
-    const std::string job_id = read_job_id(out_dir, submission);
+  std::vector<RunList> lists;
+  for (int submission : submissions(out_dir)) lists.push_back(load_run_list(out_dir, submission));
+  // Every shard's new rows in one append (one write and fsync per results file).
+  std::set<RunKey> keys;
+  std::vector<RunRecord> fresh;
+  for (const auto& list : lists) {
     for (std::size_t t = 0; t < list.task_count(); ++t) {
-      summary.merged += merge_shard(out_dir, task_dir(out_dir, submission, t), store);
+      fresh_rows(out_dir, task_dir(out_dir, list.submission, t), store, keys, fresh);
     }
+  }
+  store.append_all(fresh);
+  summary.merged = fresh.size();
+  for (const auto& list : lists) {
+    const int submission = list.submission;
+    const std::string job_id = read_job_id(out_dir, submission);
     bool active = job_is_active(job_id, query_slurm);
     if (active) summary.active_jobs.push_back(job_id);
     for (std::size_t t = 0; t < list.task_count(); ++t) {
