@@ -64,6 +64,8 @@ Scenario make_scenario(const std::string& name, std::uint32_t seed) {
   scenario.name = name;
   scenario.description = scenario_description(name);
   scenario.seed = seed;
+  // Every other seed has a wooden top (a parity, not a draw: the layouts stay as they were).
+  scenario.wooden_table = seed % 2 == 0;
   // The layout generator draws places with the same rules the world uses for disturbances.
   TableWorld layout(Point3{Workspace::basket_x, Workspace::basket_y, 0.0}, seed);
   std::mt19937& rng = layout.rng();

@@ -45,6 +45,7 @@ ScenarioRunResult run_scenario(const ScenarioRunOptions& options) {
     SimWorldOptions sim;
     sim.data_dir = options.data_dir;
     sim.seed = options.seed;
+    sim.wooden_table = out.scenario.wooden_table;
     SimWorld sim_world(world, sim);
     out.notes = sim_world.notes();
     out.run = run_lookahead(binding, planner, sim_world, sim_world, options.run, options.observer);

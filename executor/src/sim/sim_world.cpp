@@ -1,4 +1,5 @@
 #include "lookahead/executor/sim_world.hpp"
+#include "lookahead/executor/sim_scene.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -20,7 +21,7 @@
 #include "lookahead/robot/kinematics/forward_kinematics.hpp"
 #include "lookahead/robot/kinematics/ik_solver.hpp"
 #include "lookahead/robot/kinematics/safe_motion.hpp"
-#include "lookahead/robot/perception/color_detector.hpp"
+#include "lookahead/robot/perception/tabletop_detector.hpp"
 #include "lookahead/robot/perception/localiser.hpp"
 #include "lookahead/robot/perception/renderer.hpp"
 #include "lookahead/robot/perception/scene.hpp"
@@ -65,7 +66,7 @@ struct SimWorld::Impl {
   // Perception.
   per::RgbdCalibration calibration = per::kinect_v1_registered();
   Eigen::Isometry3d camera_pose = Eigen::Isometry3d::Identity();
-  per::ColorDetector detector;
+  std::unique_ptr<per::TabletopDetector> detector;
   std::unique_ptr<per::Localiser> localiser;
   unsigned frame = 0;
   // Kinematics.
@@ -159,6 +160,7 @@ SimWorld::SimWorld(TableWorld& world, SimWorldOptions options)
     s.camera_pose = per::look_at(to_eigen(options.camera_eye), to_eigen(options.camera_target));
     s.calibration.camera_to_robot = s.camera_pose;
     s.localiser = std::make_unique<per::Localiser>(s.calibration);
+    s.detector = std::make_unique<per::TabletopDetector>(s.calibration);
 
     s.model = std::make_unique<kin::ChainModel>(kin::load_chain_from_file(
         (root / "robot/urdf/thesis_arm.urdf").string(), "base_link", "gripper_tip"));
@@ -239,7 +241,7 @@ SimWorld::SimWorld(TableWorld& world, SimWorldOptions options)
   notes_.push_back("world: simulation; camera: Kinect v1 model at " +
                    format_point(options.camera_eye) + " looking at " +
                    format_point(options.camera_target) +
-                   "; detector: colour; localiser: mask median");
+                   "; detector: tabletop (support plane, objects above it, shape and colour models)");
   notes_.push_back("arm: thesis_arm.urdf + robot/config/thesis_arm.json, Dynamixel simulator on " +
                    s.arm_config.port + "; safe height " + std::to_string(options.safe_height) +
                    " m");
@@ -260,19 +262,8 @@ std::string SimWorld::port() const {
 Observation SimWorld::observe() {
   Impl& s = *impl_;
   for (auto& event : world_.apply_disturbances(actions_)) events_.push_back(std::move(event));
-  per::Scene scene;
-  scene.camera_to_robot = s.camera_pose;
-  scene.seed = s.options.seed * 1000u + ++s.frame;
-  scene.add_basket(world_.basket_centre().x, world_.basket_centre().y, FruitGeometry::basket_radius,
-                   FruitGeometry::basket_height);
-  for (const auto& fruit : world_.table()) {
-    if (!world_.visible(fruit)) continue;
-    if (fruit.object_class == "banana") {
-      scene.add_banana(fruit.position.x, fruit.position.y, fruit.yaw);
-    } else {
-      scene.add_apple(fruit.position.x, fruit.position.y, FruitGeometry::apple_radius);
-    }
-  }
+  const per::Scene scene = sim_scene(world_, SimCamera{s.options.camera_eye, s.options.camera_target},
+                                     s.options.seed * 1000u + ++s.frame, s.options.wooden_table);
   per::RenderedFrame rendered;
   try {
     rendered = per::render(scene, s.calibration);
@@ -288,7 +279,7 @@ Observation SimWorld::observe() {
   Observation observation;
   observation.source = "simulated frame " + std::to_string(s.frame);
   const auto detection_start = Clock::now();
-  const std::vector<per::Detection> detections = s.detector.detect(rendered.frame);
+  const std::vector<per::Detection> detections = s.detector->detect(rendered.frame);
   observation.detection_seconds = seconds_since(detection_start);
   const auto localisation_start = Clock::now();
   const std::vector<per::ObjectEstimate> estimates =

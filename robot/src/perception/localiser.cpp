@@ -123,7 +123,10 @@ std::vector<ObjectEstimate> Localiser::localise(const std::vector<Detection>& de
       estimate.surface_mean_camera = sums[j] / estimate.depth_pixels;
       estimate.surface_median_camera = {median_of(xs[j]), median_of(ys[j]), median_of(zs[j])};
       estimate.centre_camera = estimate.surface_median_camera;
-      if (options_.correct_surface_offset) {
+      const Detection& detection = detections[first + j];
+      if (detection.has_model_centre) {
+        estimate.centre_camera = detection.centre_camera;  // the shape model's fit
+      } else if (options_.correct_surface_offset) {
         estimate.centre_camera += options_.offset_for(estimate.object_class) *
                                   estimate.surface_median_camera.normalized();
       }

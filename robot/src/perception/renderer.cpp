@@ -346,8 +346,8 @@ bool shadowed(const World& world, const Eigen::Vector3d& point, const Eigen::Vec
   return false;
 }
 
-cv::Vec3b surface_colour(const World& world, int surface) {
-  if (surface == 0) return world.table.colour;
+cv::Vec3b surface_colour(const World& world, int surface, const Eigen::Vector3d& point) {
+  if (surface == 0) return world.table.colour_at(point.x(), point.y());
   if (surface == 1) return {95, 100, 105};
   return world.shapes[static_cast<std::size_t>(surface - 2)].colour;
 }
@@ -387,7 +387,7 @@ void render_colour(const World& world, const CameraRays& rays, const Eigen::Isom
         Eigen::Vector3d normal = hit.normal;
         if (normal.dot(ray.direction) > 0) normal = -normal;  // inside of the basket
         shade = sensor.ambient + (1 - sensor.ambient) * std::max(0.0, normal.dot(light));
-        albedo = surface_colour(world, hit.surface);
+        albedo = surface_colour(world, hit.surface, ray.origin + hit.t * ray.direction);
       }
       cv::Vec3b pixel;
       for (int c = 0; c < 3; ++c) {
@@ -460,7 +460,7 @@ RenderedFrame render(const Scene& scene, const RgbdCalibration& calibration, con
           Eigen::Vector3d normal = hit.normal;
           if (normal.dot(ray.direction) > 0) normal = -normal;
           shade = sensor.ambient + (1 - sensor.ambient) * std::max(0.0, normal.dot(light));
-          albedo = surface_colour(world, hit.surface);
+          albedo = surface_colour(world, hit.surface, ray.origin + hit.t * ray.direction);
         }
         cv::Vec3b pixel;
         for (int c = 0; c < 3; ++c) {

@@ -147,6 +147,16 @@ Scene parse_scene(const std::string& json_text, const std::string& origin) {
       scene.table.y_max = y[1];
     }
     if (table.contains("colour")) scene.table.colour = parse_colour(table.at("colour"), origin, "table.colour");
+    if (table.contains("grain_colour"))
+      scene.table.grain_colour = parse_colour(table.at("grain_colour"), origin, "table.grain_colour");
+    if (table.contains("texture")) {
+      const std::string texture = table.at("texture").is_string() ? table.at("texture").get<std::string>() : "";
+      if (texture == "wood") {
+        scene.table.texture = TableTexture::wood;
+      } else if (texture != "plain") {
+        throw PerceptionError(PerceptionErrorKind::bad_file, "\"table.texture\" is \"plain\" or \"wood\"", origin);
+      }
+    }
   }
   if (!root.contains("camera")) {
     throw PerceptionError(PerceptionErrorKind::bad_file, "missing \"camera\"", origin);

@@ -45,6 +45,7 @@ struct Scenario {
   std::vector<Disturbance> disturbances;
   std::vector<std::pair<int, int>> occlusions;  // (hidden, front) indices into `fruit`
   std::vector<Atom> extra_goal;                 // given to the binding (impossible)
+  bool wooden_table = false;                    // the simulation draws a wooden top
   ScenarioExpectation expected;
 };
 

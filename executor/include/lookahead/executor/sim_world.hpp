@@ -35,6 +35,7 @@ struct SimWorldOptions {
   double speedup = 2.0;                 // trajectory time scale (servos run at full speed)
   Point3 camera_eye{0.80, 0.05, 0.60};  // robot frame, m
   Point3 camera_target{0.22, 0.05, 0.0};
+  bool wooden_table = false;            // a wooden top (grain) instead of plain laminate
 };
 
 // The last frame seen, with the renderer's ground truth, for tests and tools.

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "lookahead/robot/perception/frame.hpp"
@@ -29,6 +30,13 @@ struct Detection {
   float confidence = 0.0f;  // in [0, 1]
   cv::Rect box;             // in image pixels, clipped to the image
   cv::Mat mask;             // CV_8UC1, box-sized, non-zero on the object
+  // Set by detectors that see the scene in 3D (the tabletop detector): the object stands on
+  // a fitted support plane, and its centre and grasp axis come from a fit of its class' shape
+  // model (camera frame, metres). Colour-only detections leave these unset.
+  bool on_support_plane = false;
+  bool has_model_centre = false;
+  Eigen::Vector3d centre_camera = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_camera = Eigen::Vector3d::Zero();  // banana's long axis, unit; else 0
 
   int mask_pixels() const;
   // The mask drawn into a full image of `size` (CV_8UC1, 255 on the object).

@@ -6,7 +6,8 @@
 // The median of an object's *surface* points lies in front of its centre by a roughly fixed
 // share of its size (about 0.74 r for a sphere, 0.87 r for a lying cylinder), so `centre`
 // moves the median back along the viewing ray by a per-class offset; the raw surface median
-// and mean stay available. Pixels without depth are skipped; an object with fewer than
+// and mean stay available. A detection with a model centre (the tabletop detector's sphere or
+// tube fit) keeps that centre; its surface median and mean are still reported. Pixels without depth are skipped; an object with fewer than
 // `min_points` depth readings is reported with `valid == false`.
 //
 // Cost: one pass over the pixels covered by some mask (a 32-bit membership word per pixel,

@@ -13,7 +13,8 @@
 //
 // JSON ("robot render --scene"):
 //   { "camera": {"eye":[x,y,z], "target":[x,y,z]}   or {"camera_to_robot": 4x4},
-//     "table": {"height":0, "x":[-0.5,0.5], "y":[-0.4,0.4], "colour":[b,g,r]},
+//     "table": {"height":0, "x":[-0.5,0.5], "y":[-0.4,0.4], "colour":[b,g,r],
+//               "texture":"plain"|"wood", "grain_colour":[b,g,r]},
 //     "objects": [ {"class":"apple", "position":[x,y], "radius":0.04, "colour":[b,g,r]},
 //                  {"class":"banana", "position":[x,y], "yaw":0.3}, ... ],
 //     "occluders": [ {"centre":[x,y,z], "size":[sx,sy,sz], "yaw":0, "colour":[b,g,r]} ],
@@ -50,10 +51,21 @@ struct Occluder {
   cv::Vec3b colour{225, 230, 235};
 };
 
+// A table top: plain laminate, or wood whose grain (dark rings and streaks along x, in
+// `grain_colour`) is a deterministic function of the position on the top.
+enum class TableTexture { plain, wood };
+
 struct Table {
   double height = 0.0;
   double x_min = -0.6, x_max = 0.6, y_min = -0.5, y_max = 0.5;
   cv::Vec3b colour{175, 185, 190};  // light grey-beige laminate
+  TableTexture texture = TableTexture::plain;
+  cv::Vec3b grain_colour{30, 60, 105};  // dark brown
+  double grain_period_m = 0.025;        // spacing of the grain lines
+  // Albedo at a point of the top (world x, y).
+  cv::Vec3b colour_at(double x, double y) const;
+  // A wooden top: mid-brown with dark grain (the look that fooled the colour detector).
+  static Table wooden();
 };
 
 struct Scene {

@@ -1,0 +1,22 @@
+#pragma once
+// What the simulation's camera sees of a TableWorld: the perception::Scene the renderer draws
+// (the basket, and the fruit on the table that are not scripted hidden) and the camera pose.
+// SimWorld renders it every observation; tests use it to check perception on the same frames.
+
+#include <cstdint>
+
+#include "lookahead/executor/table_world.hpp"
+#include "lookahead/robot/perception/scene.hpp"
+
+namespace lookahead::executor {
+
+struct SimCamera {
+  Point3 eye{0.80, 0.05, 0.60};  // robot frame, m
+  Point3 target{0.22, 0.05, 0.0};
+};
+
+// The scene of `world` now; `frame_seed` seeds the sensor noise; `wooden` draws a wooden top.
+robot::perception::Scene sim_scene(const TableWorld& world, const SimCamera& camera,
+                                   unsigned frame_seed, bool wooden);
+
+}  // namespace lookahead::executor

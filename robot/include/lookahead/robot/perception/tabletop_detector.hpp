@@ -1,0 +1,63 @@
+#pragma once
+// The default detector with depth: objects from the tabletop segmentation, classified by their
+// 3D shape and colour (shape_models.hpp). Only what stands on the support plane can be fruit.
+//
+//   frame ─▶ TabletopSegmenter (plane, parts, split by colour and height valleys)
+//         ─▶ per part: apple (sphere) and banana (tube) fits; the better one if its confidence
+//            reaches min_confidence; a part too long or too large for one fruit of its colour
+//            is split by k-means on its footprint and fitted again
+//         ─▶ the remaining tall parts grouped and fitted as the basket's wall.
+// Each detection carries its mask, its model centre and (banana) its long axis, so the
+// localiser uses the fitted centre rather than a median of surface points.
+//
+// Without depth (or without a support plane in view) it falls back to the colour detector,
+// whose detections say `on_support_plane == false`.
+//
+// YOLO: gate_boxes() keeps a box only where a segmented object stands (the object's pixels
+// fill enough of the box) and gives it that object's mask, model centre and class check.
+
+#include <vector>
+
+#include "lookahead/robot/perception/color_detector.hpp"
+#include "lookahead/robot/perception/detection.hpp"
+#include "lookahead/robot/perception/shape_models.hpp"
+#include "lookahead/robot/perception/tabletop_segmenter.hpp"
+
+namespace lookahead::robot::perception {
+
+struct TabletopDetectorOptions {
+  TabletopOptions segmentation;
+  ShapeModelOptions models;
+  double min_confidence = 0.5;
+  ColorDetectorOptions colour;  // the RGB-only fallback
+  double min_box_fill = 0.25;   // gate_boxes: share of a box an object must cover
+};
+
+struct TabletopAnalysis {
+  TabletopSegmentation segmentation;
+  std::vector<Detection> detections;
+  bool used_depth = false;  // false: colour fallback, nothing checked against a plane
+};
+
+class TabletopDetector : public Detector {
+ public:
+  explicit TabletopDetector(const RgbdCalibration& calibration, TabletopDetectorOptions options = {});
+  std::vector<Detection> detect(const RgbdFrame& frame) const override;
+  std::string name() const override { return "tabletop"; }
+
+  TabletopAnalysis analyse(const RgbdFrame& frame) const;
+  // The boxes of a box detector (YOLO) that lie on a segmented object of `analysis`.
+  std::vector<Detection> gate_boxes(const std::vector<Detection>& boxes,
+                                    const TabletopAnalysis& analysis) const;
+  const TabletopSegmenter& segmenter() const { return segmenter_; }
+
+ private:
+  struct Candidate;
+  std::vector<Candidate> fit_parts(const RgbdFrame& frame, const TabletopSegmentation& segmentation,
+                                   const cv::Mat& colour_classes) const;
+  TabletopSegmenter segmenter_;
+  TabletopDetectorOptions options_;
+  ColorDetector colour_;
+};
+
+}  // namespace lookahead::robot::perception

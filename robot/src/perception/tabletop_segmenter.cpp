@@ -1,0 +1,107 @@
+// Tabletop segmentation: support plane, height map, components, splitting.
+#include "lookahead/robot/perception/tabletop_segmenter.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <opencv2/imgproc.hpp>
+
+#include "lookahead/robot/perception/errors.hpp"
+#include "lookahead/robot/perception/fruit_colours.hpp"
+#include "lookahead/robot/perception/object_splitter.hpp"
+
+namespace lookahead::robot::perception {
+
+TabletopSegmenter::TabletopSegmenter(const RgbdCalibration& calibration, TabletopOptions options)
+    : geometry_(calibration), options_(options) {
+  if (!(options_.min_height_m > 0) || !(options_.max_height_m > options_.min_height_m) ||
+      options_.min_pixels < 1 || !(options_.split_step_m > 0)) {
+    throw PerceptionError(PerceptionErrorKind::bad_value, "tabletop segmenter: bad options");
+  }
+}
+
+cv::Mat TabletopSegmenter::height_map(const cv::Mat& depth, const SupportPlane& plane) const {
+  const Eigen::ArrayXf z = geometry_.depth_metres(depth);
+  const Eigen::ArrayXf h = (float(plane.normal.x()) * geometry_.ray_x() +
+                            float(plane.normal.y()) * geometry_.ray_y() + float(plane.normal.z())) *
+                               z +
+                           float(plane.offset);
+  cv::Mat height(depth.size(), CV_32FC1);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  Eigen::Map<Eigen::ArrayXf>(height.ptr<float>(), h.size()) = (z > 0).select(h, nan);
+  return height;
+}
+
+// Pixels above the plane by more than the noise, below max_height, minus the farther pixel of
+// every neighbour pair whose depths jump (silhouettes between objects at different distances).
+cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& height) const {
+  const double unit = geometry_.calibration().depth_unit_m;
+  cv::Mat mask(depth.size(), CV_8UC1, cv::Scalar(0));
+  for (int v = 0; v < depth.rows; ++v) {
+    const auto* d = depth.ptr<std::uint16_t>(v);
+    const float* h = height.ptr<float>(v);
+    auto* m = mask.ptr<std::uint8_t>(v);
+    for (int u = 0; u < depth.cols; ++u) {
+      if (d[u] == 0) continue;
+      const double z = d[u] * unit;
+      const double low = std::max(options_.min_height_m, options_.noise_factor * kinect_depth_sigma(z));
+      m[u] = h[u] > low && h[u] < options_.max_height_m ? 255 : 0;
+    }
+  }
+  for (int v = 0; v < depth.rows; ++v) {
+    const auto* d = depth.ptr<std::uint16_t>(v);
+    const auto* below = v + 1 < depth.rows ? depth.ptr<std::uint16_t>(v + 1) : nullptr;
+    for (int u = 0; u < depth.cols; ++u) {
+      if (d[u] == 0) continue;
+      const double z = d[u] * unit;
+      const double limit = std::max(options_.depth_edge_m, 4.0 * kinect_depth_sigma(z)) / unit;
+      auto cut = [&](int uu, int vv, int other) {
+        if (other == 0 || std::abs(int(d[u]) - other) <= limit) return;
+        if (other > d[u]) {
+          mask.at<std::uint8_t>(vv, uu) = 0;
+        } else {
+          mask.at<std::uint8_t>(v, u) = 0;
+        }
+      };
+      if (u + 1 < depth.cols) cut(u + 1, v, d[u + 1]);
+      if (below) cut(u, v + 1, below[u]);
+    }
+  }
+  return mask;
+}
+
+TabletopSegmentation TabletopSegmenter::segment(const RgbdFrame& frame) const {
+  TabletopSegmentation out;
+  out.plane = fit_support_plane(frame.depth, geometry_, options_.plane);
+  if (!out.plane.found) return out;
+  out.height = height_map(frame.depth, out.plane);
+  const cv::Mat mask = object_mask(frame.depth, out.height);
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 4, CV_32S);
+  const bool have_colour = !frame.colour.empty() && frame.colour.size() == frame.depth.size() &&
+                           frame.colour.type() == CV_8UC3;
+  SplitOptions split;
+  split.prominence_m = options_.split_prominence_m;
+  split.step_m = options_.split_step_m;
+  split.min_part_pixels = options_.min_part_pixels;
+  split.min_colour_share = options_.min_colour_share;
+  cv::Mat part_labels;
+  for (int label = 1; label < count; ++label) {
+    if (stats.at<int>(label, cv::CC_STAT_AREA) < options_.min_pixels) continue;
+    const cv::Rect box(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
+                       stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
+    const cv::Mat blob = labels(box) == label;
+    const cv::Mat colour_class = have_colour ? fruit_colour_classes(frame.colour(box)) : cv::Mat();
+    const int parts = split_blob(blob, out.height(box), colour_class, split, part_labels);
+    for (int k = 1; k <= parts; ++k) {
+      const cv::Mat part = part_labels == k;
+      const int pixels = cv::countNonZero(part);
+      if (pixels < options_.min_pixels) continue;
+      const cv::Rect inner = cv::boundingRect(part);
+      out.parts.push_back(TabletopPart{inner + box.tl(), part(inner).clone(), pixels});
+    }
+  }
+  return out;
+}
+
+}  // namespace lookahead::robot::perception
