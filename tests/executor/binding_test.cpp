@@ -21,7 +21,7 @@ TableStackConfig fruit_config() {
 Observation scene(std::vector<ObservedObject> objects) {
   Observation o;
   o.objects = std::move(objects);
-  o.objects.push_back(ObservedObject{"basket", 0.9, {0.30, -0.22, 0.05}, 100});
+  o.objects.push_back(ObservedObject{"basket", 0.9, {0.30, -0.22, 0.05}, 100, {}});
   return o;
 }
 
@@ -56,9 +56,9 @@ TEST(FruitBinding, BadFilesNameTheProblem) {
 
 TEST(FruitBinding, EstimatesTableStateAndGoal) {
   TableStackBinding binding(fruit_config());
-  const Estimate e = binding.estimate(scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50},
-                                             {"banana", 0.8, {0.35, 0.20, 0.02}, 50},
-                                             {"cup", 0.9, {0.30, 0.0, 0.05}, 50}}));
+  const Estimate e = binding.estimate(scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50, {}},
+                                             {"banana", 0.8, {0.35, 0.20, 0.02}, 50, {}},
+                                             {"cup", 0.9, {0.30, 0.0, 0.05}, 50, {}}}));
   ASSERT_EQ(e.objects.size(), 3u);  // the cup is not part of the task
   EXPECT_EQ(e.objects[0], (SymbolicObject{"apple1", "apple"}));
   EXPECT_EQ(e.objects[1], (SymbolicObject{"banana1", "banana"}));
@@ -74,7 +74,7 @@ TEST(FruitBinding, EstimatesTableStateAndGoal) {
 TEST(FruitBinding, BeliefTracksTheUnseenBasketStack) {
   TableStackBinding binding(fruit_config());
   binding.estimate(
-      scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50}}));
+      scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
   const GroundAction insert_banana{"insert-bottom", {"banana1", "basket1"}};
   SkillCall call = binding.skill_for(insert_banana);
   EXPECT_EQ(call.to_container, "basket1");
@@ -102,7 +102,7 @@ TEST(FruitBinding, BeliefTracksTheUnseenBasketStack) {
 TEST(FruitBinding, BananaOnAppleIsNotWellPlaced) {
   TableStackBinding binding(fruit_config());
   binding.estimate(
-      scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50}}));
+      scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
   for (const GroundAction& a :
        {GroundAction{"insert-bottom", {"apple1", "basket1"}},
         GroundAction{"insert-banana-on-apple", {"banana1", "apple1", "basket1"}}}) {
@@ -120,7 +120,7 @@ TEST(FruitBinding, BananaOnAppleIsNotWellPlaced) {
   EXPECT_TRUE(call.to_container.empty());
   EXPECT_GT(planar_distance(call.to, {0.25, 0.10, 0.0}), 0.05);
   binding.record_outcome(remove, call, SkillOutcome{});
-  const Estimate after = binding.estimate(scene({{"banana", 0.9, call.to, 50}}));
+  const Estimate after = binding.estimate(scene({{"banana", 0.9, call.to, 50, {}}}));
   EXPECT_TRUE(after.appeared.empty());  // recognised as banana1 where it was put
   EXPECT_TRUE(has(after.state, "(on-table banana1)"));
   EXPECT_TRUE(has(after.state, "(top apple1 basket1)"));
@@ -129,17 +129,17 @@ TEST(FruitBinding, BananaOnAppleIsNotWellPlaced) {
 TEST(FruitBinding, MovedFruitKeepsItsNameAddedGetsANewOne) {
   TableStackBinding binding(fruit_config());
   binding.estimate(
-      scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50}, {"apple", 0.9, {0.40, 0.25, 0.04}, 50}}));
+      scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50, {}}, {"apple", 0.9, {0.40, 0.25, 0.04}, 50, {}}}));
   // apple2 moved by 15 cm, apple1 still; a banana appears.
-  Estimate e = binding.estimate(scene({{"apple", 0.9, {0.251, 0.101, 0.04}, 50},
-                                       {"apple", 0.9, {0.30, 0.05, 0.04}, 50},
-                                       {"banana", 0.9, {0.20, 0.25, 0.02}, 50}}));
+  Estimate e = binding.estimate(scene({{"apple", 0.9, {0.251, 0.101, 0.04}, 50, {}},
+                                       {"apple", 0.9, {0.30, 0.05, 0.04}, 50, {}},
+                                       {"banana", 0.9, {0.20, 0.25, 0.02}, 50, {}}}));
   EXPECT_EQ(e.moved, (std::vector<std::string>{"apple2"}));
   EXPECT_EQ(e.appeared, (std::vector<std::string>{"banana1"}));
   EXPECT_NEAR(binding.position_of("apple2")->x, 0.30, 1e-9);
   // apple1 taken away.
   e = binding.estimate(
-      scene({{"apple", 0.9, {0.30, 0.05, 0.04}, 50}, {"banana", 0.9, {0.20, 0.25, 0.02}, 50}}));
+      scene({{"apple", 0.9, {0.30, 0.05, 0.04}, 50, {}}, {"banana", 0.9, {0.20, 0.25, 0.02}, 50, {}}}));
   EXPECT_EQ(e.disappeared, (std::vector<std::string>{"apple1"}));
   EXPECT_FALSE(binding.position_of("apple1").has_value());
   EXPECT_EQ(e.goal.size(), 2u);
@@ -148,21 +148,21 @@ TEST(FruitBinding, MovedFruitKeepsItsNameAddedGetsANewOne) {
 TEST(FruitBinding, LowConfidenceAndBasketContentsAreIgnored) {
   TableStackBinding binding(fruit_config());
   const Estimate e = binding.estimate(
-      scene({{"apple", 0.1, {0.25, 0.10, 0.04}, 50}, {"apple", 0.9, {0.31, -0.21, 0.06}, 50}}));
+      scene({{"apple", 0.1, {0.25, 0.10, 0.04}, 50, {}}, {"apple", 0.9, {0.31, -0.21, 0.06}, 50, {}}}));
   EXPECT_EQ(e.objects.size(), 1u);  // just the basket
 }
 
 TEST(FruitBinding, UnreachableObjectLeavesTheProblem) {
   TableStackBinding binding(fruit_config());
   binding.estimate(
-      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50}}));
+      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
   const GroundAction a{"insert-bottom", {"apple1", "basket1"}};
   SkillOutcome outcome;
   outcome.status = SkillStatus::unreachable;
   outcome.message = "no IK solution at (0.80, 0.10, 0.04)";
   binding.record_outcome(a, binding.skill_for(a), outcome);
   const Estimate e = binding.estimate(
-      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50}}));
+      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
   ASSERT_EQ(e.excluded.size(), 1u);
   EXPECT_EQ(e.excluded[0].name, "apple1");
   EXPECT_NE(e.excluded[0].reason.find("out of reach"), std::string::npos);
@@ -172,7 +172,7 @@ TEST(FruitBinding, UnreachableObjectLeavesTheProblem) {
 
 TEST(FruitBinding, ActionsWithoutSkillAreErrors) {
   TableStackBinding binding(fruit_config());
-  binding.estimate(scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50}}));
+  binding.estimate(scene({{"apple", 0.9, {0.25, 0.10, 0.04}, 50, {}}}));
   EXPECT_THROW(binding.skill_for(GroundAction{"juggle", {"apple1"}}), BindingError);
   EXPECT_THROW(binding.skill_for(GroundAction{"insert-bottom", {"apple9", "basket1"}}),
                BindingError);

@@ -48,10 +48,10 @@ class SortWorld : public ObservationSource, public SkillExecutor {
     }
     Observation o;
     for (const auto& b : blocks) {
-      if (b.bin.empty()) o.objects.push_back(ObservedObject{b.colour, 1.0, b.position, 0});
+      if (b.bin.empty()) o.objects.push_back(ObservedObject{b.colour, 1.0, b.position, 0, {}});
     }
     for (const auto& [colour, at] : bins)
-      o.objects.push_back(ObservedObject{colour + "-bin", 1.0, at, 0});
+      o.objects.push_back(ObservedObject{colour + "-bin", 1.0, at, 0, {}});
     return o;
   }
   SkillOutcome execute(const SkillCall& call) override {

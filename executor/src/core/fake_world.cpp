@@ -28,11 +28,14 @@ Observation FakeWorld::observe() {
     p.x += noise(rng_);
     p.y += noise(rng_);
     p.z += noise(rng_);
-    observation.objects.push_back(ObservedObject{fruit.object_class, 0.99, p, 0});
+    // A banana's long axis from its yaw; apples are round.
+    const Point3 axis = fruit.object_class == "banana" ? Point3{std::cos(fruit.yaw), std::sin(fruit.yaw), 0.0}
+                                                       : Point3{};
+    observation.objects.push_back(ObservedObject{fruit.object_class, 0.99, p, 0, axis});
   }
   Point3 basket = world_.basket_centre();
   basket.z = FruitGeometry::basket_height / 2.0;
-  observation.objects.push_back(ObservedObject{"basket", 0.99, basket, 0});
+  observation.objects.push_back(ObservedObject{"basket", 0.99, basket, 0, {}});
   return observation;
 }
 

@@ -61,6 +61,7 @@ void TraceWriter::on_step(const StepRecord& r) {
                      {"excluded", excluded}};
   line["replanned"] = r.replanned;
   line["replan_reason"] = r.replan_reason;
+  if (!r.excluded_now.empty()) line["excluded_now"] = r.excluded_now;
   if (r.replanned) {
     line["planning"] = {{"status", to_string(r.planning.status)},
                         {"reason", r.planning.reason},

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
+
+#include "lookahead/executor/execution_monitor.hpp"
 
 namespace lookahead::executor {
 
@@ -51,12 +54,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<GroundAction> remaining(const std::vector<PlannedStep>& plan, std::size_t next) {
-  std::vector<GroundAction> actions;
-  for (std::size_t i = next; i < plan.size(); ++i) actions.push_back(plan[i].action);
-  return actions;
-}
-
 std::string list_names(const std::vector<ExcludedObject>& excluded) {
   std::string text;
   for (const auto& object : excluded) {
@@ -66,168 +63,180 @@ std::string list_names(const std::vector<ExcludedObject>& excluded) {
   return text;
 }
 
+bool grasp_failures_among(const std::vector<ExcludedObject>& excluded) {
+  return std::any_of(excluded.begin(), excluded.end(), [](const ExcludedObject& o) {
+    return o.reason.rfind("out of reach", 0) != 0;
+  });
+}
+
+// One run of the loop: the parts of a step as members, the loop's memory in the monitor.
+class Run {
+ public:
+  Run(DomainBinding& binding, TaskPlanner& planner, ObservationSource& camera, SkillExecutor& arm,
+      const RunOptions& options, StepObserver* observer)
+      : binding_(binding), planner_(planner), camera_(camera), arm_(arm), options_(options),
+        observer_(observer) {}
+
+  RunResult run() {
+    for (int step = 0;; ++step) {
+      StepRecord record;
+      record.step = step;
+      if (std::optional<RunStatus> end = step_once(record)) {
+        result_.status = *end;
+        record.plan = monitor_.remaining();
+        report(record);
+        return result_;
+      }
+      record.plan = monitor_.remaining();
+      report(record);
+    }
+  }
+
+ private:
+  void report(const StepRecord& record) {
+    if (observer_ != nullptr) observer_->on_step(record);
+    result_.steps.push_back(record);
+  }
+
+  std::optional<RunStatus> fail(RunStatus status, std::string reason) {
+    result_.reason = std::move(reason);
+    return status;
+  }
+
+  // Observe and estimate; nullopt on success.
+  std::optional<RunStatus> look(StepRecord& record) {
+    try {
+      record.observation = camera_.observe();
+    } catch (const WorldError& error) {
+      return fail(RunStatus::world_error, std::string("observation failed: ") + error.what());
+    }
+    record.times.detection = record.observation.detection_seconds;
+    record.times.localisation = record.observation.localisation_seconds;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      record.estimate = binding_.estimate(record.observation);
+    } catch (const BindingError& error) {
+      return fail(RunStatus::world_error, std::string("state estimation failed: ") + error.what());
+    }
+    record.times.estimation = seconds_since(start);
+    return std::nullopt;
+  }
+
+  // An object whose grasps kept failing leaves the problem (when the binding allows), and the
+  // state is estimated again without it; else the run ends naming it.
+  std::optional<RunStatus> give_up_exhausted(StepRecord& record) {
+    const auto exhausted = monitor_.exhausted(options_.max_attempts_per_action);
+    if (!exhausted) return std::nullopt;
+    const std::string why = "grasp failed " + std::to_string(exhausted->count) +
+                            " times, each after looking again (" + exhausted->last_message + ")";
+    monitor_.forget(exhausted->object);
+    if (!binding_.exclude(exhausted->object, why)) {
+      return fail(RunStatus::action_failed, exhausted->object + ": " + why);
+    }
+    record.excluded_now = exhausted->object + ": " + why;
+    record.estimate = binding_.estimate(record.observation);
+    return std::nullopt;
+  }
+
+  std::optional<RunStatus> goal_or_limits(const StepRecord& record) {
+    const Estimate& estimate = record.estimate;
+    if (satisfies(estimate.state, estimate.goal)) {
+      if (estimate.excluded.empty()) return fail(RunStatus::goal_reached, "the goal holds");
+      const RunStatus status = grasp_failures_among(estimate.excluded) ? RunStatus::action_failed
+                                                                       : RunStatus::objects_unreachable;
+      return fail(status, "the goal holds for every other object; not reached: " +
+                              list_names(estimate.excluded));
+    }
+    if (result_.actions >= options_.max_steps) {
+      return fail(RunStatus::step_limit, "no goal after " + std::to_string(result_.actions) + " actions");
+    }
+    return std::nullopt;
+  }
+
+  std::optional<RunStatus> replan(StepRecord& record, const std::string& reason) {
+    const Estimate& estimate = record.estimate;
+    record.replanned = true;
+    record.replan_reason = reason;
+    PlanningRequest request{estimate.objects, estimate.state, estimate.goal};
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      record.planning = planner_.plan(request);
+    } catch (const std::exception& error) {
+      record.times.planning = seconds_since(start);
+      return fail(RunStatus::world_error, std::string("planner error: ") + error.what());
+    }
+    record.times.planning = seconds_since(start);
+    ++result_.plans;
+    if (result_.plans > 1) ++result_.replans;
+    if (record.planning.status != PlanningStatus::solved) {
+      monitor_.drop_plan();
+      const RunStatus status = record.planning.status == PlanningStatus::unsolvable
+                                   ? RunStatus::no_plan
+                                   : RunStatus::planner_gave_up;
+      std::string why = "no plan: " + record.planning.reason;
+      if (!estimate.excluded.empty()) why += "; left out: " + list_names(estimate.excluded);
+      return fail(status, why);
+    }
+    if (record.planning.steps.empty()) {
+      // Solved with an empty plan although the goal test failed: the planner and the binding
+      // disagree about the state; never loop on it.
+      return fail(RunStatus::world_error, "the planner found the goal true but the binding does not");
+    }
+    monitor_.adopt(record.planning.steps, estimate);
+    return std::nullopt;
+  }
+
+  std::optional<RunStatus> act(StepRecord& record) {
+    record.action = monitor_.next_action();
+    try {
+      record.skill = binding_.skill_for(record.action);
+    } catch (const BindingError& error) {
+      return fail(RunStatus::world_error, std::string("no skill: ") + error.what());
+    }
+    try {
+      record.outcome = arm_.execute(record.skill);
+    } catch (const WorldError& error) {
+      return fail(RunStatus::world_error, std::string("skill failed: ") + error.what());
+    }
+    record.acted = true;
+    record.times.motion = record.outcome.motion_seconds;
+    binding_.record_outcome(record.action, record.skill, record.outcome);
+    ++result_.actions;
+    if (!record.outcome.ok()) ++result_.failed_actions;
+    monitor_.record_action(record.skill.object, record.outcome);
+    return std::nullopt;
+  }
+
+  std::optional<RunStatus> step_once(StepRecord& record) {
+    if (auto end = look(record)) return end;
+    if (auto end = give_up_exhausted(record)) return end;
+    monitor_.compare(record.estimate, record);
+    result_.final_estimate = record.estimate;
+    result_.excluded = record.estimate.excluded;
+    if (auto end = goal_or_limits(record)) return end;
+    std::string reason = monitor_.decide_replan(record);
+    if (!record.excluded_now.empty()) reason = "left out " + record.excluded_now;
+    if (!reason.empty()) {
+      if (auto end = replan(record, reason)) return end;
+    }
+    return act(record);
+  }
+
+  DomainBinding& binding_;
+  TaskPlanner& planner_;
+  ObservationSource& camera_;
+  SkillExecutor& arm_;
+  const RunOptions& options_;
+  StepObserver* observer_;
+  ExecutionMonitor monitor_;
+  RunResult result_;
+};
+
 }  // namespace
 
 RunResult run_lookahead(DomainBinding& binding, TaskPlanner& planner, ObservationSource& camera,
                         SkillExecutor& arm, const RunOptions& options, StepObserver* observer) {
-  RunResult result;
-  std::vector<PlannedStep> plan;
-  std::size_t next = 0;
-  bool have_plan = false;
-  std::vector<Atom> plan_goal;
-  std::vector<SymbolicObject> plan_objects;
-  bool have_expectation = false;
-  SymbolicState expected;
-  bool last_failed = false;
-  std::string last_failure;
-  GroundAction failing_action;
-  int consecutive_failures = 0;
-
-  auto finish = [&](StepRecord& record, RunStatus status, std::string reason) {
-    result.status = status;
-    result.reason = std::move(reason);
-    record.plan = remaining(plan, next);
-    if (observer != nullptr) observer->on_step(record);
-    result.steps.push_back(record);
-    return result;
-  };
-
-  for (int step = 0;; ++step) {
-    StepRecord record;
-    record.step = step;
-    try {
-      record.observation = camera.observe();
-    } catch (const WorldError& error) {
-      return finish(record, RunStatus::world_error,
-                    std::string("observation failed: ") + error.what());
-    }
-    record.times.detection = record.observation.detection_seconds;
-    record.times.localisation = record.observation.localisation_seconds;
-
-    const auto estimation_start = std::chrono::steady_clock::now();
-    try {
-      record.estimate = binding.estimate(record.observation);
-    } catch (const BindingError& error) {
-      return finish(record, RunStatus::world_error,
-                    std::string("state estimation failed: ") + error.what());
-    }
-    const Estimate& estimate = record.estimate;
-    record.had_expectation = have_expectation;
-    if (have_expectation) {
-      record.expected = expected;
-      record.difference = difference(expected, estimate.state);
-    }
-    record.goal_changed =
-        have_plan && (estimate.goal != plan_goal || estimate.objects != plan_objects);
-    record.times.estimation = seconds_since(estimation_start);
-    result.final_estimate = estimate;
-    result.excluded = estimate.excluded;
-
-    if (satisfies(estimate.state, estimate.goal)) {
-      if (estimate.excluded.empty())
-        return finish(record, RunStatus::goal_reached, "the goal holds");
-      return finish(record, RunStatus::objects_unreachable,
-                    "the goal holds for every reachable object; not reached: " +
-                        list_names(estimate.excluded));
-    }
-    if (last_failed && consecutive_failures >= options.max_attempts_per_action) {
-      return finish(record, RunStatus::action_failed,
-                    to_string(failing_action) + " failed " + std::to_string(consecutive_failures) +
-                        " times in a row: " + last_failure);
-    }
-    if (result.actions >= options.max_steps) {
-      return finish(record, RunStatus::step_limit,
-                    "no goal after " + std::to_string(result.actions) + " actions");
-    }
-
-    // Keep the plan only while the world behaves as it predicted.
-    std::string replan_reason;
-    if (!have_plan) {
-      replan_reason = "first plan";
-    } else if (last_failed) {
-      replan_reason = "action failed: " + last_failure;
-    } else if (record.goal_changed) {
-      replan_reason = "objects or goal changed";
-    } else if (!record.difference.empty()) {
-      replan_reason = "observed state differs from the predicted one";
-    } else if (next >= plan.size()) {
-      replan_reason = "plan finished without reaching the goal";
-    }
-    if (!replan_reason.empty()) {
-      record.replanned = true;
-      record.replan_reason = replan_reason;
-      PlanningRequest request{estimate.objects, estimate.state, estimate.goal};
-      const auto planning_start = std::chrono::steady_clock::now();
-      try {
-        record.planning = planner.plan(request);
-      } catch (const std::exception& error) {
-        record.times.planning = seconds_since(planning_start);
-        return finish(record, RunStatus::world_error,
-                      std::string("planner error: ") + error.what());
-      }
-      record.times.planning = seconds_since(planning_start);
-      ++result.plans;
-      if (result.plans > 1) ++result.replans;
-      if (record.planning.status != PlanningStatus::solved) {
-        plan.clear();
-        next = 0;
-        const RunStatus status = record.planning.status == PlanningStatus::unsolvable
-                                     ? RunStatus::no_plan
-                                     : RunStatus::planner_gave_up;
-        return finish(record, status, "no plan: " + record.planning.reason);
-      }
-      plan = record.planning.steps;
-      next = 0;
-      have_plan = true;
-      plan_goal = estimate.goal;
-      plan_objects = estimate.objects;
-      if (plan.empty()) {
-        // Solved with an empty plan although the goal test failed: the planner and the
-        // binding disagree about the state; never loop on it.
-        return finish(record, RunStatus::world_error,
-                      "the planner found the goal true but the binding does not");
-      }
-    }
-
-    record.action = plan[next].action;
-    try {
-      record.skill = binding.skill_for(record.action);
-    } catch (const BindingError& error) {
-      return finish(record, RunStatus::world_error, std::string("no skill: ") + error.what());
-    }
-    try {
-      record.outcome = arm.execute(record.skill);
-    } catch (const WorldError& error) {
-      return finish(record, RunStatus::world_error, std::string("skill failed: ") + error.what());
-    }
-    record.acted = true;
-    record.times.motion = record.outcome.motion_seconds;
-    binding.record_outcome(record.action, record.skill, record.outcome);
-    ++result.actions;
-
-    last_failed = !record.outcome.ok();
-    if (last_failed) {
-      ++result.failed_actions;
-      last_failure = std::string(to_string(record.outcome.status)) + ": " + record.outcome.message;
-      // An unreachable object leaves the problem (the binding excludes it): no retry count.
-      if (record.outcome.status == SkillStatus::unreachable) {
-        consecutive_failures = 0;
-      } else if (consecutive_failures > 0 && record.action == failing_action) {
-        ++consecutive_failures;
-      } else {
-        consecutive_failures = 1;
-      }
-      failing_action = record.action;
-    } else {
-      consecutive_failures = 0;
-    }
-    expected = plan[next].predicted;
-    have_expectation = true;
-    ++next;
-    record.plan = remaining(plan, next);
-    if (observer != nullptr) observer->on_step(record);
-    result.steps.push_back(record);
-  }
+  return Run(binding, planner, camera, arm, options, observer).run();
 }
 
 }  // namespace lookahead::executor

@@ -1,6 +1,7 @@
 #include "lookahead/executor/table_stack_binding.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -163,9 +164,10 @@ Point3 TableStackBinding::parking_spot() const {
   return best;
 }
 
-Estimate TableStackBinding::estimate(const Observation& observation) {
-  Estimate estimate;
-  // Containers first: their footprint hides what lies inside them.
+// Containers update from their observations (their footprint hides what lies inside them);
+// returns the movable objects seen outside every container.
+std::vector<const ObservedObject*> TableStackBinding::update_containers(const Observation& observation,
+                                                                        Estimate& estimate) {
   std::vector<const ObservedObject*> movables;
   for (const auto& seen : observation.objects) {
     if (seen.confidence < config_.min_confidence) continue;
@@ -192,9 +194,14 @@ Estimate TableStackBinding::estimate(const Observation& observation) {
                                   return in_container_footprint(seen->position);
                                 }),
                  movables.end());
+  return movables;
+}
 
-  // Match observations to tracked table objects: nearest pairs of the same class within the
-  // match distance first, then the remaining pairs of the same class at any distance (moved).
+// Match observations to tracked table objects: nearest pairs of the same class within the
+// match distance first, then the remaining pairs of the same class at any distance (moved).
+// Tracked table objects not seen any more are gone (the table is fully visible by assumption,
+// Section 5.2.1; hidden objects were never tracked); unmatched observations are new objects.
+void TableStackBinding::track(const std::vector<const ObservedObject*>& movables, Estimate& estimate) {
   std::vector<bool> used_seen(movables.size(), false);
   std::vector<bool> matched(objects_.size(), false);
   for (int pass = 0; pass < 2; ++pass) {
@@ -221,15 +228,14 @@ Estimate TableStackBinding::estimate(const Observation& observation) {
       matched[best_object] = true;
       used_seen[best_seen] = true;
       Tracked& object = objects_[best_object];
-      if (planar_distance(object.position, movables[best_seen]->position) >
-          config_.move_threshold) {
+      if (planar_distance(object.position, movables[best_seen]->position) > config_.move_threshold) {
         estimate.moved.push_back(object.name);
+        object.failed_grasps.clear();  // moved: earlier failed poses say nothing any more
       }
       object.position = movables[best_seen]->position;
+      object.axis = movables[best_seen]->axis;
     }
   }
-  // Tracked table objects not seen any more are gone (the table is fully visible by
-  // assumption, Section 5.2.1; hidden objects were never tracked).
   std::vector<Tracked> kept;
   for (std::size_t o = 0; o < objects_.size(); ++o) {
     if (objects_[o].on_table && !matched[o]) {
@@ -246,12 +252,16 @@ Estimate TableStackBinding::estimate(const Observation& observation) {
     object.name = object_class + std::to_string(++counters_[object_class]);
     object.object_class = object_class;
     object.position = movables[s]->position;
+    object.axis = movables[s]->axis;
     estimate.appeared.push_back(object.name);
     objects_.push_back(object);
   }
+}
 
-  // Symbolic state: table objects from perception, container contents from the belief.
-  std::map<std::string, bool> well_placed;
+// Symbolic state: table objects from perception, container contents from the belief; the
+// goal asks the goal predicate of every object present (and the extra goal when its objects
+// are present).
+void TableStackBinding::derive_state_and_goal(Estimate& estimate) const {
   for (const auto& c : containers_) {
     estimate.objects.push_back(SymbolicObject{c.name, config_.container_type});
     if (c.stack.empty()) {
@@ -300,7 +310,44 @@ Estimate TableStackBinding::estimate(const Observation& observation) {
     if (present) estimate.goal.push_back(atom);
   }
   std::sort(estimate.goal.begin(), estimate.goal.end());
+}
+
+Estimate TableStackBinding::estimate(const Observation& observation) {
+  Estimate estimate;
+  track(update_containers(observation, estimate), estimate);
+  derive_state_and_goal(estimate);
   return estimate;
+}
+
+// Where to grasp an object on the table: its estimated centre, unless a grasp already failed
+// there; then a pose moved from it (along a long object's axis, alternating sides, or around
+// a round one), so that a retry never repeats a failed pose.
+Point3 TableStackBinding::grasp_point(const Tracked& object) const {
+  const double step = 0.025;
+  int tried = 0;
+  for (const Point3& p : object.failed_grasps) tried += planar_distance(p, object.position) < 0.05;
+  if (tried == 0) return object.position;
+  Point3 p = object.position;
+  const double axis_length = std::hypot(object.axis.x, object.axis.y);
+  const double ring = step * double((tried + 1) / 2);
+  const double side = tried % 2 == 1 ? 1.0 : -1.0;
+  if (axis_length > 0.5) {
+    p.x += side * ring * object.axis.x / axis_length;
+    p.y += side * ring * object.axis.y / axis_length;
+  } else {
+    const double angle = 2.0943951023931953 * tried;  // 120 degrees apart
+    p.x += 0.6 * step * std::cos(angle);
+    p.y += 0.6 * step * std::sin(angle);
+  }
+  return p;
+}
+
+bool TableStackBinding::exclude(const std::string& object, const std::string& reason) {
+  Tracked* tracked = find(object);
+  if (tracked == nullptr || !tracked->on_table) return false;
+  tracked->excluded = true;
+  tracked->exclusion_reason = reason;
+  return true;
 }
 
 SkillCall TableStackBinding::skill_for(const GroundAction& action) const {
@@ -321,8 +368,10 @@ SkillCall TableStackBinding::skill_for(const GroundAction& action) const {
   call.skill = "pick-place";
   call.object = object->name;
   call.object_class = object->object_class;
+  call.grasp_axis = object->axis;
+  call.attempt = 1 + static_cast<int>(object->failed_grasps.size());
   if (r.kind == StackActionRule::Kind::put_in) {
-    call.from = object->position;
+    call.from = grasp_point(*object);
     call.to = drop_point(c, object->object_class);
     call.to_container = c.name;
   } else {
@@ -345,6 +394,9 @@ void TableStackBinding::record_outcome(const GroundAction& action, const SkillCa
     object->excluded = true;
     object->exclusion_reason = "out of reach: " + outcome.message;
     return;
+  }
+  if (outcome.status == SkillStatus::grasp_failed && call.from_container.empty()) {
+    object->failed_grasps.push_back(call.from);
   }
   if (!outcome.ok()) return;  // nothing changed that the belief must know; perception will tell
   const auto& rule = config_.actions.at(action.name);

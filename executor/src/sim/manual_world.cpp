@@ -110,7 +110,7 @@ Observation ManualWorld::observe() {
     const auto& d = detections[e.detection_index];
     observation.objects.push_back(ObservedObject{
         per::to_string(d.object_class), d.confidence,
-        Point3{e.centre_robot.x(), e.centre_robot.y(), e.centre_robot.z()}, e.depth_pixels});
+        Point3{e.centre_robot.x(), e.centre_robot.y(), e.centre_robot.z()}, e.depth_pixels, Point3{}});
   }
   return observation;
 }

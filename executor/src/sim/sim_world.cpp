@@ -288,9 +288,10 @@ Observation SimWorld::observe() {
   for (const auto& estimate : estimates) {
     if (!estimate.valid) continue;
     const per::Detection& d = detections[estimate.detection_index];
+    const Eigen::Vector3d axis = s.camera_pose.linear() * d.axis_camera;
     observation.objects.push_back(ObservedObject{per::to_string(d.object_class), d.confidence,
                                                  to_point(estimate.centre_robot),
-                                                 estimate.depth_pixels});
+                                                 estimate.depth_pixels, to_point(axis)});
   }
   return observation;
 }

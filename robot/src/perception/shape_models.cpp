@@ -151,8 +151,9 @@ ModelFit fit_banana(const PartMeasure& m, const PlaneFrame& frame, const ShapeMo
   }
   const double t_lo = percentile(along, 0.02), t_hi = percentile(along, 0.98);
   double middle = (t_lo + t_hi) / 2.0;
+  const double typical = 0.5 * (options.banana_length_min_m + options.banana_length_max_m) + 2.0 * rho;
   if (cut_at != nullptr) {
-    const double half = 0.5 * (0.5 * (options.banana_length_min_m + options.banana_length_max_m) + 2.0 * rho);
+    const double half = 0.5 * typical;
     const double cut = cut_at->dot(a);
     middle = std::abs(t_lo - cut) > std::abs(t_hi - cut) ? t_lo + half : t_hi - half;
   }

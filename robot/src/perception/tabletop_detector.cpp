@@ -34,6 +34,12 @@ ModelFit best_fit(const PartMeasure& measure, const PlaneFrame& frame, const Sha
   return apple.confidence() >= banana.confidence() ? apple : banana;
 }
 
+Eigen::Vector2d mean_foot(const PartMeasure& m) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const auto& q : m.foot) sum += q;
+  return m.foot.empty() ? sum : Eigen::Vector2d(sum / double(m.foot.size()));
+}
+
 struct SizeSplit {
   int count = 1;
   bool along_major = true;  // false: side by side, split across the long axis
@@ -183,6 +189,20 @@ std::vector<TabletopDetector::Candidate> TabletopDetector::fit_parts(
                                      plane, options_.models);
         const ModelFit f = best_fit(m, plane, options_.models);
         pieces.push_back(Candidate{std::move(piece), std::move(m), f});
+      }
+      // Bananas cut end to end: the middle of each is measured from its free end.
+      for (std::size_t i = 0; split.along_major && i < pieces.size(); ++i) {
+        if (pieces[i].fit.object_class != ObjectClass::banana) continue;
+        const Eigen::Vector2d own = mean_foot(pieces[i].measure);
+        const Eigen::Vector2d* nearest = nullptr;
+        Eigen::Vector2d cut;
+        for (std::size_t j = 0; j < pieces.size(); ++j) {
+          const Eigen::Vector2d other = mean_foot(pieces[j].measure);
+          if (j == i || (nearest != nullptr && (other - own).norm() >= (cut - own).norm() * 2.0)) continue;
+          cut = 0.5 * (own + other);
+          nearest = &cut;
+        }
+        if (nearest != nullptr) pieces[i].fit = fit_banana(pieces[i].measure, plane, options_.models, nearest);
       }
       for (const Candidate& piece : pieces) sum += piece.fit.confidence();
       if (pieces.size() >= 2 && sum / double(pieces.size()) > best_score) {

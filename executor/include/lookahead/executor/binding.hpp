@@ -59,6 +59,13 @@ class DomainBinding {
   // object onto the container's stack); on unreachable it excludes the object.
   virtual void record_outcome(const GroundAction& action, const SkillCall& call,
                               const SkillOutcome& outcome) = 0;
+  // Takes an object out of the problem for good (its grasps kept failing), with the reason;
+  // the loop then goes on with the others. False when the binding cannot (the loop stops).
+  virtual bool exclude(const std::string& object, const std::string& reason) {
+    (void)object;
+    (void)reason;
+    return false;
+  }
   // The last known position of an object (for the trace), if it is tracked.
   virtual std::optional<Point3> position_of(const std::string& object) const = 0;
 };

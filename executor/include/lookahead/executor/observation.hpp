@@ -23,6 +23,7 @@ struct ObservedObject {
   double confidence = 1.0;
   Point3 position;  // centre, robot frame
   int pixels = 0;   // depth pixels used by the localiser (0 for non-camera sources)
+  Point3 axis;      // unit long axis (a banana's) in the robot frame; zero when round
 };
 
 struct Observation {

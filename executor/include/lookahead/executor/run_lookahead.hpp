@@ -9,8 +9,13 @@
 // The plan is kept while every observation equals the state it predicted: a fruit moved on the
 // table changes only its position (outside the symbolic state) and costs no replanning. Any
 // other difference (an object appeared or vanished, a skill failed, the goal changed) replans
-// from the observed state. A skill failing `max_attempts_per_action` times in a row for the
-// same action, or `max_steps` actions without reaching the goal, ends the run with a reason.
+// from the observed state. A failed grasp is always followed by a new observation and
+// estimate before the retry, and the binding never repeats a failed grasp pose unchanged.
+// An object whose grasps fail `max_attempts_per_action` times in a row leaves the problem
+// with that reason (DomainBinding::exclude) and the loop goes on with the others; the run then
+// ends with exit 12 naming it (or 10 when no plan remains without it). `max_steps` actions
+// without reaching the goal end the run too. The loop's memory between steps is an
+// ExecutionMonitor (execution_monitor.hpp).
 //
 //   RunResult r = run_lookahead(binding, planner, camera, arm, options);
 //   return exit_code(r.status);
@@ -32,7 +37,7 @@ enum class RunStatus {
   goal_reached,         // exit 0
   no_plan,              // exit 10: the planner proved the goal unreachable from the state
   objects_unreachable,  // exit 11: the reachable objects are done, some could not be reached
-  action_failed,        // exit 12: a skill kept failing
+  action_failed,        // exit 12: grasps of an object kept failing (it is named); the rest done
   planner_gave_up,      // exit 13: incomplete search exhausted or a planner limit hit
   step_limit,           // exit 20: max_steps actions without reaching the goal
   world_error,          // exit 40: the world could not be observed or driven
@@ -65,6 +70,7 @@ struct StepRecord {
   bool goal_changed = false;     // the goal differs from the one the plan was made for
   bool replanned = false;
   std::string replan_reason;       // "first plan", "state differs", "action failed", ...
+  std::string excluded_now;        // an object left out at this step, and why
   std::vector<GroundAction> plan;  // the plan (remaining steps) after this step's decision
   PlanningResult planning;         // the planner's answer when it was asked
   bool acted = false;              // false on the final step (goal check or failure)

@@ -23,6 +23,8 @@ struct SkillCall {
   Point3 to;                   // where its centre goes
   std::string to_container;    // non-empty when `to` is inside a container ("basket1")
   std::string from_container;  // non-empty when it is taken out of a container
+  Point3 grasp_axis;           // the object's long axis (the fingers close across it); 0: any
+  int attempt = 1;             // 1 + earlier failed grasps of this object (retries move the pose)
 };
 
 enum class SkillStatus {

@@ -66,6 +66,7 @@ class TableStackBinding : public DomainBinding {
   void record_outcome(const GroundAction& action, const SkillCall& call,
                       const SkillOutcome& outcome) override;
   std::optional<Point3> position_of(const std::string& object) const override;
+  bool exclude(const std::string& object, const std::string& reason) override;
 
   // The believed stack of a container, bottom first (for tests and the final report).
   std::vector<std::string> stack_of(const std::string& container) const;
@@ -76,6 +77,8 @@ class TableStackBinding : public DomainBinding {
     std::string name;
     std::string object_class;
     Point3 position;
+    Point3 axis;                       // long axis as last seen (zero: round)
+    std::vector<Point3> failed_grasps;  // poses where its grasp failed since last seen moving
     bool on_table = true;
     std::string container;  // when in a container
     bool excluded = false;
@@ -93,6 +96,12 @@ class TableStackBinding : public DomainBinding {
   Point3 drop_point(const Container& c, const std::string& object_class) const;
   Point3 top_point(const Container& c) const;
   Point3 parking_spot() const;
+  Point3 grasp_point(const Tracked& object) const;
+  // Estimation, in three parts: containers and the movable observations; tracking (matching
+  // observations to tracked objects); the symbolic state and goal from the tracked objects.
+  std::vector<const ObservedObject*> update_containers(const Observation& observation, Estimate& estimate);
+  void track(const std::vector<const ObservedObject*>& movables, Estimate& estimate);
+  void derive_state_and_goal(Estimate& estimate) const;
   bool in_container_footprint(const Point3& p) const;
 
   TableStackConfig config_;
