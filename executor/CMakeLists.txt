@@ -42,4 +42,5 @@ if(TARGET lookahead_planner AND TARGET lookahead_executor_core)
   endif()
 endif()
 lookahead_add_program(executor SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/executor_main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_command.cpp
   LINKS lookahead_executor Boost::program_options)

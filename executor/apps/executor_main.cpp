@@ -29,6 +29,8 @@
 namespace po = boost::program_options;
 using namespace lookahead::executor;
 
+int sweep_command(const std::vector<std::string>& arguments);  // sweep_command.cpp
+
 namespace {
 
 constexpr int kUsageError = 30;
@@ -39,6 +41,7 @@ void print_usage(std::ostream& out) {
   out << "usage: executor scenarios\n"
          "       executor run --scenario NAME [--seed N] [--search S] [--heuristic H]\n"
          "                    [--trace FILE] [--world sim|fake] [--max-steps N] [--quiet]\n"
+         "       executor sweep [--scenarios all|A,B] [--seeds 1-50] [--world sim|fake] [--jobs N]\n"
          "       executor manual (--frames DIR | --kinect) [--camera FILE] [--no-wait]\n"
          "                    [--search S] [--heuristic H] [--trace FILE]\n"
          "\n"
@@ -238,6 +241,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "scenarios") return list_scenarios();
     if (command == "run") return run(arguments);
+    if (command == "sweep") return sweep_command(arguments);
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
     if (command == "manual") return manual(arguments);
 #endif

@@ -1,0 +1,71 @@
+// `executor sweep`: every scenario on many seeds, one line a run and a final table.
+#include <boost/program_options.hpp>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "lookahead/executor/sweep.hpp"
+
+namespace po = boost::program_options;
+using namespace lookahead::executor;
+
+int sweep_command(const std::vector<std::string>& arguments) {
+  std::string scenarios, seeds, world;
+  int jobs = 2;
+  po::options_description options("executor sweep");
+  options.add_options()("help,h", "this help")(
+      "scenarios", po::value(&scenarios)->default_value("all"), "all, or names separated by commas")(
+      "seeds", po::value(&seeds)->default_value("1-10"), "e.g. 1-50 or 3,8,12-14")(
+      "world", po::value(&world)->default_value("sim"), "sim | fake")(
+      "jobs", po::value(&jobs)->default_value(2), "runs at once (simulated servos mostly wait)");
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(arguments).options(options).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& error) {
+    std::cerr << "executor sweep: " << error.what() << "\n" << options;
+    return 30;
+  }
+  if (vm.count("help")) {
+    std::cout << options;
+    return 0;
+  }
+  SweepOptions sweep;
+  try {
+    sweep.seeds = parse_seed_list(seeds);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "executor sweep: " << error.what() << "\n";
+    return 30;
+  }
+  if (scenarios != "all") {
+    std::string name;
+    for (char c : scenarios + ",") {
+      if (c != ',') {
+        name += c;
+        continue;
+      }
+      if (name.empty()) continue;
+      try {
+        (void)scenario_description(name);
+      } catch (const std::invalid_argument& error) {
+        std::cerr << "executor sweep: " << error.what() << "\n";
+        return 30;
+      }
+      sweep.scenarios.push_back(name);
+      name.clear();
+    }
+  }
+  if (world != "sim" && world != "fake") {
+    std::cerr << "executor sweep: --world must be sim or fake\n";
+    return 30;
+  }
+  sweep.world = world == "fake" ? WorldKind::fake : WorldKind::simulation;
+  sweep.jobs = jobs;
+  sweep.on_run = [](const SweepRun& run) { std::cout << format_sweep_line(run) << std::endl; };
+  const std::vector<SweepRun> runs = run_sweep(sweep);
+  std::cout << "\n" << format_sweep_table(runs);
+  for (const SweepRun& run : runs) {
+    if (!run.right) return 1;
+  }
+  return 0;
+}
