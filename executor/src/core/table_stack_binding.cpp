@@ -320,26 +320,32 @@ Estimate TableStackBinding::estimate(const Observation& observation) {
 }
 
 // Where to grasp an object on the table: its estimated centre, unless a grasp already failed
-// there; then a pose moved from it (along a long object's axis, alternating sides, or around
-// a round one), so that a retry never repeats a failed pose.
+// near there; then the first of a few poses moved from it (along a long object's axis,
+// alternating sides, or around a round one) that is at least a centimetre from every failed
+// pose, so that a retry never repeats a failed pose.
 Point3 TableStackBinding::grasp_point(const Tracked& object) const {
-  const double step = 0.025;
-  int tried = 0;
-  for (const Point3& p : object.failed_grasps) tried += planar_distance(p, object.position) < 0.05;
-  if (tried == 0) return object.position;
-  Point3 p = object.position;
+  constexpr double kStep = 0.025, kMinSeparation = 0.01;
+  auto clear = [&](const Point3& p) {
+    return std::all_of(object.failed_grasps.begin(), object.failed_grasps.end(),
+                       [&](const Point3& f) { return planar_distance(f, p) >= kMinSeparation; });
+  };
+  if (clear(object.position)) return object.position;
   const double axis_length = std::hypot(object.axis.x, object.axis.y);
-  const double ring = step * double((tried + 1) / 2);
-  const double side = tried % 2 == 1 ? 1.0 : -1.0;
-  if (axis_length > 0.5) {
-    p.x += side * ring * object.axis.x / axis_length;
-    p.y += side * ring * object.axis.y / axis_length;
-  } else {
-    const double angle = 2.0943951023931953 * tried;  // 120 degrees apart
-    p.x += 0.6 * step * std::cos(angle);
-    p.y += 0.6 * step * std::sin(angle);
+  for (int k = 1; k <= 12; ++k) {
+    Point3 p = object.position;
+    if (axis_length > 0.5) {
+      const double along = (k % 2 == 1 ? 1.0 : -1.0) * kStep * double((k + 1) / 2);
+      p.x += along * object.axis.x / axis_length;
+      p.y += along * object.axis.y / axis_length;
+    } else {
+      const double radius = 0.6 * kStep * double((k + 5) / 6);
+      const double angle = 1.0471975511965976 * k;  // 60 degrees apart
+      p.x += radius * std::cos(angle);
+      p.y += radius * std::sin(angle);
+    }
+    if (clear(p)) return p;
   }
-  return p;
+  return object.position;
 }
 
 bool TableStackBinding::exclude(const std::string& object, const std::string& reason) {

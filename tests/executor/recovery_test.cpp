@@ -1,0 +1,123 @@
+// Recovery after failed grasps: the loop looks again before every retry, a retry never
+// repeats the failed pose, and an object that keeps failing is left out with the reason while
+// the others are stacked.
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "lookahead/executor/fake_world.hpp"
+#include "lookahead/executor/planner_adapter.hpp"
+#include "lookahead/executor/scenario.hpp"
+#include "lookahead/executor/table_stack_binding.hpp"
+
+namespace lookahead::executor {
+namespace {
+
+TableStackBinding fruit_binding() {
+  return TableStackBinding(load_table_stack_config(
+      std::string(LOOKAHEAD_SOURCE_DIR) + "/executor/bindings/fruit-stacking.json", LOOKAHEAD_SOURCE_DIR));
+}
+
+// Counts observations, so that tests can check that each retry was preceded by one.
+class CountingCamera : public ObservationSource {
+ public:
+  explicit CountingCamera(ObservationSource& inner) : inner_(inner) {}
+  Observation observe() override {
+    ++observations;
+    return inner_.observe();
+  }
+  int observations = 0;
+
+ private:
+  ObservationSource& inner_;
+};
+
+// A gripper that never holds `object_class` fruit: every grasp of one closes empty.
+class SlipperyArm : public SkillExecutor {
+ public:
+  SlipperyArm(SkillExecutor& inner, std::string object_class)
+      : inner_(inner), object_class_(std::move(object_class)) {}
+  SkillOutcome execute(const SkillCall& call) override {
+    calls.push_back(call);
+    if (call.object_class == object_class_ && call.from_container.empty()) {
+      SkillOutcome outcome;
+      outcome.status = SkillStatus::grasp_failed;
+      outcome.message = "gripper closed empty";
+      return outcome;
+    }
+    return inner_.execute(call);
+  }
+  std::vector<SkillCall> calls;
+
+ private:
+  SkillExecutor& inner_;
+  std::string object_class_;
+};
+
+TEST(Recovery, SlipThenMovedFruitEndsAtTheGoal) {
+  for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE(seed);
+    const Scenario scenario = make_scenario("slip", seed);
+    TableWorld world = build_world(scenario);
+    // Right after the slipped grasp, a person moves a fruit (possibly the one that slipped).
+    const int slip_action = scenario.disturbances.at(0).after_action;
+    world.add_disturbance(Disturbance{Disturbance::Kind::move, slip_action, "", {}, false});
+    FakeWorld fake(world, FakeWorldOptions{});
+    CountingCamera camera(fake);
+    TableStackBinding binding = fruit_binding();
+    LibraryPlanner planner(binding.domain_path());
+    const RunResult r = run_lookahead(binding, planner, camera, fake);
+    ASSERT_EQ(r.status, RunStatus::goal_reached) << r.reason;
+    EXPECT_TRUE(check_fruit_goal(world).ok()) << describe(check_fruit_goal(world));
+    EXPECT_EQ(r.failed_actions, 1);
+    // The step after the failure observed again and replanned because of it.
+    for (std::size_t i = 0; i + 1 < r.steps.size(); ++i) {
+      if (!r.steps[i].acted || r.steps[i].outcome.ok()) continue;
+      EXPECT_TRUE(r.steps[i + 1].replanned);
+      EXPECT_NE(r.steps[i + 1].replan_reason.find("action failed"), std::string::npos);
+    }
+    EXPECT_EQ(camera.observations, static_cast<int>(r.steps.size()));
+  }
+}
+
+TEST(Recovery, RetriesMoveThePoseThenTheObjectIsLeftOutNamed) {
+  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    Scenario scenario = make_scenario("basic", seed);
+    bool has_apple = false, has_banana = false;
+    for (const auto& f : scenario.fruit) (f.object_class == "apple" ? has_apple : has_banana) = true;
+    if (!has_apple || !has_banana) continue;
+    TableWorld world = build_world(scenario);
+    FakeWorld fake(world, FakeWorldOptions{});
+    SlipperyArm arm(fake, "apple");  // apples can never be held; bananas can
+    TableStackBinding binding = fruit_binding();
+    LibraryPlanner planner(binding.domain_path());
+    RunOptions options;
+    const RunResult r = run_lookahead(binding, planner, fake, arm, options);
+    // Every apple failed max_attempts_per_action times, each time at a new pose.
+    std::map<std::string, std::vector<Point3>> poses;
+    for (const auto& call : arm.calls) {
+      if (call.object_class == "apple") poses[call.object].push_back(call.from);
+    }
+    ASSERT_FALSE(poses.empty());
+    for (const auto& [object, tried] : poses) {
+      EXPECT_EQ(tried.size(), std::size_t(options.max_attempts_per_action)) << object;
+      for (std::size_t i = 0; i < tried.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+          EXPECT_GE(planar_distance(tried[i], tried[j]), 0.0099) << object << " " << tried[i].x << "," << tried[i].y << " vs " << tried[j].x << "," << tried[j].y;
+        }
+      }
+      EXPECT_NE(r.reason.find(object), std::string::npos) << r.reason;
+    }
+    EXPECT_EQ(r.status, RunStatus::action_failed) << r.reason;
+    EXPECT_EQ(exit_code(r.status), 12);
+    EXPECT_NE(r.reason.find("grasp failed 3 times"), std::string::npos) << r.reason;
+    // The bananas went on: all of them are in the basket.
+    for (const auto& fruit : world.table()) EXPECT_EQ(fruit.object_class, "apple");
+    EXPECT_FALSE(world.basket_stack().empty());
+  }
+}
+
+}  // namespace
+}  // namespace lookahead::executor
