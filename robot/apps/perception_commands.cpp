@@ -20,6 +20,7 @@
 #include "lookahead/robot/perception/registration.hpp"
 #include "lookahead/robot/perception/renderer.hpp"
 #include "lookahead/robot/perception/report.hpp"
+#include "lookahead/robot/perception/tabletop_detector.hpp"
 #include "lookahead/robot/perception/yolo_detector.hpp"
 
 namespace po = boost::program_options;
@@ -77,7 +78,8 @@ int run_perceive(const std::vector<std::string>& args) {
       ("rgb", po::value(&rgb)->required(), "colour image (PNG/JPEG)")
       ("depth", po::value(&depth)->required(), "16-bit depth PNG (calibration units, 0 = none)")
       ("camera", po::value(&camera), "camera JSON file (default: Kinect v1 registered)")
-      ("detector", po::value(&detector_name)->default_value("color"), "color | yolo")
+      ("detector", po::value(&detector_name)->default_value("tabletop"),
+       "tabletop (objects above the support plane, shape + colour) | color | yolo (boxes kept only on tabletop objects)")
       ("cfg", po::value(&cfg), "YOLO darknet .cfg")
       ("weights", po::value(&weights), "YOLO darknet .weights")
       ("names", po::value(&names), "YOLO class names file")
@@ -93,25 +95,32 @@ int run_perceive(const std::vector<std::string>& args) {
     perception::RgbdFrame frame = perception::load_frame(rgb, depth);
     const perception::Localiser localiser(calibration);
     frame.colour = localiser.geometry().register_colour(frame.colour, frame.depth);
-    std::unique_ptr<perception::Detector> detector;
-    if (detector_name == "color") {
+    const perception::TabletopDetector tabletop(calibration);
+    const perception::TabletopAnalysis analysis = tabletop.analyse(frame);
+    std::vector<perception::Detection> detections;
+    perception::ReportNotes notes;
+    notes.robot_frame_known = !calibration.camera_to_robot.isApprox(Eigen::Isometry3d::Identity());
+    if (detector_name == "tabletop") {
+      detections = analysis.detections;
+      notes.support_plane_checked = analysis.used_depth;
+    } else if (detector_name == "color") {
       perception::ColorDetectorOptions color_options;
       color_options.depth_unit_m = calibration.depth_unit_m;
-      detector = std::make_unique<perception::ColorDetector>(color_options);
+      detections = perception::ColorDetector(color_options).detect(frame);
     } else if (detector_name == "yolo") {
       perception::YoloOptions yolo;
       yolo.cfg_path = cfg;
       yolo.weights_path = weights;
       yolo.names_path = names;
       yolo.confidence_threshold = threshold;
-      detector = std::make_unique<perception::YoloDetector>(yolo);
+      detections = tabletop.gate_boxes(perception::YoloDetector(yolo).detect(frame), analysis);
+      notes.support_plane_checked = analysis.used_depth;
     } else {
-      std::cerr << "robot perceive: --detector must be color or yolo, not '" << detector_name << "'\n";
+      std::cerr << "robot perceive: --detector must be tabletop, color or yolo, not '" << detector_name << "'\n";
       return kExitUsage;
     }
-    const std::vector<perception::Detection> detections = detector->detect(frame);
     const std::vector<perception::ObjectEstimate> estimates = localiser.localise(detections, frame.depth);
-    std::cout << perception::perception_report_json(detector->name(), detections, estimates);
+    std::cout << perception::perception_report_json(detector_name, detections, estimates, notes);
     if (!annotated.empty()) write_image(annotated, perception::annotate(frame.colour, detections, estimates));
     if (!ply.empty()) perception::write_ply(localiser.geometry().back_project(frame.depth, frame.colour), ply);
   } catch (const perception::PerceptionError& error) {

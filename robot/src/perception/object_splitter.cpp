@@ -87,12 +87,12 @@ int height_markers(const cv::Mat& mask, const cv::Mat& smooth, const SplitOption
   return 1;
 }
 
-// Colour groups for splitting: red (1), green or yellow (2: a greenish banana stays whole),
-// blue (3). Markers: each group covering enough of the blob, opened to drop speckles.
+// Colour groups for splitting: red, green, yellow, blue. Markers: each group covering enough
+// of the blob (a banana's green tips do not), opened to drop speckles.
 int colour_markers(const cv::Mat& mask, const cv::Mat& smooth, const cv::Mat& colour_class,
                    const SplitOptions& options, cv::Mat& markers) {
   if (colour_class.empty()) return 1;
-  static constexpr int kGroup[] = {0, 1, 2, 2, 3};
+  static constexpr int kGroup[] = {0, 1, 2, 3, 4};
   const int total = cv::countNonZero(mask);
   cv::Mat group(mask.size(), CV_8U, cv::Scalar(0));
   for (int v = 0; v < mask.rows; ++v) {
@@ -104,7 +104,7 @@ int colour_markers(const cv::Mat& mask, const cv::Mat& smooth, const cv::Mat& co
   markers = cv::Mat::zeros(mask.size(), CV_32S);
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
   int parts = 0;
-  for (int g = 1; g <= 3; ++g) {
+  for (int g = 1; g <= 4; ++g) {
     cv::Mat pixels = group == g;
     const int count = cv::countNonZero(pixels);
     if (count < options.min_part_pixels || count < options.min_colour_share * total) continue;

@@ -13,7 +13,8 @@ nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z
 
 std::string perception_report_json(const std::string& detector_name,
                                    const std::vector<Detection>& detections,
-                                   const std::vector<ObjectEstimate>& estimates) {
+                                   const std::vector<ObjectEstimate>& estimates,
+                                   const ReportNotes& notes) {
   if (estimates.size() != detections.size()) {
     throw PerceptionError(PerceptionErrorKind::bad_value, "report: one estimate per detection");
   }
@@ -27,7 +28,8 @@ std::string perception_report_json(const std::string& detector_name,
                              {"box", {d.box.x, d.box.y, d.box.width, d.box.height}},
                              {"mask_pixels", e.mask_pixels},
                              {"depth_pixels", e.depth_pixels},
-                             {"located", e.valid}};
+                             {"located", e.valid},
+                             {"on_support_plane", d.on_support_plane}};
     if (e.valid) {
       object["centre_camera"] = vector_json(e.centre_camera);
       object["centre_robot"] = vector_json(e.centre_robot);
@@ -36,7 +38,18 @@ std::string perception_report_json(const std::string& detector_name,
     }
     objects.push_back(object);
   }
-  const nlohmann::json root = {{"detector", detector_name}, {"units", "metres"}, {"objects", objects}};
+  nlohmann::json root = {{"detector", detector_name},
+                         {"units", "metres"},
+                         {"support_plane_checked", notes.support_plane_checked},
+                         {"objects", objects}};
+  if (!notes.support_plane_checked) {
+    root["note"] = "objects were not checked against a support plane (colour only): anything of a "
+                   "fruit's colour, a table top included, may be reported";
+  }
+  if (!notes.robot_frame_known) {
+    root["frame_note"] = "the camera file has no camera-to-robot transform: centre_robot is in "
+                         "camera coordinates (x right, y down, z forward)";
+  }
   return root.dump(2) + "\n";
 }
 

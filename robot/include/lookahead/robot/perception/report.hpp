@@ -11,9 +11,18 @@
 
 namespace lookahead::robot::perception {
 
-// `estimates` holds one estimate per detection (Localiser::localise's output).
+// What the report says about how the objects were found and in which frame.
+struct ReportNotes {
+  bool support_plane_checked = false;  // objects were segmented above a fitted support plane
+  bool robot_frame_known = true;       // false: camera_to_robot is the identity (camera frame)
+};
+
+// `estimates` holds one estimate per detection (Localiser::localise's output). The root says
+// whether the objects were checked against a support plane (a colour-only detection was not)
+// and, when the camera has no robot pose, that the "robot" centres are camera coordinates.
 std::string perception_report_json(const std::string& detector_name,
                                    const std::vector<Detection>& detections,
-                                   const std::vector<ObjectEstimate>& estimates);
+                                   const std::vector<ObjectEstimate>& estimates,
+                                   const ReportNotes& notes = {});
 
 }  // namespace lookahead::robot::perception
