@@ -1,7 +1,10 @@
 // Perception speed on 640x480 frames: registration + localisation of 10 objects (target
-// < 5 ms), colour detection (target < 10 ms), back-projection, and the renderer for scale.
+// < 5 ms), colour detection (target < 10 ms), tabletop segmentation + shape classification +
+// localisation on the simulation's wooden-table view (target < 10 ms), back-projection, and
+// the renderer for scale.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +15,7 @@
 #include "lookahead/robot/perception/localiser.hpp"
 #include "lookahead/robot/perception/registration.hpp"
 #include "lookahead/robot/perception/renderer.hpp"
+#include "lookahead/robot/perception/tabletop_detector.hpp"
 #include "lookahead/robot/perception/yolo_detector.hpp"
 
 using namespace lookahead::robot::perception;
@@ -100,6 +104,32 @@ void BM_ColorDetection(benchmark::State& state) {
   state.counters["detections"] = double(found);
 }
 BENCHMARK(BM_ColorDetection)->Unit(benchmark::kMillisecond);
+
+// The executor's simulated view: touching fruit (two bananas side by side, an apple against
+// a banana) and the basket on a wooden table; support plane, objects, splits, models, centres.
+void BM_TabletopPerception(benchmark::State& state) {
+  Scene scene;
+  scene.table = Table::wooden();
+  scene.camera_to_robot = look_at({0.80, 0.05, 0.60}, {0.22, 0.05, 0.0});
+  scene.add_basket(0.175, -0.18, 0.12, 0.10);
+  scene.add_banana(0.22, 0.10, 0.4);
+  scene.add_banana(0.22 - 0.041 * std::sin(0.4), 0.10 + 0.041 * std::cos(0.4), 0.4);
+  scene.add_banana(0.12, 0.25, -0.3);
+  scene.add_apple(0.12 + 0.057 * std::sin(-0.3), 0.25 - 0.057 * std::cos(-0.3));
+  scene.add_apple(0.30, 0.02);
+  const RenderedFrame rendered = render(scene);
+  const TabletopDetector detector(rendered.calibration);
+  const Localiser localiser(rendered.calibration);
+  std::size_t found = 0;
+  for (auto _ : state) {
+    const std::vector<Detection> detections = detector.detect(rendered.frame);
+    const std::vector<ObjectEstimate> estimates = localiser.localise(detections, rendered.frame.depth);
+    found = detections.size();
+    benchmark::DoNotOptimize(estimates.data());
+  }
+  state.counters["detections"] = double(found);
+}
+BENCHMARK(BM_TabletopPerception)->Unit(benchmark::kMillisecond);
 
 void BM_RenderTableScene(benchmark::State& state) {
   std::mt19937 rng(1);

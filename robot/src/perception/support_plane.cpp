@@ -46,9 +46,10 @@ Eigen::Vector3d up_direction(const RgbdCalibration& calibration) {
   return rotation.transpose() * Eigen::Vector3d::UnitZ();
 }
 
-int count_inliers(const Sample& sample, const Eigen::Vector3d& normal, double offset) {
+int count_inliers(const Sample& sample, const Eigen::Vector3d& normal, double offset,
+                  std::size_t every = 1) {
   int inliers = 0;
-  for (std::size_t k = 0; k < sample.points.size(); ++k) {
+  for (std::size_t k = 0; k < sample.points.size(); k += every) {
     inliers += std::abs(normal.dot(sample.points[k]) + offset) <= sample.tolerance[k];
   }
   return inliers;
@@ -111,14 +112,15 @@ SupportPlane fit_support_plane(const cv::Mat& depth, const DepthGeometry& geomet
     if (normal.dot(a) > 0) normal = -normal;  // towards the camera at the origin
     if (normal.dot(up) < options.min_up_cosine) continue;
     const double offset = -normal.dot(a);
-    const int inliers = count_inliers(sample, normal, offset);
+    // Hypotheses are scored on every 8th point; the winner is refined on all of them.
+    const int inliers = count_inliers(sample, normal, offset, 8);
     if (inliers > best.inliers) {
       best.normal = normal;
       best.offset = offset;
       best.inliers = inliers;
     }
   }
-  if (best.inliers < options.min_inlier_share * double(sample.points.size())) return best;
+  if (best.inliers * 8 < options.min_inlier_share * double(sample.points.size())) return best;
   refine(sample, best);
   best.found = best.normal.dot(up) >= options.min_up_cosine;
   return best;
