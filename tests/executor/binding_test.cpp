@@ -161,6 +161,11 @@ TEST(FruitBinding, UnreachableObjectLeavesTheProblem) {
   outcome.status = SkillStatus::unreachable;
   outcome.message = "no IK solution at (0.80, 0.10, 0.04)";
   binding.record_outcome(a, binding.skill_for(a), outcome);
+  // Once may be a failed motion search: the object stays, and is tried again after a look.
+  const Estimate first = binding.estimate(
+      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
+  EXPECT_TRUE(first.excluded.empty());
+  binding.record_outcome(a, binding.skill_for(a), outcome);
   const Estimate e = binding.estimate(
       scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
   ASSERT_EQ(e.excluded.size(), 1u);

@@ -144,8 +144,8 @@ Scenario make_scenario(const std::string& name, std::uint32_t seed) {
                                                   FruitGeometry::height(object_class) / 2.0},
                                            0.0});
     scenario.expected.status = RunStatus::objects_unreachable;
-    // One replan after the failed pick, unless that fruit was the last one tried.
-    scenario.expected.max_replans = 1;
+    // A replan after each of the two failed picks (the second confirms it is out of reach).
+    scenario.expected.max_replans = 2;
     scenario.expected.unreachable_objects = 1;
   } else if (name == "impossible") {
     scenario.extra_goal.push_back(Atom{"on", {"banana1", "apple1"}});

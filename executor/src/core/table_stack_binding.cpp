@@ -397,8 +397,12 @@ void TableStackBinding::record_outcome(const GroundAction& action, const SkillCa
   Tracked* object = find(call.object);
   if (object == nullptr) return;
   if (outcome.status == SkillStatus::unreachable) {
-    object->excluded = true;
-    object->exclusion_reason = "out of reach: " + outcome.message;
+    // Out of reach twice, each time after looking again (a motion search can fail on a busy
+    // machine, or on a badly placed estimate): out of the problem.
+    if (++object->unreachable_reports >= 2) {
+      object->excluded = true;
+      object->exclusion_reason = "out of reach: " + outcome.message;
+    }
     return;
   }
   if (outcome.status == SkillStatus::grasp_failed && call.from_container.empty()) {
