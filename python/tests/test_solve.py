@@ -1,0 +1,117 @@
+"""lookahead.solve_files and lookahead.solve: statuses, plans, statistics, options."""
+
+import threading
+import time
+import unittest
+
+import lookahead
+from paths import (BOXES_DOMAIN, BOXES_SIMPLE, ISLANDS_DOMAIN, PDDL, PIGEONS_DOMAIN)
+
+
+def pigeons(domain, count):
+    """count pigeons and count - 1 holes: unsolvable, and only exhaustive search proves it."""
+    objects = {f"p{i}": "pigeon" for i in range(count)}
+    objects.update({f"h{i}": "hole" for i in range(count - 1)})
+    init = [("free", f"p{i}") for i in range(count)]
+    goal = [("settled", f"p{i}") for i in range(count)]
+    return lookahead.make_problem(domain, objects, init, goal, name=f"pigeons-{count}")
+
+
+class SolveFiles(unittest.TestCase):
+    def test_astar_finds_the_optimal_plan_of_the_simple_boxes_doors_task(self):
+        result = lookahead.solve_files(BOXES_DOMAIN, BOXES_SIMPLE, search="astar")
+        self.assertEqual(result.status, "solved")
+        self.assertTrue(result.solved)
+        # Fig. 5.3 of the thesis: 11 steps, unit cost.
+        self.assertEqual(result.cost, 11)
+        self.assertEqual(len(result.plan), 11)
+        self.assertTrue(result.unit_cost)
+        self.assertEqual(result.plan[0], "(move l1 l2)")
+        self.assertEqual(result.plan[-1], "(put-down b2 l4)")
+        self.assertGreater(result.expanded, 0)
+        self.assertGreaterEqual(result.generated, result.expanded)
+        self.assertGreater(result.time, 0.0)
+        self.assertGreater(result.operators, 0)
+        self.assertTrue(result.ipc_plan().endswith("; cost = 11 (unit cost)\n"))
+        self.assertTrue(lookahead.validate(BOXES_DOMAIN, BOXES_SIMPLE, result))
+
+    def test_every_search_finds_a_valid_plan(self):
+        problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))
+        for search in lookahead.SEARCHES:
+            with self.subTest(search=search):
+                result = lookahead.solve(problem, search=search)
+                self.assertEqual(result.status, "solved")
+                self.assertTrue(lookahead.validate(problem, result.plan))
+
+    def test_the_heuristic_changes_the_search(self):
+        problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))
+        blind = lookahead.solve(problem, search="astar", heuristic="blind")
+        lmcut = lookahead.solve(problem, search="astar", heuristic="lmcut")
+        default = lookahead.solve(problem, search="astar")
+        self.assertEqual(blind.cost, lmcut.cost)
+        self.assertGreater(blind.expanded, lmcut.expanded)
+        # Without a heuristic named, A* is admissible: LM-cut.
+        self.assertEqual(default.expanded, lmcut.expanded)
+
+    def test_an_unreachable_goal_is_unsolvable(self):
+        result = lookahead.solve_files(ISLANDS_DOMAIN, PDDL / "unsolvable" / "islands.pddl")
+        self.assertEqual(result.status, "unsolvable")
+        self.assertEqual(result.plan, [])
+
+    def test_complete_search_proves_unsolvable_and_ehc_gives_up(self):
+        problem = lookahead.load_problem(str(PIGEONS_DOMAIN),
+                                         str(PDDL / "unsolvable" / "pigeons-3-2.pddl"))
+        self.assertEqual(lookahead.solve(problem, search="bfs").status, "unsolvable")
+        self.assertEqual(lookahead.solve(problem, search="ehc").status, "exhausted")
+
+    def test_limits_stop_the_search(self):
+        domain = lookahead.load_domain(str(PIGEONS_DOMAIN))
+        problem = pigeons(domain, 12)
+        start = time.monotonic()
+        result = lookahead.solve(problem, search="bfs", time_limit=0.5)
+        self.assertEqual(result.status, "out of time")
+        self.assertLess(time.monotonic() - start, 10.0)
+        self.assertEqual(lookahead.solve(problem, search="bfs", memory_limit=1).status,
+                         "out of memory")
+
+    def test_limits_take_units(self):
+        problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))
+        result = lookahead.solve(problem, time_limit="5m", memory_limit="2G")
+        self.assertEqual(result.status, "solved")
+
+    def test_bad_options_raise_value_error(self):
+        problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))
+        for options in ({"search": "dfs"}, {"heuristic": "hcea"}, {"time_limit": -1},
+                        {"time_limit": "5 minutes"}, {"memory_limit": "2X"}, {"weight": 0.5}):
+            with self.subTest(options=options):
+                with self.assertRaises(ValueError) as caught:
+                    lookahead.solve(problem, **options)
+                self.assertNotIsInstance(caught.exception, lookahead.InputError)
+
+
+class Threads(unittest.TestCase):
+    def test_the_search_releases_the_gil(self):
+        domain = lookahead.load_domain(str(PIGEONS_DOMAIN))
+        problem = pigeons(domain, 12)
+        span = {}
+
+        def search():
+            span["start"] = time.monotonic()
+            span["result"] = lookahead.solve(problem, search="bfs", time_limit=1.0)
+            span["end"] = time.monotonic()
+
+        thread = threading.Thread(target=search)
+        ticks = []
+        thread.start()
+        while thread.is_alive():
+            ticks.append(time.monotonic())
+            time.sleep(0.01)
+        thread.join()
+        self.assertEqual(span["result"].status, "out of time")
+        # With the GIL held for the whole search this thread would not run until it ends.
+        inside = [t for t in ticks if span["start"] + 0.2 < t < span["end"] - 0.2]
+        self.assertGreater(len(inside), 10, f"{len(ticks)} ticks, search {span}")
+
+
+if __name__ == "__main__":
+    unittest.main()
