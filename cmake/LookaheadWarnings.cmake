@@ -13,3 +13,6 @@ if(LOOKAHEAD_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(lookahead_options INTERFACE -fsanitize=address,undefined)
 endif()
+# Installed with the support component (LookaheadInstall.cmake) as Lookahead::options: the
+# static libraries link it privately, so consumers see only its link options (sanitizers).
+set_target_properties(lookahead_options PROPERTIES EXPORT_NAME options)

@@ -6,11 +6,7 @@
 #                 IK, arm driver over the Dynamixel simulator's pseudo-terminal).
 # Lookahead::executor links all three.
 lookahead_add_library(lookahead_executor_core SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/core
-  PUBLIC_LINKS nlohmann_json::nlohmann_json)
-if(TARGET lookahead_executor_core)
-  target_compile_definitions(lookahead_executor_core PRIVATE
-    LOOKAHEAD_DATA_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+  PRIVATE_LINKS nlohmann_json::nlohmann_json lookahead_support)
 
 set(executor_sim_links lookahead_executor_core)
 set(executor_have_robot ON)
@@ -42,4 +38,4 @@ if(TARGET lookahead_planner AND TARGET lookahead_executor_core)
   endif()
 endif()
 lookahead_add_program(executor SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/executor_main.cpp
-  LINKS lookahead_executor Boost::program_options)
+  LINKS lookahead_executor lookahead_support Boost::program_options)

@@ -3,7 +3,7 @@
 # component, and Lookahead::robot linking all of them.
 set(robot_src ${CMAKE_CURRENT_SOURCE_DIR}/src)
 lookahead_add_library(lookahead_robot_kinematics SOURCES_DIR ${robot_src}/kinematics
-  PUBLIC_LINKS Eigen3::Eigen PRIVATE_LINKS ${urdfdom_LIBRARIES} NLopt::nlopt)
+  PUBLIC_LINKS Eigen3::Eigen PRIVATE_LINKS urdfdom::urdfdom_model NLopt::nlopt)
 if(TARGET lookahead_robot_kinematics)
   target_include_directories(lookahead_robot_kinematics SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 endif()
@@ -12,7 +12,6 @@ lookahead_add_library(lookahead_robot_dynamixel SOURCES_DIR ${robot_src}/dynamix
 lookahead_add_library(lookahead_robot_perception SOURCES_DIR ${robot_src}/perception
   PUBLIC_LINKS Eigen3::Eigen ${OpenCV_LIBS} PRIVATE_LINKS nlohmann_json::nlohmann_json)
 if(TARGET lookahead_robot_perception)
-  target_include_directories(lookahead_robot_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
   # Optional Kinect v1 capture (libfreenect-dev's synchronous wrapper).
   find_path(FREENECT_INCLUDE_DIR libfreenect/libfreenect_sync.h)
   find_library(FREENECT_SYNC_LIBRARY freenect_sync)

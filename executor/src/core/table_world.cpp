@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "lookahead/executor/skills.hpp"
+#include "lookahead/support/data_directory.hpp"
 
 namespace lookahead::executor {
 
@@ -191,11 +192,6 @@ std::string describe(const FruitGoalCheck& check) {
   return text;
 }
 
-std::string default_data_dir() {
-  if (const char* dir = std::getenv("LOOKAHEAD_DATA_DIR"); dir != nullptr && *dir != '\0') {
-    return dir;
-  }
-  return LOOKAHEAD_DATA_DIR;
-}
+std::string default_data_dir() { return support::data_directory().string(); }
 
 }  // namespace lookahead::executor

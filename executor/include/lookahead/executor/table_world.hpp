@@ -122,8 +122,8 @@ struct FruitGoalCheck {
 FruitGoalCheck check_fruit_goal(const TableWorld& world);
 std::string describe(const FruitGoalCheck& check);
 
-// The repository root where bindings and domains are found: $LOOKAHEAD_DATA_DIR if set, else
-// the source directory this library was built from.
+// Where bindings, domains and robot files are found: $LOOKAHEAD_DATA_DIR if set, else
+// <program dir>/../share/lookahead (support/data_directory.hpp).
 std::string default_data_dir();
 
 }  // namespace lookahead::executor
