@@ -38,6 +38,9 @@ if(LOOKAHEAD_BUILD_ROBOT)
       LINKS lookahead_robot_${component})
   endforeach()
   lookahead_add_test_suite(executor DIR ${CMAKE_CURRENT_SOURCE_DIR}/executor LINKS lookahead_executor)
+  if(TARGET test_executor AND TARGET executor)
+    add_dependencies(test_executor executor)  # cli_binding_test runs build/bin/executor
+  endif()
 endif()
 lookahead_add_test_suite(benchmarks DIR ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks LINKS Threads::Threads)
 # The suite tests run build/bin/suite and build/bin/planner as subprocesses.

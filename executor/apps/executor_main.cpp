@@ -2,12 +2,16 @@
 //
 //   executor scenarios
 //   executor run --scenario NAME [--seed N] [--search S] [--heuristic H] [--trace F]
-//                [--world sim|fake] [--max-steps N] [--quiet]
+//                [--world sim|fake] [--max-steps N] [--quiet] [--binding FILE [--domain FILE]]
+//
+// Data (bindings, domains, the arm's URDF and configs) comes from the data directory:
+// $LOOKAHEAD_DATA_DIR, else <program dir>/../share/lookahead (support/data_directory.hpp).
 //
 // Exit codes: 0 goal reached; 10 no plan exists, 11 some objects out of reach (the others are
 // done), 12 an action kept failing, 13 the planner gave up; 20 step limit; 30 bad command
 // line, 31 bad data files; 40 the world failed (observation, simulator, driver).
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -25,6 +29,7 @@
 #include "lookahead/executor/reporting.hpp"
 #include "lookahead/executor/scenario_runner.hpp"
 #include "lookahead/grammar/diagnostics.hpp"
+#include "lookahead/support/data_directory.hpp"
 
 namespace po = boost::program_options;
 using namespace lookahead::executor;
@@ -35,12 +40,36 @@ constexpr int kUsageError = 30;
 constexpr int kDataError = 31;
 constexpr int kWorldError = 40;
 
+// A bad or missing data file: the error, and where the data directory was looked for.
+int data_error(const std::exception& error) {
+  std::cerr << "executor: " << error.what() << "\n"
+            << "executor: data directory: " << lookahead::support::find_data_directory().describe()
+            << "\n";
+  return kDataError;
+}
+
+// The binding and domain files given on the command line, absolute (the scenario runner
+// reads a relative binding path against the data directory).
+struct TaskFiles {
+  std::string binding, domain;
+  void add_options(po::options_description& description) {
+    description.add_options()("binding", po::value(&binding),
+                              "binding file of another task (default: the fruit task)")(
+        "domain", po::value(&domain), "PDDL domain, instead of the one the binding names");
+  }
+  static std::string absolute(const std::string& path) {
+    return path.empty() ? path : std::filesystem::absolute(path).string();
+  }
+};
+
 void print_usage(std::ostream& out) {
   out << "usage: executor scenarios\n"
          "       executor run --scenario NAME [--seed N] [--search S] [--heuristic H]\n"
          "                    [--trace FILE] [--world sim|fake] [--max-steps N] [--quiet]\n"
+         "                    [--binding FILE [--domain FILE]]\n"
          "       executor manual (--frames DIR | --kinect) [--camera FILE] [--no-wait]\n"
          "                    [--search S] [--heuristic H] [--trace FILE]\n"
+         "                    [--binding FILE [--domain FILE]]\n"
          "\n"
          "Runs the thesis' fruit-stacking task (every fruit into the basket, bananas below\n"
          "apples) with run-lookahead and execution monitoring, in a simulated world.\n"
@@ -50,6 +79,10 @@ void print_usage(std::ostream& out) {
          "ground-truth observations and instant motion (for fast tests).\n"
          "Manual mode prints each action for a person to carry out and observes from\n"
          "camera frames (DIR/*_rgb.png + *_depth.png, one pair per observation) or a Kinect.\n"
+         "--binding runs another task on the same table: a binding file like\n"
+         "executor/bindings/basket-packing.json, whose domain path is read relative to the\n"
+         "data directory ($LOOKAHEAD_DATA_DIR, else ../share/lookahead beside the program)\n"
+         "unless --domain names the domain file.\n"
          "Exit codes: 0 goal reached; 10 no plan, 11 objects out of reach, 12 action kept\n"
          "failing, 13 planner gave up; 20 step limit; 30 usage, 31 data files, 40 world.\n";
 }
@@ -67,6 +100,8 @@ int run(const std::vector<std::string>& arguments) {
       world = simulation_available() ? "sim" : "fake";
   std::uint32_t seed = 1;
   int max_steps = 200;
+  TaskFiles task_files;
+  task_files.add_options(description);
   description.add_options()("help,h", "this help")("scenario", po::value(&scenario)->required(),
                                                    "scenario name (see `executor scenarios`)")(
       "seed", po::value(&seed), "seed for fruit, places and disturbance timing (default 1)")(
@@ -93,6 +128,8 @@ int run(const std::vector<std::string>& arguments) {
   options.scenario = scenario;
   options.seed = seed;
   options.run.max_steps = max_steps;
+  if (!task_files.binding.empty()) options.binding_file = TaskFiles::absolute(task_files.binding);
+  options.domain_file = TaskFiles::absolute(task_files.domain);
   try {
     options.search = search_options_from_names(search, heuristic);
     scenario_description(scenario);
@@ -129,17 +166,16 @@ int run(const std::vector<std::string>& arguments) {
   }
   options.observer = &observers;
 
+  if (!task_files.binding.empty()) std::cout << "binding " << task_files.binding << "\n";
   std::cout << "scenario " << scenario << " (seed " << seed
             << "): " << scenario_description(scenario) << "\n";
   ScenarioRunResult result;
   try {
     result = run_scenario(options);
   } catch (const BindingError& error) {
-    std::cerr << "executor: " << error.what() << "\n";
-    return kDataError;
+    return data_error(error);
   } catch (const lookahead::grammar::ParseError& error) {
-    std::cerr << "executor: " << error.what() << "\n";
-    return kDataError;
+    return data_error(error);
   } catch (const WorldError& error) {
     std::cerr << "executor: world error: " << error.what() << "\n";
     return kWorldError;
@@ -150,7 +186,9 @@ int run(const std::vector<std::string>& arguments) {
   std::cout << "\n" << final_table(result.run, scenario + ", seed " + std::to_string(seed)) << "\n";
   std::cout << "believed basket (bottom to top):";
   for (const auto& name : result.belief) std::cout << " " << name;
-  std::cout << "\nworld: " << describe(result.world) << "\n";
+  std::cout << "\n";
+  // The ground-truth check is the fruit task's goal; another binding's goal is its own.
+  if (task_files.binding.empty()) std::cout << "world: " << describe(result.world) << "\n";
   std::cout << "result: " << to_string(result.run.status) << " (exit "
             << exit_code(result.run.status) << "): " << result.run.reason << "\n";
   return exit_code(result.run.status);
@@ -160,6 +198,8 @@ int run(const std::vector<std::string>& arguments) {
 int manual(const std::vector<std::string>& arguments) {
   po::options_description description("executor manual");
   std::string frames, camera, search, heuristic, trace_path;
+  TaskFiles task_files;
+  task_files.add_options(description);
   description.add_options()("help,h", "this help")("frames", po::value(&frames),
                                                    "folder of *_rgb.png + *_depth.png pairs")(
       "kinect", "grab frames from a Kinect (libfreenect builds only)")(
@@ -193,8 +233,12 @@ int manual(const std::vector<std::string>& arguments) {
   }
   try {
     const std::string data_dir = default_data_dir();
-    TableStackBinding binding(
-        load_table_stack_config(data_dir + "/executor/bindings/fruit-stacking.json", data_dir));
+    const std::string binding_file = task_files.binding.empty()
+                                         ? data_dir + "/executor/bindings/fruit-stacking.json"
+                                         : task_files.binding;
+    TableStackConfig config = load_table_stack_config(binding_file, data_dir);
+    if (!task_files.domain.empty()) config.domain_path = task_files.domain;
+    TableStackBinding binding(config);
     LibraryPlanner planner(binding.domain_path(), search_options);
     ManualWorld world(ManualWorldOptions{frames, camera, vm.count("no-wait") == 0}, std::cin,
                       std::cout);
@@ -215,8 +259,9 @@ int manual(const std::vector<std::string>& arguments) {
               << " (exit " << exit_code(result.status) << "): " << result.reason << "\n";
     return exit_code(result.status);
   } catch (const BindingError& error) {
-    std::cerr << "executor: " << error.what() << "\n";
-    return kDataError;
+    return data_error(error);
+  } catch (const lookahead::grammar::ParseError& error) {
+    return data_error(error);
   } catch (const WorldError& error) {
     std::cerr << "executor: world error: " << error.what() << "\n";
     return kWorldError;

@@ -28,6 +28,7 @@ ScenarioRunResult run_scenario(const ScenarioRunOptions& options) {
   const std::string binding_path =
       (std::filesystem::path(options.data_dir) / options.binding_file).string();
   TableStackConfig config = load_table_stack_config(binding_path, options.data_dir);
+  if (!options.domain_file.empty()) config.domain_path = options.domain_file;
   config.extra_goal = out.scenario.extra_goal;
   TableStackBinding binding(config);
   LibraryPlanner planner(binding.domain_path(), options.search);

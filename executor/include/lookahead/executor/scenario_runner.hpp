@@ -29,6 +29,7 @@ struct ScenarioRunOptions {
   WorldKind world = WorldKind::fake;
   std::string data_dir = default_data_dir();
   std::string binding_file = "executor/bindings/fruit-stacking.json";  // relative to data_dir
+  std::string domain_file;  // when set, replaces the domain the binding file names
   RunOptions run;
   StepObserver* observer = nullptr;
 };
