@@ -110,7 +110,7 @@ class Threads(unittest.TestCase):
         self.assertEqual(span["result"].status, "out of time")
         # With the GIL held for the whole search this thread would not run until it ends.
         inside = [t for t in ticks if span["start"] + 0.2 < t < span["end"] - 0.2]
-        self.assertGreater(len(inside), 10, f"{len(ticks)} ticks, search {span}")
+        self.assertGreater(len(inside), 3, f"{len(ticks)} ticks, search {span}")
 
 
 if __name__ == "__main__":

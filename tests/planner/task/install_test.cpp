@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace {
 
@@ -105,6 +106,10 @@ class Install : public ::testing::Test {
     ASSERT_EQ(run(compile, log), 0) << read(log);
   }
 
+  static fs::path planner_consumer();
+  // False in builds without the robot and executor libraries (LOOKAHEAD_BUILD_ROBOT=OFF).
+  static bool has_robot() { return fs::exists(prefix_ / "bin/executor"); }
+
   static fs::path data(const std::string& relative) {
     return prefix_ / "share/lookahead" / relative;
   }
@@ -115,9 +120,10 @@ class Install : public ::testing::Test {
 
 TEST_F(Install, PackageFilesNameTargetsNeverPaths) {
   const fs::path cmake_dir = prefix_ / "lib/cmake/Lookahead";
-  for (const char* component : {"Support", "Planner", "Robot", "Executor"}) {
-    EXPECT_TRUE(fs::exists(cmake_dir / ("Lookahead" + std::string(component) + "Targets.cmake")))
-        << component;
+  std::vector<std::string> components{"Support", "Planner"};
+  if (has_robot()) components.insert(components.end(), {"Robot", "Executor"});
+  for (const auto& component : components) {
+    EXPECT_TRUE(fs::exists(cmake_dir / ("Lookahead" + component + "Targets.cmake"))) << component;
   }
   for (const auto& entry : fs::directory_iterator(cmake_dir)) {
     const std::string text = read(entry.path());
@@ -126,22 +132,32 @@ TEST_F(Install, PackageFilesNameTargetsNeverPaths) {
     EXPECT_EQ(text.find(LOOKAHEAD_SOURCE_DIR), std::string::npos) << entry.path();
     EXPECT_EQ(text.find(build_.string()), std::string::npos) << entry.path();
   }
-  EXPECT_NE(read(cmake_dir / "LookaheadRobotTargets.cmake").find("urdfdom::urdfdom_model"),
-            std::string::npos);
+  if (has_robot()) {
+    EXPECT_NE(read(cmake_dir / "LookaheadRobotTargets.cmake").find("urdfdom::urdfdom_model"),
+              std::string::npos);
+  }
 }
 
-TEST_F(Install, PlannerOnlyConsumerNeedsNoRobotDependencies) {
+// The planner-only consumer with the README's example, configured with the robot's
+// dependencies hidden; built once per process (ctest runs each test in its own).
+fs::path Install::planner_consumer() {
+  const fs::path binary = dir_ / "planner-consumer";
+  if (fs::exists(binary / "embedding_example")) return binary;
   const fs::path example = dir_ / "plan.cpp";
   const std::string code = embedding_example(fs::path(LOOKAHEAD_SOURCE_DIR) / "README.md");
-  ASSERT_FALSE(code.empty()) << "no ```cpp block under ### Embedding in README.md";
+  EXPECT_FALSE(code.empty()) << "no ```cpp block under ### Embedding in README.md";
   std::ofstream(example) << code;
-  const fs::path binary = dir_ / "planner-consumer";
   std::string hidden = "-DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON";
   hidden += " -DCMAKE_DISABLE_FIND_PACKAGE_urdfdom=ON -DCMAKE_DISABLE_FIND_PACKAGE_NLopt=ON";
   hidden += " -DEMBEDDING_EXAMPLE=";
   hidden += quote(example);
   build_consumer("planner", binary, hidden);
+  return binary;
+}
 
+TEST_F(Install, PlannerOnlyConsumerNeedsNoRobotDependencies) {
+  const fs::path binary = planner_consumer();
+  ASSERT_TRUE(fs::exists(binary / "consumer"));
   const fs::path output = dir_ / "consumer.txt";
   std::string solve = quote(binary / "consumer");
   solve += ' ';
@@ -154,8 +170,8 @@ TEST_F(Install, PlannerOnlyConsumerNeedsNoRobotDependencies) {
 }
 
 TEST_F(Install, TheReadmeEmbeddingExamplePlansAndReportsErrors) {
-  const fs::path program = dir_ / "planner-consumer" / "embedding_example";
-  if (!fs::exists(program)) GTEST_SKIP() << "built by PlannerOnlyConsumerNeedsNoRobotDependencies";
+  const fs::path program = planner_consumer() / "embedding_example";
+  ASSERT_TRUE(fs::exists(program));
   const fs::path output = dir_ / "example.txt";
   auto plan = [&](const std::string& domain, const std::string& problem) {
     std::string command = quote(program);
@@ -180,6 +196,7 @@ TEST_F(Install, TheReadmeEmbeddingExamplePlansAndReportsErrors) {
 }
 
 TEST_F(Install, ExecutorConsumerLinksTheWholeStack) {
+  if (!has_robot()) GTEST_SKIP() << "this build has no robot and executor libraries";
   const fs::path binary = dir_ / "executor-consumer";
   build_consumer("executor", binary, "");
   const fs::path output = dir_ / "executor-consumer.txt";
@@ -208,6 +225,7 @@ std::string hiding(const fs::path& hidden, const std::string& command) {
 }
 
 TEST_F(Install, InstalledExecutorRunsTheFruitTaskWithoutTheSourceTree) {
+  if (!has_robot()) GTEST_SKIP() << "this build has no robot and executor libraries";
   const fs::path share = prefix_ / "share/lookahead";
   for (const char* file : {"executor/bindings/fruit-stacking.json", "pddl/fruit-stacking/domain.pddl",
                            "robot/urdf/thesis_arm.urdf", "robot/config/thesis_arm.json",
