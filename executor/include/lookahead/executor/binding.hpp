@@ -10,6 +10,9 @@
 //    taken out of the problem and reported).
 // A new task is a new binding (often just a new data file for TableStackBinding); the loop
 // does not change.
+//
+// Exceptions: BindingError, from skill_for() and, for a binding that cannot estimate, from
+//  estimate(); run_lookahead turns both into a world-error result.
 
 #include <optional>
 #include <string>

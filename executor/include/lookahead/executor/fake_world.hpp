@@ -2,6 +2,8 @@
 // A pure-C++ world for the loop: perfect perception of the table (seeded millimetre noise),
 // instant pick-and-place with a reach limit, scripted disturbances and slips from the
 // TableWorld. No camera, no kinematics: it tests the loop and the binding alone, fast.
+//
+// Exceptions: as table_world.hpp.
 
 #include <cstdint>
 #include <random>

@@ -4,6 +4,8 @@
 // scene is observed from camera frames, either colour/depth image pairs in a folder
 // (`*_rgb.png` + `*_depth.png`, one pair per observation, in name order) or a Kinect through
 // libfreenect where the build has it. Frames go through the colour detector and the localiser.
+//
+// Exceptions: WorldError, as each function says.
 
 #include <iosfwd>
 #include <memory>

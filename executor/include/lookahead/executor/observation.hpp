@@ -3,6 +3,8 @@
 // act on them. Both are abstract so that the same loop runs against a pure-C++ fake world, the
 // simulated table (renderer + detector + arm driver on the Dynamixel simulator) or a person
 // acting by hand (manual mode).
+//
+// Exceptions: observe() throws WorldError.
 
 #include <string>
 #include <vector>

@@ -8,6 +8,8 @@
 // dropped as static or always true keep their observed value.
 //
 // Cost: grounding dominates on small tasks; see benchmarks/results/executor.md.
+//
+// Exceptions: as each function says (grammar::ParseError, std::invalid_argument).
 
 #include <string>
 

@@ -9,6 +9,8 @@
 // expanded), "plan" (remaining actions), "action", "skill" (object, from, to), "outcome"
 // (status, message), "changes" (appeared, disappeared, moved, excluded) and "time" (detection,
 // localisation, estimation, planning, motion; seconds). A last line with "result" closes it.
+//
+// Exceptions: none but std::bad_alloc (trace and log writes go to the given stream).
 
 #include <ostream>
 #include <string>

@@ -16,6 +16,9 @@
 //   return exit_code(r.status);
 //
 // Every step is reported to the StepObserver (the step log and the JSON-lines trace use it).
+//
+// Exceptions: none: errors of the world, the binding and the planner end the run with a status
+//  and a reason.
 
 #include <functional>
 #include <string>

@@ -12,6 +12,9 @@
 //   slip                  one grasp slips
 //   unreachable           one fruit lies out of the arm's reach
 //   impossible            the goal also asks for a banana on an apple (never well placed)
+//
+// Exceptions: make_scenario and scenario_description throw std::invalid_argument for an unknown
+//  name.
 
 #include <cstdint>
 #include <optional>

@@ -3,6 +3,8 @@
 // binding from its data file, the planner library, the chosen world (fake or simulation), the
 // run-lookahead loop, and the ground-truth check at the end. The `executor run` command and
 // the end-to-end tests both go through here.
+//
+// Exceptions: run_scenario throws as it says below.
 
 #include <cstdint>
 #include <string>

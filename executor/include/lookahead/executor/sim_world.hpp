@@ -16,6 +16,8 @@
 //   driver's load check (the simulator's fingers stall on a fruit when one is between them,
 //   not when a slip is scripted); the held fruit follows the gripper and lands where the
 //   gripper opens (in the basket when above it, else on the table).
+//
+// Exceptions: WorldError, as each function says.
 
 #include <cstdint>
 #include <memory>

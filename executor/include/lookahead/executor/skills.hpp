@@ -6,6 +6,9 @@
 // table spot). The outcome says honestly what happened: a failed grasp (the gripper load never
 // rose), an unreachable object (no inverse-kinematics solution for the safe-zone motion), a
 // servo error. The loop never assumes success; it observes again.
+//
+// Exceptions: WorldError (defined here) for a world that cannot act at all; a failed skill is a
+//  SkillOutcome, not an exception.
 
 #include <stdexcept>
 #include <string>

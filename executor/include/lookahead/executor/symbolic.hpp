@@ -5,6 +5,9 @@
 // are sets of atoms written with PDDL names ("(on apple1 banana1)"), so the comparison does not
 // depend on which facts a particular grounding kept. Continuous positions never appear here
 // (thesis Section 5.2.2): they live in the binding's object tracker.
+//
+// Exceptions: parse_atom throws std::invalid_argument; the rest throws nothing but
+//  std::bad_alloc.
 
 #include <compare>
 #include <set>

@@ -12,6 +12,8 @@
 // same class: a moved object keeps its name and only its position changes, Section 5.2.2); a
 // belief for the containers' stacks, which the camera cannot see (Section 5.2.1), updated
 // from the executor's own successful actions; the goal regenerated for the objects present.
+//
+// Exceptions: load_table_stack_config and skill_for throw BindingError.
 
 #include <map>
 #include <string>

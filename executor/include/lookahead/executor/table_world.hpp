@@ -7,6 +7,9 @@
 // Robot frame: metres, robot base at the origin, table surface z = 0, x away from the robot.
 // Disturbances fire between actions: after the k-th executed action and before the next
 // observation (a person moving, adding or removing fruit); a slip makes the k-th grasp fail.
+//
+// Exceptions: free_spot(), and apply_disturbances() which uses it, throw WorldError when the
+//  table has no free spot; the rest throws nothing but std::bad_alloc.
 
 #include <cstdint>
 #include <optional>

@@ -2,6 +2,8 @@
 // The planner as the loop sees it: a symbolic problem in, a plan with the predicted state after
 // each step out. The production implementation (planner_adapter.hpp) builds the problem in
 // code over the parsed domain, grounds it and searches with the planner library, in-process.
+//
+// Exceptions: plan() may throw (std::exception); run_lookahead reports it as a planner error.
 
 #include <cstddef>
 #include <cstdint>

@@ -8,6 +8,8 @@
 //
 // Equality (`operator==`) compares structure and names and ignores source locations, so a
 // parse -> print -> parse round trip can be checked with `==`.
+//
+// Exceptions: none: plain data.
 
 #include <cstdint>
 #include <string>

@@ -2,6 +2,9 @@
 // Errors and warnings are data: a location and a message, so that tests can inspect them
 // and programs can render them as `file:line:column: error: message` with the source line
 // and a caret under the column.
+//
+// Exceptions: render() throws nothing but std::bad_alloc; ParseError is what the parsing,
+//  checking and planning entry points throw on bad input.
 
 #include <stdexcept>
 #include <string>

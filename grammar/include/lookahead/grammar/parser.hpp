@@ -7,6 +7,10 @@
 // Both throw ParseError (with located diagnostics) on syntax or semantic errors; warnings
 // (e.g. a requirement used but not declared) come back in the result, or are errors when
 // `strict` is set.
+//
+// Exceptions: parse_domain*, parse_problem* throw ParseError (syntax and semantic errors,
+//  located; a file that cannot be read is a ParseError at line 0); check_domain and
+//  check_problem return their diagnostics and throw nothing but std::bad_alloc.
 
 #include <string>
 #include <string_view>

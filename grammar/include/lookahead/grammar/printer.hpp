@@ -1,5 +1,7 @@
 #pragma once
 // Writes an AST back as PDDL text that parses to an equal AST.
+//
+// Exceptions: to_pddl() throws nothing but std::bad_alloc.
 
 #include <string>
 

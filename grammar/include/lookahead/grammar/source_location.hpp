@@ -1,5 +1,7 @@
 #pragma once
 // Where something is in a PDDL source: file name, 1-based line and column.
+//
+// Exceptions: none: plain data.
 
 #include <cstdint>
 #include <string>

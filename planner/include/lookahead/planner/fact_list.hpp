@@ -9,6 +9,8 @@
 // (contiguous pointers, so it converts to std::span<const FactId>), size, indexing,
 // push_back, reserve, resize, assignment from a std::vector and comparison with one.
 // sizeof(FactList) == sizeof(std::vector<FactId>) == 24.
+//
+// Exceptions: none but std::bad_alloc (growing past the inline capacity allocates).
 
 #include <algorithm>
 #include <cstdint>

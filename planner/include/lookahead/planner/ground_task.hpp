@@ -7,6 +7,8 @@
 // duplicate-free fact lists. Costs are non-negative integers (1 for every operator of a
 // unit-cost task). An operator's fact lists are FactLists (fact_list.hpp): short lists live
 // inside the operator, so a million operators are not four million heap blocks.
+//
+// Exceptions: none: plain data.
 
 #include <cstdint>
 #include <string>

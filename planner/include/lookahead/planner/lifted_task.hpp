@@ -14,6 +14,9 @@
 //   GroundTask ground_task = ground(task, &stats);   // relaxed-reachability grounding
 //
 // An object of a subtype is an object of every ancestor type; every object is an `object`.
+//
+// Exceptions: translate(), instance_cost() and ground() (costs are read while grounding) throw
+//  grammar::ParseError, located.
 
 #include <cstdint>
 #include <map>

@@ -9,6 +9,15 @@
 //
 // Errors in the input (syntax, semantics, unsupported constructs) are thrown as
 // grammar::ParseError carrying located diagnostics.
+//
+// Exceptions: load_files, load_strings, make_problem, ground and parse_ipc_plan throw
+//  grammar::ParseError (located; an unreadable file is one at line 0). solve(const
+//  PlanningProblem&) throws grammar::ParseError for constructs outside the supported fragment;
+//  both solve() overloads report exhausted memory as SearchStatus::OutOfMemory and throw
+//  std::length_error or std::overflow_error for tasks beyond the search's id and cost ranges
+//  (search.hpp). validate() throws grammar::ParseError when the problem cannot be translated;
+//  an invalid plan is a result, not an exception. to_ipc_plan() throws nothing but
+//  std::bad_alloc.
 
 #include <optional>
 #include <string>

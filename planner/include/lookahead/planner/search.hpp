@@ -7,6 +7,12 @@
 //   SearchResult result = search(task, options);
 //
 // Search owns its state registry, per-state data and open lists; nothing outlives the call.
+//
+// Exceptions: search() throws std::invalid_argument for a malformed task or options (a weighted
+//  A* weight below 1, fact ids out of range) and std::length_error or std::overflow_error
+//  beyond its id and cost ranges; running out of memory or time is a status (OutOfMemory,
+//  OutOfTime), not an exception. parse_search_algorithm and parse_heuristic return nullopt for
+//  unknown names; to_string() throws nothing.
 
 #include <chrono>
 #include <cstdint>

@@ -7,6 +7,8 @@
 // before anything is read, so no input can hang a program or grow its memory without bound.
 // Files larger than the cap are refused too. Throws InputFileError, whose message names the
 // file and the reason ("domain.pddl: not a regular file (a directory)").
+//
+// Exceptions: read_input_file and check_input_file throw InputFileError (see above).
 
 #include <cstdint>
 #include <stdexcept>

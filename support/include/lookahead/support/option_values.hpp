@@ -6,6 +6,8 @@
 //   parse_duration_seconds("5m", "--time-limit")  -> 300.0   (s, m, h; no unit: seconds)
 //   parse_memory_bytes("2G", "--memory-limit")    -> 2 GiB   (K, M, G; no unit: MiB, as
 //                                                             Fast Downward's driver)
+//
+// Exceptions: every function throws OptionValueError (a std::invalid_argument) for a bad value.
 
 #include <cstdint>
 #include <limits>

@@ -6,6 +6,8 @@
 //
 //   lookahead::support::write_output_file("sas_plan", plan_text);
 //   lookahead::support::finish_stdout();  // at the end of main: stdout flushed and checked
+//
+// Exceptions: write_output_file and finish_stdout throw OutputFileError.
 
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,7 @@
 #pragma once
 // The project version and the git revision it was built from, for `--version`.
+//
+// Exceptions: none but std::bad_alloc.
 
 #include <string>
 

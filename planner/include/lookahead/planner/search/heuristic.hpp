@@ -5,6 +5,8 @@
 // allocation in steady state. It returns the estimate, or kDeadEnd when the state provably
 // cannot reach the goal (the search prunes it). Heuristics that know preferred operators
 // (FF's helpful actions) fill `preferred` when it is non-null.
+//
+// Exceptions: heuristics throw nothing but std::bad_alloc while evaluating.
 
 #include <cstdint>
 #include <limits>

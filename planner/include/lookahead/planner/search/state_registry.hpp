@@ -17,6 +17,10 @@
 // reallocation of old states, so growth never copies), deduplicated by an open-addressing
 // hash set of (hash, id) pairs with linear probing. Cost: bytes_per_state() for the state
 // plus about 8 / load-factor bytes of hash slot.
+//
+// Exceptions: StatePacker's constructor throws std::invalid_argument (see it); the registry
+//  throws std::length_error when it runs out of state ids or its hash table is full, and
+//  std::bad_alloc when memory runs out.
 
 #include <cstddef>
 #include <cstdint>

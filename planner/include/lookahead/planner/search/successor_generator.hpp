@@ -9,6 +9,9 @@
 // the true or false child (whichever the state selects) and always the don't-care child,
 // so it touches only the part of the tree consistent with the state: sub-linear in the
 // number of operators on typical tasks.
+//
+// Exceptions: the constructor throws std::invalid_argument for an operator whose facts are out
+//  of range or whose cost is negative; queries throw nothing.
 
 #include <cstdint>
 #include <vector>

@@ -16,6 +16,8 @@
 //   - a servo alarm (overheating, overload, input voltage) or a lost servo (timeout after the
 //     bus retries) is fatal: torque is switched off on every servo (broadcast) and the error is
 //     rethrown; emergency_stop() does the same on request.
+//
+// Exceptions: DynamixelError, as above; shutdown paths never throw.
 
 #include <chrono>
 #include <map>

@@ -15,6 +15,8 @@
 //   servo_angle = angle(zero_ticks) + direction * q,
 // so limits, goals and readings are all joint angles inside the program. Files use degrees,
 // ticks and rpm, as the servo manuals do; load_arm_config converts them.
+//
+// Exceptions: load_arm_config throws DynamixelError(Config).
 
 #include <cstdint>
 #include <optional>

@@ -9,6 +9,8 @@
 //   - alarms (voltage, overheating, overload) recorded per servo and reported through
 //     alarms(); callers such as the Arm decide whether an alarm is fatal.
 // Nothing here knows register meanings; see servo.hpp for typed access.
+//
+// Exceptions: DynamixelError (Timeout, ServoRefused, Corrupt, Io), as above.
 
 #include <array>
 #include <chrono>

@@ -12,6 +12,8 @@
 //   PID (MX)  Kp = P / 8, Ki = I * 1000 / 2048, Kd = D * 4 / 1000; AX has compliance instead
 // Conversions that cannot represent a value throw DynamixelError(OutOfRange) so nothing out
 // of range ever reaches the wire.
+//
+// Exceptions: DynamixelError (OutOfRange, Unsupported), as each function says.
 
 #include <cstdint>
 #include <optional>

@@ -2,6 +2,8 @@
 // Errors of the Dynamixel driver: one exception type carrying a machine-readable kind, the
 // servo it concerns (if any) and the servo's status error bits (if any), so that callers (the
 // executor, tests) can branch on the cause instead of parsing a message.
+//
+// Exceptions: DynamixelError (with its ErrorKind) is what every Dynamixel function throws.
 
 #include <cstdint>
 #include <optional>

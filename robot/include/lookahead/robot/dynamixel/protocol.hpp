@@ -9,6 +9,9 @@
 // after noise, a bad length or a bad checksum. Both directions share the frame, so the same
 // parser serves the driver (status packets) and the simulator (instruction packets).
 // The error byte of a status packet decodes into named ServoErrorBit flags.
+//
+// Exceptions: building a packet throws std::invalid_argument when it cannot be encoded (too
+//  many parameters, mismatched SYNC_WRITE entries); parsing reports errors in its result.
 
 #include <cstddef>
 #include <cstdint>

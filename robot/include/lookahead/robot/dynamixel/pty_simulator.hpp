@@ -8,6 +8,9 @@
 //   sim.with_chain([](SimulatedChain& chain) { chain.set_fault(3, {.dead = true}); });
 //
 // The destructor stops the thread and closes the pty.
+//
+// Exceptions: the constructor throws DynamixelError(Io) when the pseudo-terminal or its wake-up
+//  event cannot be made.
 
 #include <functional>
 #include <memory>

@@ -1,6 +1,8 @@
 #pragma once
 // A Linux serial port (or pseudo-terminal) as a Transport: 8N1, raw mode, no flow control,
 // any baud rate including 1 Mbps through termios2/BOTHER, reads with poll() deadlines.
+//
+// Exceptions: DynamixelError(Io) with the OS reason.
 
 #include <string>
 

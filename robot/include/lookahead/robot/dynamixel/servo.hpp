@@ -7,6 +7,8 @@
 //   waist.set_pid({4.0, 4.9, 0.0});
 //   waist.set_goal_position(centre_radians(Model::MX28) + 0.5);
 //   double q = waist.present_position();
+//
+// Exceptions: DynamixelError (OutOfRange, Unsupported, and the bus's kinds).
 
 #include <cstdint>
 

@@ -16,6 +16,9 @@
 //     servo; random choices use a seeded std::mt19937.
 // SimulatedChain is transport-free (feed bytes, collect timed replies) for unit tests;
 // PtySimulator (pty_simulator.hpp) serves it on a pseudo-terminal.
+//
+// Exceptions: DynamixelError(Config) for an invalid configuration or an unknown servo ID; bad
+//  packets are answered or dropped as a servo would, never thrown.
 
 #include <chrono>
 #include <cstdint>

@@ -2,6 +2,8 @@
 // The byte pipe under the protocol: a serial port to a USB2Dynamixel, a pseudo-terminal to the
 // simulator, or anything a test wants. Half-duplex request/response timing is the Bus's job;
 // a Transport only moves bytes and waits with a deadline.
+//
+// Exceptions: implementations throw DynamixelError(Io).
 
 #include <chrono>
 #include <cstddef>

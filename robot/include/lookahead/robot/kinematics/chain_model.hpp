@@ -17,6 +17,9 @@
 // Errors: loading throws ModelError whose cause() says what went wrong (file missing,
 // malformed XML/URDF, unknown link, tip not below base, unsupported joint type, bad limits) and
 // whose what() names the file and the link or joint.
+//
+// Exceptions: load_chain_from_string, load_chain_from_file and the ChainModel constructor throw
+//  ModelError with its cause (see above); the rest throws nothing.
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <stdexcept>

@@ -13,6 +13,9 @@
 // rows 0-2 map joint rates to the tip's linear velocity (m/s), rows 3-5 to its angular
 // velocity (rad/s). Column j of a revolute joint is [w_j x (p_tip - p_j); w_j], of a
 // prismatic joint [w_j; 0], with w_j the joint axis and p_j the joint origin in the base frame.
+//
+// Exceptions: std::invalid_argument for a joint vector of the wrong size or a workspace made
+//  for another model.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>

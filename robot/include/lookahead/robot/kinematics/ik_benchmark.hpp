@@ -9,6 +9,8 @@
 // In position_and_axis mode the target axis direction is the sampled pose's tool axis.
 // A solve only counts when the solver says solved AND an independent forward kinematics check
 // of the returned joints meets the tolerances inside the limits.
+//
+// Exceptions: std::invalid_argument when the sample count is not positive.
 #include <cstdint>
 #include <vector>
 

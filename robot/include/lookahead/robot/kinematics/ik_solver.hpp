@@ -33,6 +33,9 @@
 //
 // Cost: no heap allocation inside the solve loop (fixed-capacity Eigen types, one workspace per
 // solver); one IkSolver per thread.
+//
+// Exceptions: none: invalid input (a seed of the wrong size, values that are not finite) and
+//  unreachable targets are statuses of the result, with a message.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <chrono>

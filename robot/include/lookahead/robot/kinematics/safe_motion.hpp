@@ -24,6 +24,8 @@
 //   IkSolver solver(arm);
 //   SafeMotionResult motion = plan_safe_motion(arm, solver, current_joints, target, options);
 //   if (motion.status != MotionStatus::ok) report(motion.message);
+//
+// Exceptions: none: as in ik_solver.hpp, failures are statuses of the result.
 #include <Eigen/Core>
 #include <string>
 #include <vector>

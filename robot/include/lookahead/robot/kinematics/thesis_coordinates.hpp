@@ -13,6 +13,8 @@
 // config's zero_ticks, direction = its direction.
 // SI units inside (rad, m); degrees and ticks only here, at the edge.
 // Out-of-range inputs throw std::out_of_range naming the value and the range.
+//
+// Exceptions: std::out_of_range, as each function says.
 #include <Eigen/Core>
 #include <cstdint>
 

@@ -1,6 +1,9 @@
 #pragma once
 // Images for a person to look at (thesis Fig. 5.7): boxes, tinted masks, labels with
 // confidences and, when given, the localised 3D position under each box.
+//
+// Exceptions: PerceptionError(bad_value) for an image that is not 8-bit colour or estimates
+//  that do not match the detections.
 
 #include <vector>
 

@@ -18,6 +18,8 @@
 //     "camera_to_robot":[[...4],[...4],[...4],[...4]]   (or 16 numbers, row-major),
 //     "rgb": {"fx":..,"fy":..,"cx":..,"cy":..,"width":..,"height":..,"distortion":[..]},
 //     "depth_to_rgb": 4x4 }                              (the last two only if unregistered)
+//
+// Exceptions: PerceptionError, as each function says.
 
 #include <Eigen/Geometry>
 #include <array>

@@ -14,6 +14,8 @@
 // red apples (hue 0-12 and 160-179), green apples (yellow-green to green, hue 30-85),
 // yellow bananas (hue 15-34, elongated; round yellow blobs are yellow apples), and a blue
 // plastic basket (hue 95-130).
+//
+// Exceptions: PerceptionError(bad_value) for an unusable image or options.
 
 #include <optional>
 #include <vector>

@@ -6,6 +6,8 @@
 // (a box-only detector such as YOLO fills the whole box, which is what makes the mean of
 // its 3D points biased by the background; thesis Figs. 5.1-5.2). Pixel coordinates are
 // those of the colour image the detector saw (the depth image plane after registration).
+//
+// Exceptions: none: plain data.
 
 #include <memory>
 #include <optional>

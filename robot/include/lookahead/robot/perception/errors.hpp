@@ -2,6 +2,8 @@
 // Errors of the perception component. Every failure is a PerceptionError carrying a kind
 // (what went wrong), the file it concerns (if any) and a human-readable message, so that
 // callers and tests can react to the cause rather than to a string.
+//
+// Exceptions: PerceptionError (with its kind) is what every perception function throws.
 
 #include <stdexcept>
 #include <string>

@@ -3,6 +3,8 @@
 // (millimetres by default; 0 = no reading). Frames come from image files (PNG/JPEG colour,
 // 16-bit PNG depth), from the synthetic renderer (renderer.hpp) or, in builds with
 // libfreenect, from a Kinect v1.
+//
+// Exceptions: PerceptionError, as each function says.
 
 #include <opencv2/core.hpp>
 #include <string>

@@ -11,6 +11,9 @@
 //
 // Cost: one pass over the pixels covered by some mask (a 32-bit membership word per pixel,
 // so up to 32 detections per pass), then nth_element per object and axis.
+//
+// Exceptions: PerceptionError(bad_value) for bad options or frames that do not match the
+//  calibration.
 
 #include <Eigen/Core>
 #include <vector>

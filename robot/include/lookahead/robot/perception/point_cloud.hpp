@@ -3,6 +3,8 @@
 // from when produced by DepthGeometry::back_project: point i is pixel (i % width, i / width)
 // and `valid[i]` is 0 where the sensor had no reading. PLY export for viewers (MeshLab,
 // CloudCompare, Open3D), writing only valid points.
+//
+// Exceptions: PerceptionError, as each function says.
 
 #include <Eigen/Core>
 #include <array>

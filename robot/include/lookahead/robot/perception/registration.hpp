@@ -7,6 +7,8 @@
 // operations per pixel (Eigen arrays, vectorised by the compiler) and no trigonometry.
 // A point of depth pixel i with depth z metres is (ray_x[i] * z, ray_y[i] * z, z).
 // It is immutable after construction and safe to share between threads.
+//
+// Exceptions: PerceptionError(bad_value), as each function says.
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>

@@ -14,6 +14,8 @@
 // frame. Ground truth is per object: class, centre in robot and camera frames, the visible
 // mask (pixels where it is the nearest surface) and the unoccluded mask (where its own
 // surface would be seen without the other objects and occluders).
+//
+// Exceptions: PerceptionError for an unusable scene or camera.
 
 #include <Eigen/Core>
 #include <vector>

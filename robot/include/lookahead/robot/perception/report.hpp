@@ -2,6 +2,8 @@
 // The JSON a person or a script reads from `robot perceive`: one entry per detection with
 // class, detector label, confidence, box, 3D centre in camera and robot frames (metres), the
 // raw surface median and mean, and the number of depth pixels used.
+//
+// Exceptions: PerceptionError(bad_value) when the estimates do not match the detections.
 
 #include <string>
 #include <vector>

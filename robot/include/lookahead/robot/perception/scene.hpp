@@ -19,6 +19,8 @@
 //     "occluders": [ {"centre":[x,y,z], "size":[sx,sy,sz], "yaw":0, "colour":[b,g,r]} ],
 //     "seed": 1 }
 // An object's "position" may have 2 entries (placed on the table) or 3 (centre given).
+//
+// Exceptions: load_scene throws PerceptionError.
 
 #include <Eigen/Geometry>
 #include <random>

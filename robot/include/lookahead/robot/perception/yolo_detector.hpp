@@ -11,6 +11,8 @@
 // Each row of a darknet output blob is [cx, cy, w, h, objectness, score_0 .. score_{C-1}]
 // with coordinates relative to the input image (0..1); the class score OpenCV reports
 // already includes the objectness.
+//
+// Exceptions: PerceptionError when the network cannot be loaded or an image is unusable.
 
 #include <string>
 #include <vector>
