@@ -3,6 +3,8 @@
 // binding from its data file, the planner library, the chosen world (fake or simulation), the
 // run-lookahead loop, and the ground-truth check at the end. The `executor run` command and
 // the end-to-end tests both go through here.
+//
+// Exceptions: run_scenario throws as it says below.
 
 #include <cstdint>
 #include <string>
@@ -29,6 +31,7 @@ struct ScenarioRunOptions {
   WorldKind world = WorldKind::fake;
   std::string data_dir = default_data_dir();
   std::string binding_file = "executor/bindings/fruit-stacking.json";  // relative to data_dir
+  std::string domain_file;  // when set, replaces the domain the binding file names
   RunOptions run;
   StepObserver* observer = nullptr;
 };

@@ -7,6 +7,9 @@
 // Robot frame: metres, robot base at the origin, table surface z = 0, x away from the robot.
 // Disturbances fire between actions: after the k-th executed action and before the next
 // observation (a person moving, adding or removing fruit); a slip makes the k-th grasp fail.
+//
+// Exceptions: free_spot(), and apply_disturbances() which uses it, throw WorldError when the
+//  table has no free spot; the rest throws nothing but std::bad_alloc.
 
 #include <cstdint>
 #include <optional>
@@ -122,8 +125,8 @@ struct FruitGoalCheck {
 FruitGoalCheck check_fruit_goal(const TableWorld& world);
 std::string describe(const FruitGoalCheck& check);
 
-// The repository root where bindings and domains are found: $LOOKAHEAD_DATA_DIR if set, else
-// the source directory this library was built from.
+// Where bindings, domains and robot files are found: $LOOKAHEAD_DATA_DIR if set, else
+// <program dir>/../share/lookahead (support/data_directory.hpp).
 std::string default_data_dir();
 
 }  // namespace lookahead::executor

@@ -12,6 +12,8 @@
 // operator a schema id with argument object ids, named through the task's SymbolTable. The
 // strings (fact_names, GroundOperator::name) are rendered once, for output and messages only;
 // plans and predicted states are built from the ids.
+//
+// Exceptions: none: plain data.
 
 #include <cstdint>
 #include <string>

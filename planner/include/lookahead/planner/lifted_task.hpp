@@ -14,6 +14,9 @@
 //   if (grounded.task) search(*grounded.task, ...);  // none: the goal is unreachable
 //
 // An object of a subtype is an object of every ancestor type; every object is an `object`.
+//
+// Exceptions: translate(), instance_cost() and ground() (costs are read while grounding) throw
+//  grammar::ParseError, located.
 
 #include <cstdint>
 #include <map>

@@ -11,6 +11,15 @@
 // kind (syntax, semantic, unsupported, unreadable, limit; see grammar/diagnostics.hpp). The
 // loaders throw LoadError, a ParseError that also keeps the texts read, so that a program can
 // render the source line and caret of each error.
+//
+// Exceptions: load_files, load_strings, load_domain_file, make_problem and parse_ipc_plan
+//  throw grammar::ParseError (LoadError from the loaders), each diagnostic with its kind (an
+//  unreadable file is kind `unreadable`). solve(const PlanningProblem&) throws
+//  grammar::ParseError for constructs outside the supported fragment; both solve() overloads
+//  report exhausted memory as SearchStatus::OutOfMemory and throw std::length_error or
+//  std::overflow_error for tasks beyond the search's id and cost ranges (search.hpp).
+//  validate() throws grammar::ParseError when the problem cannot be translated; an invalid
+//  plan is a result, not an exception. to_ipc_plan() throws nothing but std::bad_alloc.
 
 #include <functional>
 #include <map>
