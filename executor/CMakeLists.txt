@@ -42,4 +42,4 @@ if(TARGET lookahead_planner AND TARGET lookahead_executor_core)
   endif()
 endif()
 lookahead_add_program(executor SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/apps/executor_main.cpp
-  LINKS lookahead_executor Boost::program_options)
+  LINKS lookahead_executor lookahead_support Boost::program_options)

@@ -3,14 +3,14 @@
 # component, and Lookahead::robot linking all of them.
 set(robot_src ${CMAKE_CURRENT_SOURCE_DIR}/src)
 lookahead_add_library(lookahead_robot_kinematics SOURCES_DIR ${robot_src}/kinematics
-  PUBLIC_LINKS Eigen3::Eigen PRIVATE_LINKS ${urdfdom_LIBRARIES} NLopt::nlopt)
+  PUBLIC_LINKS Eigen3::Eigen PRIVATE_LINKS lookahead_support ${urdfdom_LIBRARIES} NLopt::nlopt)
 if(TARGET lookahead_robot_kinematics)
   target_include_directories(lookahead_robot_kinematics SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 endif()
 lookahead_add_library(lookahead_robot_dynamixel SOURCES_DIR ${robot_src}/dynamixel
-  PUBLIC_LINKS Threads::Threads PRIVATE_LINKS util nlohmann_json::nlohmann_json)
+  PUBLIC_LINKS Threads::Threads PRIVATE_LINKS lookahead_support util nlohmann_json::nlohmann_json)
 lookahead_add_library(lookahead_robot_perception SOURCES_DIR ${robot_src}/perception
-  PUBLIC_LINKS Eigen3::Eigen ${OpenCV_LIBS} PRIVATE_LINKS nlohmann_json::nlohmann_json)
+  PUBLIC_LINKS Eigen3::Eigen ${OpenCV_LIBS} PRIVATE_LINKS lookahead_support nlohmann_json::nlohmann_json)
 if(TARGET lookahead_robot_perception)
   target_include_directories(lookahead_robot_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
   # Optional Kinect v1 capture (libfreenect-dev's synchronous wrapper).
@@ -36,7 +36,7 @@ set_property(GLOBAL APPEND PROPERTY LOOKAHEAD_INSTALL_TARGETS lookahead_robot)
 
 # The `robot` program: each component registers its subcommands from robot/apps/<component>_commands.cpp.
 file(GLOB robot_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
-lookahead_add_program(robot SOURCES ${robot_app_sources} LINKS lookahead_robot Boost::program_options)
+lookahead_add_program(robot SOURCES ${robot_app_sources} LINKS lookahead_robot lookahead_support Boost::program_options)
 if(TARGET robot)
   target_include_directories(robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps)
 endif()

@@ -38,6 +38,13 @@ if(LOOKAHEAD_BUILD_ROBOT)
       LINKS lookahead_robot_${component})
   endforeach()
   lookahead_add_test_suite(executor DIR ${CMAKE_CURRENT_SOURCE_DIR}/executor LINKS lookahead_executor)
+  # The tests of bad input also run the programs (tests/program_runner.hpp).
+  foreach(suite robot_kinematics robot_dynamixel robot_perception executor)
+    string(REGEX REPLACE "_.*" "" program ${suite})
+    if(TARGET test_${suite} AND TARGET ${program})
+      add_dependencies(test_${suite} ${program})
+    endif()
+  endforeach()
 endif()
 lookahead_add_test_suite(benchmarks DIR ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks LINKS Threads::Threads)
 # The suite tests run build/bin/suite and build/bin/planner as subprocesses.

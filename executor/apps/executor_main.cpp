@@ -6,11 +6,12 @@
 //
 // Exit codes: 0 goal reached; 10 no plan exists, 11 some objects out of reach (the others are
 // done), 12 an action kept failing, 13 the planner gave up; 20 step limit; 30 bad command
-// line, 31 bad data files; 40 the world failed (observation, simulator, driver).
+// line, 31 bad data files, 32 the trace or standard output could not be written; 40 the world
+// failed (observation, simulator, driver).
 
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@
 #include "lookahead/executor/reporting.hpp"
 #include "lookahead/executor/scenario_runner.hpp"
 #include "lookahead/grammar/diagnostics.hpp"
+#include "lookahead/support/option_values.hpp"
+#include "lookahead/support/output_file.hpp"
 
 namespace po = boost::program_options;
 using namespace lookahead::executor;
@@ -33,6 +36,7 @@ namespace {
 
 constexpr int kUsageError = 30;
 constexpr int kDataError = 31;
+constexpr int kOutputError = 32;
 constexpr int kWorldError = 40;
 
 void print_usage(std::ostream& out) {
@@ -51,7 +55,22 @@ void print_usage(std::ostream& out) {
          "Manual mode prints each action for a person to carry out and observes from\n"
          "camera frames (DIR/*_rgb.png + *_depth.png, one pair per observation) or a Kinect.\n"
          "Exit codes: 0 goal reached; 10 no plan, 11 objects out of reach, 12 action kept\n"
-         "failing, 13 planner gave up; 20 step limit; 30 usage, 31 data files, 40 world.\n";
+         "failing, 13 planner gave up; 20 step limit; 30 usage, 31 data files, 32 output\n"
+         "not written, 40 world.\n";
+}
+
+// The trace is collected in memory and written at the end through the checked writer (a
+// temporary file renamed into place), so a full disk or /dev/full is an error, not a silent
+// truncation. Returns false after printing the error.
+bool write_trace(const std::string& path, const std::ostringstream& trace, const char* program) {
+  if (path.empty()) return true;
+  try {
+    lookahead::support::write_output_file(path, trace.str());
+    return true;
+  } catch (const lookahead::support::OutputFileError& error) {
+    std::cerr << program << ": cannot write the trace: " << error.what() << "\n";
+    return false;
+  }
 }
 
 int list_scenarios() {
@@ -63,13 +82,13 @@ int list_scenarios() {
 
 int run(const std::vector<std::string>& arguments) {
   po::options_description description("executor run");
-  std::string scenario, search, heuristic, trace_path,
+  std::string scenario, search, heuristic, trace_path, seed_text = "1",
       world = simulation_available() ? "sim" : "fake";
   std::uint32_t seed = 1;
   int max_steps = 200;
   description.add_options()("help,h", "this help")("scenario", po::value(&scenario)->required(),
                                                    "scenario name (see `executor scenarios`)")(
-      "seed", po::value(&seed), "seed for fruit, places and disturbance timing (default 1)")(
+      "seed", po::value(&seed_text), "seed for fruit, places and disturbance timing (default 1)")(
       "search", po::value(&search), "bfs|astar|gbf|lazy-gbf|wastar|ehc (default lazy-gbf)")(
       "heuristic", po::value(&heuristic), "blind|goalcount|hmax|hadd|ff|lmcut (default ff)")(
       "trace", po::value(&trace_path), "write the JSON-lines trace to FILE")(
@@ -86,6 +105,15 @@ int run(const std::vector<std::string>& arguments) {
     }
     po::notify(vm);
   } catch (const po::error& error) {
+    std::cerr << "executor run: " << error.what() << "\n";
+    return kUsageError;
+  }
+  try {
+    // Parsed here, not by Boost, which reads "-1" as 4294967295 for an unsigned option.
+    seed = static_cast<std::uint32_t>(
+        lookahead::support::parse_integer(seed_text, "--seed", 0, 4294967295LL));
+    if (max_steps <= 0) throw std::invalid_argument("--max-steps must be at least 1");
+  } catch (const std::invalid_argument& error) {
     std::cerr << "executor run: " << error.what() << "\n";
     return kUsageError;
   }
@@ -115,16 +143,11 @@ int run(const std::vector<std::string>& arguments) {
 
   StepObservers observers;
   StepLog log(std::cout);
-  std::ofstream trace_file;
+  std::ostringstream trace_text;
   std::unique_ptr<TraceWriter> trace;
   if (!vm.count("quiet")) observers.add(&log);
   if (!trace_path.empty()) {
-    trace_file.open(trace_path);
-    if (!trace_file) {
-      std::cerr << "executor run: cannot write the trace to " << trace_path << "\n";
-      return kUsageError;
-    }
-    trace = std::make_unique<TraceWriter>(trace_file);
+    trace = std::make_unique<TraceWriter>(trace_text);
     observers.add(trace.get());
   }
   options.observer = &observers;
@@ -136,15 +159,16 @@ int run(const std::vector<std::string>& arguments) {
     result = run_scenario(options);
   } catch (const BindingError& error) {
     std::cerr << "executor: " << error.what() << "\n";
-    return kDataError;
+    return write_trace(trace_path, trace_text, "executor run") ? kDataError : kOutputError;
   } catch (const lookahead::grammar::ParseError& error) {
     std::cerr << "executor: " << error.what() << "\n";
-    return kDataError;
+    return write_trace(trace_path, trace_text, "executor run") ? kDataError : kOutputError;
   } catch (const WorldError& error) {
     std::cerr << "executor: world error: " << error.what() << "\n";
-    return kWorldError;
+    return write_trace(trace_path, trace_text, "executor run") ? kWorldError : kOutputError;
   }
   if (trace) trace->write_result(result.run);
+  if (!write_trace(trace_path, trace_text, "executor run")) return kOutputError;
   for (const auto& note : result.notes) std::cout << note << "\n";
   for (const auto& event : result.events) std::cout << "disturbance: " << event << "\n";
   std::cout << "\n" << final_table(result.run, scenario + ", seed " + std::to_string(seed)) << "\n";
@@ -201,15 +225,15 @@ int manual(const std::vector<std::string>& arguments) {
     StepObservers observers;
     StepLog log(std::cout);
     observers.add(&log);
-    std::ofstream trace_file;
+    std::ostringstream trace_text;
     std::unique_ptr<TraceWriter> trace;
     if (!trace_path.empty()) {
-      trace_file.open(trace_path);
-      trace = std::make_unique<TraceWriter>(trace_file);
+      trace = std::make_unique<TraceWriter>(trace_text);
       observers.add(trace.get());
     }
     const RunResult result = run_lookahead(binding, planner, world, world, {}, &observers);
     if (trace) trace->write_result(result);
+    if (!write_trace(trace_path, trace_text, "executor manual")) return kOutputError;
     std::cout << "\n"
               << final_table(result, "manual") << "result: " << to_string(result.status)
               << " (exit " << exit_code(result.status) << "): " << result.reason << "\n";
@@ -235,11 +259,21 @@ int main(int argc, char** argv) {
   }
   const std::string command = arguments[0];
   arguments.erase(arguments.begin());
+  // Every command's printed results must reach standard output (stdout to /dev/full fails).
+  const auto checked_stdout = [](int code) {
+    try {
+      lookahead::support::finish_stdout();
+    } catch (const lookahead::support::OutputFileError& error) {
+      std::cerr << "executor: " << error.what() << "\n";
+      return code == 0 ? kOutputError : code;
+    }
+    return code;
+  };
   try {
-    if (command == "scenarios") return list_scenarios();
-    if (command == "run") return run(arguments);
+    if (command == "scenarios") return checked_stdout(list_scenarios());
+    if (command == "run") return checked_stdout(run(arguments));
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
-    if (command == "manual") return manual(arguments);
+    if (command == "manual") return checked_stdout(manual(arguments));
 #endif
   } catch (const std::exception& error) {
     std::cerr << "executor: " << error.what() << "\n";

@@ -4,6 +4,7 @@
 #include <signal.h>
 
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include "lookahead/robot/dynamixel/errors.hpp"
 #include "lookahead/robot/dynamixel/pty_simulator.hpp"
 #include "lookahead/robot/dynamixel/serial_port.hpp"
+#include "lookahead/support/option_values.hpp"
 
 namespace po = boost::program_options;
 namespace dxl = lookahead::robot::dynamixel;
@@ -120,11 +122,17 @@ int run_dxl(const std::vector<std::string>& args) {
       throw UsageError("missing action (ping, read, write or scan)\n" + std::string(kDxlUsage));
     if (!vm.count("port")) throw UsageError("missing --port");
     const std::string action = vm["action"].as<std::string>();
-    dxl::SerialPort port(vm["port"].as<std::string>(), vm["baud"].as<double>());
+    // Boost reads "nan" and "inf" as doubles: range-check before any of them reaches the bus.
+    const double baud = vm["baud"].as<double>();
+    const double latency_ms = vm["latency-ms"].as<double>();
+    const int retries = vm["retries"].as<int>();
+    if (!(std::isfinite(baud) && baud > 0)) throw UsageError("--baud must be a positive number");
+    if (!(latency_ms >= 0 && latency_ms <= 1000)) throw UsageError("--latency-ms must be in 0..1000");
+    if (retries < 0 || retries > 10) throw UsageError("--retries must be in 0..10");
+    dxl::SerialPort port(vm["port"].as<std::string>(), baud);
     dxl::BusOptions bus_options;
-    bus_options.retries = vm["retries"].as<int>();
-    bus_options.latency =
-        std::chrono::microseconds(static_cast<long>(vm["latency-ms"].as<double>() * 1000));
+    bus_options.retries = retries;
+    bus_options.latency = std::chrono::microseconds(static_cast<long>(latency_ms * 1000));
     if (action == "scan") {
       bus_options.retries = 0;
       if (vm["latency-ms"].defaulted()) bus_options.latency = std::chrono::milliseconds(5);
@@ -211,6 +219,12 @@ int run_dxl(const std::vector<std::string>& args) {
         throw UsageError(std::string(info->name) + " is read-only");
       dxl::check_raw_range(*model, *info, value);
     }
+    if (address == 3 && size == 1) {  // the ID: awaited under the new ID, never a duplicate
+      if (value > dxl::kMaxId) throw UsageError("--value: an ID is 0..253");
+      bus.change_id(id, static_cast<std::uint8_t>(value));
+      std::cout << "ID " << int(id) << " is now ID " << value << "\n";
+      return 0;
+    }
     dxl::Bytes data = {static_cast<std::uint8_t>(value & 0xFF)};
     if (size == 2) data.push_back(static_cast<std::uint8_t>(value >> 8));
     bus.write(id, static_cast<std::uint8_t>(address), data);
@@ -234,13 +248,10 @@ std::pair<std::uint8_t, double> parse_fault(const std::string& text, const std::
   const auto id =
       static_cast<std::uint8_t>(parse_integer(text.substr(0, colon), what + " ID", 0, dxl::kMaxId));
   try {
-    std::size_t used = 0;
-    const std::string number = text.substr(colon + 1);
-    const double value = std::stod(number, &used);
-    if (used != number.size()) throw std::invalid_argument(number);
-    return {id, value};
-  } catch (const std::exception&) {
-    throw UsageError(what + ": '" + text + "' has no number after the colon");
+    // Probabilities are 0..1, delays at most ten seconds.
+    return {id, lookahead::support::parse_finite(text.substr(colon + 1), what, 0.0, 10000.0)};
+  } catch (const lookahead::support::OptionValueError& error) {
+    throw UsageError(error.what());
   }
 }
 
@@ -253,7 +264,7 @@ int run_dxl_sim(const std::vector<std::string>& args) {
         "corrupt", po::value<std::vector<std::string>>(), "ID:probability of a corrupted reply")(
         "delay", po::value<std::vector<std::string>>(), "ID:milliseconds added to each reply")(
         "dead", po::value<std::vector<std::string>>(), "ID of a servo that never answers")(
-        "seed", po::value<std::uint32_t>(), "seed of the fault injection RNG");
+        "seed", po::value<std::string>(), "seed of the fault injection RNG (0..4294967295)");
     po::variables_map vm;
     po::store(po::command_line_parser(args).options(options).run(), vm);
     po::notify(vm);
@@ -265,7 +276,14 @@ int run_dxl_sim(const std::vector<std::string>& args) {
         vm.count("config")
             ? dxl::SimulatorConfig::from_arm(dxl::load_arm_config(vm["config"].as<std::string>()))
             : dxl::SimulatorConfig::thesis_arm();
-    if (vm.count("seed")) config.seed = vm["seed"].as<std::uint32_t>();
+    if (vm.count("seed")) {
+      try {
+        config.seed = static_cast<std::uint32_t>(lookahead::support::parse_integer(
+            vm["seed"].as<std::string>(), "--seed", 0, 4294967295LL));
+      } catch (const lookahead::support::OptionValueError& error) {
+        throw UsageError(error.what());
+      }
+    }
     std::map<std::uint8_t, dxl::FaultConfig> faults;
     auto each = [&](const char* name, auto&& apply) {
       if (!vm.count(name)) return;

@@ -14,6 +14,7 @@
 #include "lookahead/robot/kinematics/forward_kinematics.hpp"
 #include "lookahead/robot/kinematics/ik_benchmark.hpp"
 #include "lookahead/robot/kinematics/ik_solver.hpp"
+#include "lookahead/support/option_values.hpp"
 
 namespace po = boost::program_options;
 namespace kin = lookahead::robot::kinematics;
@@ -34,11 +35,10 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
   std::string item;
   while (std::getline(in, item, ',')) {
     try {
-      std::size_t used = 0;
-      values.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw UsageError(what + ": '" + item + "' is not a number");
+      // Finite only: a NaN joint or target would flow through as a NaN pose.
+      values.push_back(lookahead::support::parse_finite(item, what));
+    } catch (const lookahead::support::OptionValueError& error) {
+      throw UsageError(error.what());
     }
   }
   return values;
@@ -180,6 +180,16 @@ void add_ik_options(po::options_description& options, double& budget_ms, double&
       "seed of the random restarts");
 }
 
+// Boost reads "nan" and "inf" as doubles; the solvers need a finite, positive budget.
+void check_ik_numbers(double budget_ms, double tolerance) {
+  if (!(std::isfinite(budget_ms) && budget_ms > 0 && budget_ms <= 3.6e6)) {
+    throw UsageError("--budget-ms must be a positive number of milliseconds (at most an hour)");
+  }
+  if (!(std::isfinite(tolerance) && tolerance > 0)) {
+    throw UsageError("--tolerance must be a positive number");
+  }
+}
+
 int run_ik(const std::vector<std::string>& args) {
   return guarded("ik", [&] {
     ChainArgs chain;
@@ -209,6 +219,7 @@ int run_ik(const std::vector<std::string>& args) {
     if (target_values.size() != 3 && target_values.size() != 6) {
       throw UsageError("--target needs 3 (x,y,z) or 6 (x,y,z,roll,pitch,yaw) values");
     }
+    check_ik_numbers(budget_ms, tolerance);
     kin::IkOptions ik;
     ik.time_budget = std::chrono::duration<double, std::milli>(budget_ms);
     ik.position_tolerance = tolerance;
@@ -284,6 +295,7 @@ int run_ik_bench(const std::vector<std::string>& args) {
     }
     const kin::ChainModel model = kin::load_chain_from_file(chain.urdf, chain.base, chain.tip);
     if (samples <= 0) throw UsageError("--samples must be > 0");
+    check_ik_numbers(budget_ms, tolerance);
     kin::IkBenchmarkOptions bench;
     bench.samples = samples;
     bench.sample_seed = sample_seed;

@@ -21,6 +21,7 @@
 #include "lookahead/robot/perception/renderer.hpp"
 #include "lookahead/robot/perception/report.hpp"
 #include "lookahead/robot/perception/yolo_detector.hpp"
+#include "lookahead/support/output_file.hpp"
 
 namespace po = boost::program_options;
 namespace perception = lookahead::robot::perception;
@@ -60,13 +61,7 @@ int parse(const std::string& name, const std::string& usage, const po::options_d
 }
 
 void write_image(const std::string& path, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception& error) {
-    throw perception::PerceptionError(perception::PerceptionErrorKind::bad_value, error.what(), path);
-  }
-  if (!ok) throw perception::PerceptionError(perception::PerceptionErrorKind::file_not_found, "cannot write image", path);
+  perception::write_image_file(path, image);
 }
 
 int run_perceive(const std::vector<std::string>& args) {
@@ -148,9 +143,11 @@ int run_render(const std::vector<std::string>& args) {
     const perception::RenderedFrame rendered = perception::render(scene, calibration, sensor);
     perception::save_frame(rendered.frame, rgb, depth);
     if (!truth.empty()) {
-      std::ofstream out(truth);
-      if (!out) throw perception::PerceptionError(perception::PerceptionErrorKind::file_not_found, "cannot write", truth);
-      out << perception::truth_to_json(rendered);
+      try {
+        lookahead::support::write_output_file(truth, perception::truth_to_json(rendered));
+      } catch (const lookahead::support::OutputFileError& error) {
+        throw perception::PerceptionError(perception::PerceptionErrorKind::file_not_found, error.what());
+      }
     }
   } catch (const perception::PerceptionError& error) {
     std::cerr << "robot render: " << error.what() << "\n";

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "command_registry.hpp"
+#include "lookahead/support/output_file.hpp"
 
 namespace {
 
@@ -35,7 +36,10 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> args(argv + 2, argv + argc);
   try {
-    return it->second.run(args);
+    const int code = it->second.run(args);
+    // What a command printed must have reached standard output (not /dev/full).
+    lookahead::support::finish_stdout();
+    return code;
   } catch (const std::exception& error) {
     std::cerr << "robot " << name << ": error: " << error.what() << "\n";
     return 1;

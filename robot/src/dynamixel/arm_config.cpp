@@ -1,14 +1,14 @@
 #include "lookahead/robot/dynamixel/arm_config.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <set>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "lookahead/robot/dynamixel/errors.hpp"
+#include "lookahead/support/input_file.hpp"
+#include "lookahead/support/json_document.hpp"
 
 namespace lookahead::robot::dynamixel {
 
@@ -34,7 +34,9 @@ struct Reader {
   double number(const json& object, const std::string& where, const char* name) const {
     const json& value = field(object, where, name);
     if (!value.is_number()) fail(where + "." + name, "expected a number");
-    return value.get<double>();
+    const double number = value.get<double>();
+    if (!std::isfinite(number)) fail(where + "." + name, "expected a finite number");
+    return number;
   }
 
   double number_or(const json& object, const std::string& where, const char* name,
@@ -149,9 +151,9 @@ ArmConfig parse_arm_config(const std::string& json_text, const std::string& orig
   const Reader r{origin};
   json root;
   try {
-    root = json::parse(json_text);
-  } catch (const json::parse_error& error) {
-    r.fail("JSON", error.what());
+    root = support::parse_json_document(json_text, origin);
+  } catch (const support::JsonDocumentError& error) {
+    throw DynamixelError(ErrorKind::Config, error.what());
   }
   if (!root.is_object()) r.fail("top level", "expected an object");
   ArmConfig config;
@@ -252,11 +254,11 @@ ArmConfig parse_arm_config(const std::string& json_text, const std::string& orig
 }
 
 ArmConfig load_arm_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw DynamixelError(ErrorKind::Config, path + ": cannot open the arm configuration");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_arm_config(text.str(), path);
+  try {
+    return parse_arm_config(support::read_input_file(path), path);
+  } catch (const support::InputFileError& error) {
+    throw DynamixelError(ErrorKind::Config, std::string(error.what()) + " (arm configuration)");
+  }
 }
 
 }  // namespace lookahead::robot::dynamixel

@@ -157,6 +157,32 @@ void Bus::write(std::uint8_t id, std::uint8_t address, std::span<const std::uint
            id != kBroadcastId && options_.status_return_level >= 2, 0);
 }
 
+void Bus::change_id(std::uint8_t id, std::uint8_t new_id) {
+  check_id(id, false);
+  check_id(new_id, false);
+  if (new_id == id) return;
+  if (ping(new_id)) {
+    throw DynamixelError(ErrorKind::OutOfRange,
+                         "ID " + std::to_string(new_id) + " already answers on the bus; " +
+                             servo_name(id) + " keeps its ID",
+                         id);
+  }
+  constexpr std::uint8_t kIdAddress = 3;  // the same on every Protocol 1.0 model
+  const std::uint8_t data[] = {new_id};
+  try {
+    transact(make_write(id, kIdAddress, data), new_id, options_.status_return_level >= 2, 0);
+  } catch (const DynamixelError& error) {
+    // The write may have landed with its reply lost (a retry then went to the old ID).
+    if (error.kind() != ErrorKind::Timeout && error.kind() != ErrorKind::CorruptReply) throw;
+  }
+  if (!ping(new_id)) {
+    throw DynamixelError(ErrorKind::Timeout,
+                         servo_name(id) + " did not answer under its new ID " +
+                             std::to_string(new_id),
+                         id);
+  }
+}
+
 void Bus::reg_write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data) {
   check_id(id, true);
   transact(make_reg_write(id, address, data), id,

@@ -4,12 +4,12 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
-#include <fstream>
 #include <limits>
 #include <mutex>
-#include <sstream>
 
 #include "lookahead/robot/kinematics/chain_model.hpp"
+#include "lookahead/support/input_file.hpp"
+#include "lookahead/support/xml_depth.hpp"
 
 namespace lookahead::robot::kinematics {
 
@@ -47,6 +47,13 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
 
 ChainModel load_chain_from_string(const std::string& urdf_xml, const std::string& base_link,
                                   const std::string& tip_link, const std::string& source_name) {
+  // tinyxml recurses once per nested element: measure before it parses.
+  const std::size_t depth = support::xml_element_depth(urdf_xml);
+  if (depth > support::kMaxXmlDepth) {
+    throw ModelError(ModelErrorCause::malformed_urdf,
+                     source_name + ": malformed URDF: elements nested " + std::to_string(depth) +
+                         " deep, the limit is " + std::to_string(support::kMaxXmlDepth));
+  }
   urdf::ModelInterfaceSharedPtr model;
   std::string parser_messages;
   {
@@ -157,13 +164,16 @@ ChainModel load_chain_from_string(const std::string& urdf_xml, const std::string
 
 ChainModel load_chain_from_file(const std::string& path, const std::string& base_link,
                                 const std::string& tip_link) {
-  std::ifstream in(path);
-  if (!in) {
-    throw ModelError(ModelErrorCause::file_not_found, path + ": cannot open URDF file");
+  std::string text;
+  try {
+    text = support::read_input_file(path);
+  } catch (const support::InputFileError& error) {
+    throw ModelError(error.problem() == support::InputFileProblem::NotFound
+                         ? ModelErrorCause::file_not_found
+                         : ModelErrorCause::unreadable_file,
+                     std::string(error.what()) + " (URDF file)");
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_chain_from_string(text.str(), base_link, tip_link, path);
+  return load_chain_from_string(text, base_link, tip_link, path);
 }
 
 }  // namespace lookahead::robot::kinematics

@@ -1,11 +1,10 @@
 // Camera calibration files (JSON, format in camera.hpp).
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "json_util.hpp"
 #include "lookahead/robot/perception/camera.hpp"
 #include "lookahead/robot/perception/errors.hpp"
+#include "lookahead/support/output_file.hpp"
 
 namespace lookahead::robot::perception {
 
@@ -59,13 +58,7 @@ json matrix_json(const Eigen::Isometry3d& transform) {
 }  // namespace
 
 RgbdCalibration parse_calibration(const std::string& json_text, const std::string& origin) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::parse_error& error) {
-    throw PerceptionError(PerceptionErrorKind::bad_file, std::string("invalid JSON: ") + error.what(),
-                          origin);
-  }
+  const json root = detail::parse_json(json_text, origin);
   if (!root.is_object()) {
     throw PerceptionError(PerceptionErrorKind::bad_file, "a camera file is a JSON object", origin);
   }
@@ -115,9 +108,11 @@ std::string calibration_to_json(const RgbdCalibration& calibration) {
 }
 
 void save_calibration(const RgbdCalibration& calibration, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw PerceptionError(PerceptionErrorKind::file_not_found, "cannot write", path);
-  out << calibration_to_json(calibration);
+  try {
+    support::write_output_file(path, calibration_to_json(calibration));
+  } catch (const support::OutputFileError& error) {
+    throw PerceptionError(PerceptionErrorKind::file_not_found, error.what());
+  }
 }
 
 }  // namespace lookahead::robot::perception

@@ -2,40 +2,45 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "image_decoding.hpp"
+#include "json_util.hpp"
 #include "lookahead/robot/perception/errors.hpp"
 #include "lookahead/robot/perception/frame.hpp"
+#include "lookahead/support/output_file.hpp"
 
 namespace lookahead::robot::perception {
 
 namespace {
 
+// Through the guarded reader (regular files, size cap), then the header-checked decoder.
 cv::Mat read_image(const std::string& path, int flags) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw PerceptionError(PerceptionErrorKind::file_not_found, "no such image file", path);
-  }
-  cv::Mat image;
-  try {
-    image = cv::imread(path, flags);
-  } catch (const cv::Exception& error) {
-    throw PerceptionError(PerceptionErrorKind::bad_file, error.what(), path);
-  }
-  if (image.empty()) {
-    throw PerceptionError(PerceptionErrorKind::bad_file, "not an image OpenCV can read", path);
-  }
-  return image;
-}
-
-void write_image(const std::string& path, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception& error) {
-    throw PerceptionError(PerceptionErrorKind::bad_value, error.what(), path);
-  }
-  if (!ok) throw PerceptionError(PerceptionErrorKind::file_not_found, "cannot write image", path);
+  return detail::decode_image(detail::read_text_file(path), flags, path);
 }
 
 }  // namespace
+
+void write_image_file(const std::string& path, const cv::Mat& image) {
+  // Encoded in memory (format from the extension), then written through the checked writer:
+  // a full disk is an error, and a reader never sees half an image.
+  std::vector<unsigned char> bytes;
+  std::string extension = std::filesystem::path(path).extension().string();
+  if (extension.empty()) extension = ".png";
+  try {
+    if (!cv::imencode(extension, image, bytes)) {
+      throw PerceptionError(PerceptionErrorKind::bad_value, "cannot encode the image", path);
+    }
+  } catch (const cv::Exception& error) {
+    throw PerceptionError(PerceptionErrorKind::bad_value, error.what(), path);
+  }
+  try {
+    support::write_output_file(
+        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  } catch (const support::OutputFileError& error) {
+    const std::string prefix = "cannot write " + path + ": ";
+    throw PerceptionError(PerceptionErrorKind::file_not_found,
+                          "cannot write: " + std::string(error.what()).substr(prefix.size()), path);
+  }
+}
 
 RgbdFrame load_frame(const std::string& colour_path, const std::string& depth_path) {
   RgbdFrame frame;
@@ -54,8 +59,8 @@ void save_frame(const RgbdFrame& frame, const std::string& colour_path,
   if (frame.depth.type() != CV_16UC1) {
     throw PerceptionError(PerceptionErrorKind::bad_value, "depth image must be CV_16UC1");
   }
-  write_image(colour_path, frame.colour);
-  write_image(depth_path, frame.depth);
+  write_image_file(colour_path, frame.colour);
+  write_image_file(depth_path, frame.depth);
 }
 
 }  // namespace lookahead::robot::perception

@@ -1,24 +1,32 @@
 #include "json_util.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "lookahead/robot/perception/errors.hpp"
+#include "lookahead/support/input_file.hpp"
+#include "lookahead/support/json_document.hpp"
 
 namespace lookahead::robot::perception::detail {
 
 using nlohmann::json;
 
 std::string read_text_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in || std::filesystem::is_directory(path)) {
-    throw PerceptionError(PerceptionErrorKind::file_not_found, "cannot open file", path);
+  try {
+    return support::read_input_file(path);
+  } catch (const support::InputFileError& error) {
+    const bool missing = error.problem() == support::InputFileProblem::NotFound;
+    const std::string reason = std::string(error.what()).substr(path.size() + 2);
+    throw PerceptionError(missing ? PerceptionErrorKind::file_not_found : PerceptionErrorKind::bad_file,
+                          reason, path);
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+}
+
+json parse_json(const std::string& json_text, const std::string& origin) {
+  try {
+    return support::parse_json_document(json_text, origin);
+  } catch (const support::JsonDocumentError& error) {
+    throw PerceptionError(PerceptionErrorKind::bad_file, error.reason(), origin);
+  }
 }
 
 double number(const json& node, const char* key, const std::string& origin,

@@ -117,13 +117,7 @@ Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& tar
 }
 
 Scene parse_scene(const std::string& json_text, const std::string& origin) {
-  json root;
-  try {
-    root = json::parse(json_text);
-  } catch (const json::parse_error& error) {
-    throw PerceptionError(PerceptionErrorKind::bad_file, std::string("invalid JSON: ") + error.what(),
-                          origin);
-  }
+  const json root = detail::parse_json(json_text, origin);
   if (!root.is_object()) {
     throw PerceptionError(PerceptionErrorKind::bad_file, "a scene file is a JSON object", origin);
   }

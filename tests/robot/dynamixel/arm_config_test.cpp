@@ -86,7 +86,7 @@ TEST(DynamixelArmConfig, ObjectsForTheSimulatorFaceTheClosingDirection) {
 }
 
 TEST(DynamixelArmConfig, BadFilesNameTheField) {
-  EXPECT_NE(config_error("{").find("test.json: JSON"), std::string::npos);
+  EXPECT_NE(config_error("{").find("test.json: invalid JSON at line 1, column 2"), std::string::npos);
   EXPECT_NE(config_error(R"({"port": "x"})").find("missing \"joints\""), std::string::npos);
   EXPECT_NE(
       config_error(
@@ -123,4 +123,24 @@ TEST(DynamixelArmConfig, BadFilesNameTheField) {
                 .find("outside its limits"),
             std::string::npos);
   EXPECT_THROW(dxl::load_arm_config("/nonexistent/arm.json"), dxl::DynamixelError);
+}
+
+TEST(DynamixelArmConfig, NumbersBeyondDoubleNameTheFileAndField) {
+  const std::string message = config_error(
+      R"({"joints": [{"name": "j", "id": 1, "model": "MX-28", "min_deg": -1e400, "max_deg": 90}]})");
+  EXPECT_NE(message.find("test.json: \"joints[0].min_deg\": number overflow"), std::string::npos)
+      << message;
+}
+
+TEST(DynamixelArmConfig, DevicesAreRefusedWithoutReading) {
+  for (const std::string path : {"/dev/zero", "/tmp"}) {
+    try {
+      dxl::load_arm_config(path);
+      ADD_FAILURE() << path << " accepted";
+    } catch (const dxl::DynamixelError& e) {
+      EXPECT_EQ(e.kind(), dxl::ErrorKind::Config);
+      EXPECT_NE(std::string(e.what()).find(path + ": not a regular file"), std::string::npos)
+          << e.what();
+    }
+  }
 }

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <string>
 
+#include "../../program_runner.hpp"
+
 namespace {
 
 const std::string kRobot = LOOKAHEAD_BIN_DIR "/robot";
@@ -72,4 +74,30 @@ TEST(DynamixelCli, SimulatorServesTheDxlCommand) {
   EXPECT_EQ(run("dxl read --port " + sim.path + " --id 2 --addr p_gain" + slow), 0);
   EXPECT_EQ(run("dxl-sim --config /nonexistent.json"), 31);
   EXPECT_EQ(sim.stop(), 0);
+}
+
+TEST(DynamixelCli, SimulatorRefusesADeviceAsConfiguration) {
+  const auto result = lookahead::testing::run_program(kRobot + " dxl-sim --config /dev/zero", 30);
+  EXPECT_EQ(result.exit_code, 31) << result.error_output;
+  EXPECT_NE(result.error_output.find("/dev/zero: not a regular file"), std::string::npos)
+      << result.error_output;
+}
+
+TEST(DynamixelCli, IdWriteAwaitsTheNewIdAndRefusesADuplicate) {
+  SimProcess sim;
+  ASSERT_GT(sim.pid, 0);
+  const std::string bus = " --port " + sim.path + " --latency-ms 100";
+  // ID 7 exists (the right finger): refused, and servo 2 keeps its ID.
+  const auto duplicate = lookahead::testing::run_program(
+      kRobot + " dxl write --id 2 --addr id --value 7" + bus, 30);
+  EXPECT_EQ(duplicate.exit_code, 30) << duplicate.error_output;
+  EXPECT_NE(duplicate.error_output.find("ID 7 already answers"), std::string::npos)
+      << duplicate.error_output;
+  EXPECT_EQ(run("dxl ping --id 2" + bus), 0);
+  // A free ID: success, reported as such, and the servo answers under it.
+  const auto moved =
+      lookahead::testing::run_program(kRobot + " dxl write --id 2 --addr id --value 20" + bus, 30);
+  EXPECT_EQ(moved.exit_code, 0) << moved.error_output;
+  EXPECT_EQ(run("dxl ping --id 20" + bus), 0);
+  EXPECT_EQ(run("dxl ping --retries 0 --id 2" + bus), 1);
 }

@@ -57,6 +57,11 @@ class Bus {
   Bytes read(std::uint8_t id, std::uint8_t address, std::uint8_t length);
   // Writes data at address; with the broadcast ID nothing is awaited.
   void write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data);
+  // Gives servo `id` the ID `new_id` (control table address 3). The servo answers the write
+  // under its NEW ID, so that is the status packet awaited; a lost reply is settled by pinging
+  // the new ID. Refused (OutOfRange, nothing sent) when `new_id` already answers: two servos
+  // with one ID collide on the bus and can no longer be told apart.
+  void change_id(std::uint8_t id, std::uint8_t new_id);
   void reg_write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data);
   void action(std::uint8_t id = kBroadcastId);
   void reset(std::uint8_t id);

@@ -47,7 +47,8 @@ struct ChainJoint {
 
 enum class ModelErrorCause {
   file_not_found,
-  malformed_urdf,
+  unreadable_file,  // not a regular file (a directory, /dev/zero), too large, or a read error
+  malformed_urdf,   // including elements nested deeper than support::kMaxXmlDepth
   unknown_link,
   broken_chain,       // the tip is not a descendant of the base
   unsupported_joint,  // floating or planar joint inside the chain

@@ -1,0 +1,58 @@
+// The executor program at its edges: a trace that cannot be written is an error with a
+// non-zero exit, and option values are checked, never wrapped around.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../program_runner.hpp"
+
+namespace {
+
+using lookahead::testing::run_program;
+
+const std::string kExecutor = LOOKAHEAD_BIN_DIR "/executor";
+const std::string kFakeRun = kExecutor + " run --scenario basic --world fake --quiet";
+
+TEST(ExecutorCli, UnwritableTraceIsAnError) {
+  const auto full = run_program(kFakeRun + " --trace /dev/full", 120);
+  EXPECT_EQ(full.exit_code, 32) << full.error_output;
+  EXPECT_NE(full.error_output.find("/dev/full"), std::string::npos) << full.error_output;
+  const auto missing = run_program(kFakeRun + " --trace /no/such/dir/trace.jsonl", 120);
+  EXPECT_EQ(missing.exit_code, 32) << missing.error_output;
+}
+
+TEST(ExecutorCli, TraceIsWrittenWhole) {
+  const std::string path = std::filesystem::temp_directory_path() / "lookahead-executor-trace.jsonl";
+  std::filesystem::remove(path);
+  const auto result = run_program(kFakeRun + " --trace " + path, 120);
+  EXPECT_EQ(result.exit_code, 0) << result.error_output;
+  std::ifstream in(path);
+  std::string line, last;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    ++lines;
+    last = line;
+  }
+  EXPECT_GT(lines, 1);
+  EXPECT_NE(last.find("\"result\""), std::string::npos) << last;  // the final record
+  std::filesystem::remove(path);
+}
+
+TEST(ExecutorCli, StandardOutputThatCannotBeWrittenIsAnError) {
+  const int status = std::system((kFakeRun + " >/dev/full 2>/dev/null").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 32);
+}
+
+TEST(ExecutorCli, SeedOutsideItsRangeIsAUsageError) {
+  for (const std::string seed : {"-1", "4294967296", "1.5", "x"}) {
+    const auto result = run_program(kFakeRun + " --seed " + seed, 60);
+    EXPECT_EQ(result.exit_code, 30) << seed << "\n" << result.error_output;
+    EXPECT_NE(result.error_output.find("--seed"), std::string::npos) << result.error_output;
+  }
+  EXPECT_EQ(run_program(kFakeRun + " --seed 4294967295", 120).exit_code, 0);
+}
+
+}  // namespace
