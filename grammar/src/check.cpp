@@ -18,6 +18,7 @@ std::vector<Diagnostic> check_domain(const ast::Domain& domain, const ParseOptio
       checker.error(action.location, "duplicate action '" + action.name + "' (first declared at " +
                                          detail::format_location(it->second->location) + ")");
     }
+    checker.check_name(action.location, action.name, "action");
     checker.check_parameters(action.parameters, "parameter");
     detail::Checker::Scope scope;
     for (const auto& p : action.parameters) scope.push_back(&p);

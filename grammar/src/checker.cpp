@@ -1,6 +1,9 @@
 #include "checker.hpp"
 
 #include <algorithm>
+#include <string_view>
+
+#include "reserved_words.hpp"
 
 namespace lookahead::grammar::detail {
 
@@ -76,6 +79,18 @@ std::string format_location(const SourceLocation& location) {
 
 void Checker::error(const SourceLocation& location, std::string message) {
   out_->push_back(Diagnostic{Severity::Error, location, std::move(message)});
+}
+
+void Checker::check_name(const SourceLocation& location, const std::string& name,
+                         const char* what) {
+  if (is_reserved_word(name)) {
+    const std::string shown = std::string(what) == "variable" || std::string(what) == "parameter"
+                                  ? "?" + name
+                                  : name;
+    const bool vowel = std::string_view("aeiou").find(what[0]) != std::string_view::npos;
+    error(location, "'" + shown + "' is a reserved word of PDDL and cannot name " +
+                        (vowel ? "an " : "a ") + what);
+  }
 }
 
 void Checker::require(const SourceLocation& location,
@@ -155,6 +170,7 @@ void Checker::declare_domain(const ast::Domain& domain) {
   declare_requirements(domain.requirements);
 
   for (const auto& t : domain.types) {
+    check_name(t.location, t.name, "type");
     if (t.name == "object" && types_.count(t.name) == 0 && t.parents.empty()) {
       types_.emplace(t.name, TypeInfo{t.parents, t.location});
       continue;
@@ -195,6 +211,7 @@ void Checker::declare_domain(const ast::Domain& domain) {
   }
 
   for (const auto& c : domain.constants) {
+    check_name(c.location, c.name, "constant");
     auto [it, inserted] = names_.emplace(c.name, NameInfo{c.types, c.location, true});
     if (!inserted) {
       error(c.location, "duplicate constant '" + c.name + "' (first declared at " +
@@ -212,6 +229,7 @@ void Checker::declare_domain(const ast::Domain& domain) {
   }
 
   for (const auto& p : domain.predicates) {
+    check_name(p.location, p.name, "predicate");
     auto [it, inserted] = predicates_.emplace(p.name, &p);
     if (!inserted) {
       error(p.location, "duplicate predicate '" + p.name + "' (first declared at " +
@@ -224,6 +242,7 @@ void Checker::declare_domain(const ast::Domain& domain) {
 
   for (const auto& f : domain.functions) {
     require(f.location, {":action-costs", ":numeric-fluents"}, "functions");
+    check_name(f.location, f.name, "function");
     auto [it, inserted] = functions_.emplace(f.name, &f);
     if (!inserted) {
       error(f.location, "duplicate function '" + f.name + "' (first declared at " +
@@ -241,6 +260,7 @@ void Checker::declare_domain(const ast::Domain& domain) {
 
 void Checker::declare_objects(const std::vector<ast::TypedName>& objects) {
   for (const auto& o : objects) {
+    check_name(o.location, o.name, "object");
     auto [it, inserted] = names_.emplace(o.name, NameInfo{o.types, o.location, false});
     if (!inserted) {
       error(o.location, std::string("duplicate object '") + o.name + "' (" +
@@ -262,6 +282,7 @@ void Checker::declare_objects(const std::vector<ast::TypedName>& objects) {
 void Checker::check_parameters(const std::vector<ast::TypedName>& parameters, const char* what) {
   for (std::size_t i = 0; i < parameters.size(); ++i) {
     const auto& p = parameters[i];
+    check_name(p.location, p.name, what);
     for (std::size_t j = 0; j < i; ++j) {
       if (parameters[j].name == p.name) {
         error(p.location, std::string("duplicate ") + what + " '?" + p.name + "'");
@@ -275,6 +296,7 @@ void Checker::check_parameters(const std::vector<ast::TypedName>& parameters, co
 
 void Checker::check_declaration_parameters(const std::vector<ast::TypedName>& parameters) {
   for (const auto& p : parameters) {
+    check_name(p.location, p.name, "parameter");
     check_types_of(p.types, p.location);
     if (!p.types.empty()) require(p.location, {":typing"}, "types");
   }

@@ -31,6 +31,9 @@ class Checker {
   void set_problem_mode() { problem_mode_ = true; }
 
   void error(const SourceLocation& location, std::string message);
+  // A declared name that is a reserved word of PDDL (reserved_words.hpp) is an error at its
+  // declaration; `what` says what it names ("predicate", "type", "variable", ...).
+  void check_name(const SourceLocation& location, const std::string& name, const char* what);
   // A construct at `location` needs one of `requirements` (the first is named in the message).
   void require(const SourceLocation& location, std::initializer_list<const char*> requirements,
                const std::string& what);

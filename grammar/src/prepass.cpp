@@ -74,6 +74,43 @@ std::optional<LexicalError> nested_section_error(std::string_view text) {
   return std::nullopt;
 }
 
+// The keywords that stand bare, directly inside an `(:action ...)` (or a durative action).
+bool is_action_keyword(std::string_view word) {
+  return word == ":parameters" || word == ":precondition" || word == ":effect" ||
+         word == ":vars" || word == ":duration" || word == ":condition";
+}
+
+// An action keyword met inside a list that is not a section (`(:...`) shows where a ')' is
+// missing: that innermost list was never closed (`:parameters (?i - item` and `:precondition`
+// on the next line). Reported at the list's '('. A second scan, on this error path only.
+std::optional<LexicalError> keyword_in_open_list_error(std::string_view text) {
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ';') {
+      i = std::min(text.size(), text.find('\n', i));
+    } else if (c == '(') {
+      open.push_back(i);
+    } else if (c == ')') {
+      if (!open.empty()) open.pop_back();
+    } else if (c == ':' && (i == 0 || text[i - 1] != '(')) {
+      std::size_t end = i + 1;
+      while (end < text.size() &&
+             kByteClasses[static_cast<unsigned char>(text[end])] == ByteClass::Token)
+        ++end;
+      const std::string_view word = text.substr(i, end - i);
+      const bool in_section = !open.empty() && open.back() + 1 < text.size() &&
+                              text[open.back() + 1] == ':';
+      if (is_action_keyword(word) && !open.empty() && !in_section) {
+        return LexicalError{open.back(), "unbalanced '(': this list is not closed before '" +
+                                             std::string(word) + "'"};
+      }
+      i = end - 1;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<LexicalError> lexical_prepass(std::string_view text) {
@@ -125,6 +162,7 @@ std::optional<LexicalError> lexical_prepass(std::string_view text) {
   }
   if (!any_token) return LexicalError{0, "empty file: no PDDL definition found"};
   if (!open.empty()) {
+    if (auto error = keyword_in_open_list_error(text)) return error;
     if (open.size() == 1) {
       if (auto error = nested_section_error(text)) return error;
     }

@@ -80,7 +80,19 @@ std::vector<Case> cases() {
       {"missing ')' inside an action", Kind::Domain,
        "(define (domain x)\n  (:predicates (p) (q))\n  (:action a :precondition (and (p) :effect "
        "(q))\n  (:action b :effect (p)))",
-       false, 3, 3, "not closed before the next section '(:action'"},
+       false, 3, 28, "this list is not closed before ':effect'"},
+      {"missing ')' in a section", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p) (q)\n  (:action b :effect (p)))", false, 2, 3,
+       "not closed before the next section '(:action'"},
+      {"parameter list left open before :precondition", Kind::Domain,
+       domain_with_action("  (:action pick\n    :parameters (?i - item ?p - place\n"
+                          "    :precondition (at ?i ?p)\n    :effect (not (at ?i ?p)))\n"
+                          "  (:action drop :parameters (?i - item) :effect (at ?i depot))\n"),
+       false, 8, 17, "this list is not closed before ':precondition'"},
+      {"parameter list left open, parentheses balanced later", Kind::Domain,
+       domain_with_action("  (:action pick\n    :parameters (?i - item ?p - place\n"
+                          "    :precondition (at ?i ?p)\n    :effect (not (at ?i ?p))))\n"),
+       false, 9, 5, "expected ')', found ':precondition'"},
       {"missing ')' in the init", Kind::Domain,
        "(define (problem p) (:domain x)\n  (:init (p)\n  (:goal (p)))", false, 2, 3,
        "not closed before the next section '(:goal'"},
@@ -234,6 +246,22 @@ std::vector<Case> cases() {
        "variable '?r' in a ground fact"},
       {"free variable in goal", Kind::Problem, problem_with(objects, "(free r)", "(free ?r)"),
        false, 4, 16, "undefined variable '?r'"},
+      // ---- reserved words as names ----
+      {"predicate named and", Kind::Domain,
+       "(define (domain x)\n  (:predicates (p) (and ?x))\n  (:action a :effect (p)))", false, 2, 20,
+       "'and' is a reserved word of PDDL and cannot name a predicate"},
+      {"type named either", Kind::Domain,
+       "(define (domain x)\n  (:requirements :typing)\n  (:types item either)\n"
+       "  (:predicates (p ?x - item)))",
+       false, 3, 16, "'either' is a reserved word of PDDL and cannot name a type"},
+      {"action named forall", Kind::Domain,
+       domain_with_action("  (:action forall :parameters (?r - robot) :effect (free ?r))\n"), false, 7,
+       3, "'forall' is a reserved word of PDDL and cannot name an action"},
+      {"parameter named ?not", Kind::Domain,
+       domain_with_action("  (:action a :parameters (?not - robot) :effect (free ?not))\n"), false, 7,
+       27, "'?not' is a reserved word of PDDL and cannot name a parameter"},
+      {"object named when", Kind::Problem, problem_with("when - item r - robot", "(free r)", "()"),
+       false, 2, 13, "'when' is a reserved word of PDDL and cannot name an object"},
       {"misspelled init", Kind::Problem,
        "(define (problem p1) (:domain shop)\n  (:inti (free r))\n  (:goal ()))", false, 2, 4,
        "expected ':init', found ':inti'"},
