@@ -80,6 +80,20 @@ int list_scenarios() {
   return 0;
 }
 
+// --seed is parsed here, not by Boost, which reads "-1" as 4294967295 for an unsigned option.
+// Returns false after printing the usage error.
+bool check_run_numbers(const std::string& seed_text, int max_steps, std::uint32_t& seed) {
+  try {
+    seed = static_cast<std::uint32_t>(
+        lookahead::support::parse_integer(seed_text, "--seed", 0, 4294967295LL));
+    if (max_steps <= 0) throw std::invalid_argument("--max-steps must be at least 1");
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "executor run: " << error.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
 int run(const std::vector<std::string>& arguments) {
   po::options_description description("executor run");
   std::string scenario, search, heuristic, trace_path, seed_text = "1",
@@ -108,15 +122,7 @@ int run(const std::vector<std::string>& arguments) {
     std::cerr << "executor run: " << error.what() << "\n";
     return kUsageError;
   }
-  try {
-    // Parsed here, not by Boost, which reads "-1" as 4294967295 for an unsigned option.
-    seed = static_cast<std::uint32_t>(
-        lookahead::support::parse_integer(seed_text, "--seed", 0, 4294967295LL));
-    if (max_steps <= 0) throw std::invalid_argument("--max-steps must be at least 1");
-  } catch (const std::invalid_argument& error) {
-    std::cerr << "executor run: " << error.what() << "\n";
-    return kUsageError;
-  }
+  if (!check_run_numbers(seed_text, max_steps, seed)) return kUsageError;
   ScenarioRunOptions options;
   options.scenario = scenario;
   options.seed = seed;

@@ -85,6 +85,68 @@ int run_reporting(const char* name, F&& body) {
   }
 }
 
+// `dxl read` and `dxl write` at --addr of servo `id` (an ID write goes through change_id).
+int read_or_write(dxl::Bus& bus, const po::variables_map& vm, const std::string& action,
+                  std::uint8_t id) {
+  const auto model_of = [&](std::uint8_t servo) -> std::optional<dxl::Model> {
+    const dxl::Bytes data = bus.read(servo, 0, 2);
+    return dxl::model_from_number(static_cast<std::uint16_t>(data[0] | (data[1] << 8)));
+  };
+  if (action != "read" && action != "write") throw UsageError("unknown action '" + action + "'");
+  if (!vm.count("addr")) throw UsageError("missing --addr");
+  const std::string addr_text = vm["addr"].as<std::string>();
+  const std::optional<dxl::Model> model = model_of(id);
+  const dxl::RegisterInfo* info = nullptr;
+  long address = 0;
+  if (!addr_text.empty() && std::isalpha(static_cast<unsigned char>(addr_text[0]))) {
+    if (!model) throw UsageError("register names need a known model; use a numeric --addr");
+    info = dxl::find_register(*model, addr_text);
+    if (!info)
+      throw UsageError(std::string(dxl::to_string(*model)) + " has no register '" + addr_text +
+                       "'");
+    address = info->address;
+  } else {
+    address = parse_integer(addr_text, "--addr", 0, 255);
+    if (model) info = dxl::register_at(*model, static_cast<std::uint8_t>(address));
+  }
+  long size = info ? info->size : 1;
+  if (vm.count("size")) size = parse_integer(vm["size"].as<std::string>(), "--size", 1, 2);
+  if (info && size != info->size) {
+    throw UsageError(std::string(info->name) + " is " + std::to_string(info->size) +
+                     " byte(s), not " + std::to_string(size));
+  }
+  if (action == "read") {
+    const dxl::Bytes data =
+        bus.read(id, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(size));
+    const long value = size == 1 ? data[0] : (data[0] | (data[1] << 8));
+    std::cout << "ID " << int(id) << " addr " << address;
+    if (info) std::cout << " (" << info->name << ")";
+    std::cout << " = " << value;
+    if (info && !info->unit.empty()) std::cout << " [" << info->unit << "]";
+    std::cout << "\n";
+    return 0;
+  }
+  if (!vm.count("value")) throw UsageError("missing --value");
+  const long value =
+      parse_integer(vm["value"].as<std::string>(), "--value", 0, size == 1 ? 255 : 65535);
+  if (info) {
+    if (info->access == dxl::Access::ReadOnly)
+      throw UsageError(std::string(info->name) + " is read-only");
+    dxl::check_raw_range(*model, *info, value);
+  }
+  if (address == 3 && size == 1) {  // the ID: awaited under the new ID, never a duplicate
+    if (value > dxl::kMaxId) throw UsageError("--value: an ID is 0..253");
+    bus.change_id(id, static_cast<std::uint8_t>(value));
+    std::cout << "ID " << int(id) << " is now ID " << value << "\n";
+    return 0;
+  }
+  dxl::Bytes data = {static_cast<std::uint8_t>(value & 0xFF)};
+  if (size == 2) data.push_back(static_cast<std::uint8_t>(value >> 8));
+  bus.write(id, static_cast<std::uint8_t>(address), data);
+  std::cout << "ID " << int(id) << " addr " << address << " <- " << value << "\n";
+  return 0;
+}
+
 const char* kDxlUsage =
     "usage: robot dxl ping|read|write|scan --port DEV [--baud B] [--id N]\n"
     "                 [--addr A|NAME --size S --value V] [--latency-ms T] [--retries R]\n"
@@ -94,6 +156,24 @@ const char* kDxlUsage =
     "  write  write --value at --addr; range-checked against the servo's control table\n"
     "  scan   ping IDs 0..253 and list the servos that answer\n"
     "exit codes: 0 ok, 1 no answer, 30 bad arguments, 31 configuration, 32 device/protocol\n";
+
+// Boost reads "nan" and "inf" as doubles: range-check before any value reaches the bus.
+double checked_baud(const po::variables_map& vm) {
+  const double baud = vm["baud"].as<double>();
+  if (!(std::isfinite(baud) && baud > 0)) throw UsageError("--baud must be a positive number");
+  return baud;
+}
+
+dxl::BusOptions checked_bus_options(const po::variables_map& vm) {
+  const double latency_ms = vm["latency-ms"].as<double>();
+  const int retries = vm["retries"].as<int>();
+  if (!(latency_ms >= 0 && latency_ms <= 1000)) throw UsageError("--latency-ms must be in 0..1000");
+  if (retries < 0 || retries > 10) throw UsageError("--retries must be in 0..10");
+  dxl::BusOptions options;
+  options.retries = retries;
+  options.latency = std::chrono::microseconds(static_cast<long>(latency_ms * 1000));
+  return options;
+}
 
 int run_dxl(const std::vector<std::string>& args) {
   return run_reporting("dxl", [&]() -> int {
@@ -122,26 +202,13 @@ int run_dxl(const std::vector<std::string>& args) {
       throw UsageError("missing action (ping, read, write or scan)\n" + std::string(kDxlUsage));
     if (!vm.count("port")) throw UsageError("missing --port");
     const std::string action = vm["action"].as<std::string>();
-    // Boost reads "nan" and "inf" as doubles: range-check before any of them reaches the bus.
-    const double baud = vm["baud"].as<double>();
-    const double latency_ms = vm["latency-ms"].as<double>();
-    const int retries = vm["retries"].as<int>();
-    if (!(std::isfinite(baud) && baud > 0)) throw UsageError("--baud must be a positive number");
-    if (!(latency_ms >= 0 && latency_ms <= 1000)) throw UsageError("--latency-ms must be in 0..1000");
-    if (retries < 0 || retries > 10) throw UsageError("--retries must be in 0..10");
-    dxl::SerialPort port(vm["port"].as<std::string>(), baud);
-    dxl::BusOptions bus_options;
-    bus_options.retries = retries;
-    bus_options.latency = std::chrono::microseconds(static_cast<long>(latency_ms * 1000));
+    dxl::BusOptions bus_options = checked_bus_options(vm);
+    dxl::SerialPort port(vm["port"].as<std::string>(), checked_baud(vm));
     if (action == "scan") {
       bus_options.retries = 0;
       if (vm["latency-ms"].defaulted()) bus_options.latency = std::chrono::milliseconds(5);
     }
     dxl::Bus bus(port, bus_options);
-    auto model_of = [&](std::uint8_t id) -> std::optional<dxl::Model> {
-      const dxl::Bytes data = bus.read(id, 0, 2);
-      return dxl::model_from_number(static_cast<std::uint16_t>(data[0] | (data[1] << 8)));
-    };
     auto describe = [&](std::uint8_t id) {
       const dxl::Bytes data = bus.read(id, 0, 3);
       const auto number = static_cast<std::uint16_t>(data[0] | (data[1] << 8));
@@ -177,59 +244,7 @@ int run_dxl(const std::vector<std::string>& args) {
       std::cout << describe(id) << "\n";
       return 0;
     }
-    if (action != "read" && action != "write") throw UsageError("unknown action '" + action + "'");
-    if (!vm.count("addr")) throw UsageError("missing --addr");
-    const std::string addr_text = vm["addr"].as<std::string>();
-    const std::optional<dxl::Model> model = model_of(id);
-    const dxl::RegisterInfo* info = nullptr;
-    long address = 0;
-    if (!addr_text.empty() && std::isalpha(static_cast<unsigned char>(addr_text[0]))) {
-      if (!model) throw UsageError("register names need a known model; use a numeric --addr");
-      info = dxl::find_register(*model, addr_text);
-      if (!info)
-        throw UsageError(std::string(dxl::to_string(*model)) + " has no register '" + addr_text +
-                         "'");
-      address = info->address;
-    } else {
-      address = parse_integer(addr_text, "--addr", 0, 255);
-      if (model) info = dxl::register_at(*model, static_cast<std::uint8_t>(address));
-    }
-    long size = info ? info->size : 1;
-    if (vm.count("size")) size = parse_integer(vm["size"].as<std::string>(), "--size", 1, 2);
-    if (info && size != info->size) {
-      throw UsageError(std::string(info->name) + " is " + std::to_string(info->size) +
-                       " byte(s), not " + std::to_string(size));
-    }
-    if (action == "read") {
-      const dxl::Bytes data =
-          bus.read(id, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(size));
-      const long value = size == 1 ? data[0] : (data[0] | (data[1] << 8));
-      std::cout << "ID " << int(id) << " addr " << address;
-      if (info) std::cout << " (" << info->name << ")";
-      std::cout << " = " << value;
-      if (info && !info->unit.empty()) std::cout << " [" << info->unit << "]";
-      std::cout << "\n";
-      return 0;
-    }
-    if (!vm.count("value")) throw UsageError("missing --value");
-    const long value =
-        parse_integer(vm["value"].as<std::string>(), "--value", 0, size == 1 ? 255 : 65535);
-    if (info) {
-      if (info->access == dxl::Access::ReadOnly)
-        throw UsageError(std::string(info->name) + " is read-only");
-      dxl::check_raw_range(*model, *info, value);
-    }
-    if (address == 3 && size == 1) {  // the ID: awaited under the new ID, never a duplicate
-      if (value > dxl::kMaxId) throw UsageError("--value: an ID is 0..253");
-      bus.change_id(id, static_cast<std::uint8_t>(value));
-      std::cout << "ID " << int(id) << " is now ID " << value << "\n";
-      return 0;
-    }
-    dxl::Bytes data = {static_cast<std::uint8_t>(value & 0xFF)};
-    if (size == 2) data.push_back(static_cast<std::uint8_t>(value >> 8));
-    bus.write(id, static_cast<std::uint8_t>(address), data);
-    std::cout << "ID " << int(id) << " addr " << address << " <- " << value << "\n";
-    return 0;
+    return read_or_write(bus, vm, action, id);
   });
 }
 
