@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Install what is missing, build (Release, warnings as errors) and run every test suite with
-# ctest; then build the grammar and planner again with address+undefined sanitizers and run
-# their tests; then fuzz the parser for a bounded time (when the fuzz script exists).
+# ctest; then build every library and test suite again with address+undefined sanitizers and
+# run all the tests (LOOKAHEAD_SANITIZED=1 lets benchmark-scale loops shrink, never checks);
+# then fuzz every parser of outside input for a bounded time each (LOOKAHEAD_FUZZ_SECONDS,
+# default 20 per target), with the fuzzers of the same sanitized build.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc)"
@@ -11,14 +13,13 @@ echo "== release build and tests"
 "$root/scripts/build.sh"
 ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
 
-echo "== address+undefined sanitizer build of grammar and planner, and their tests"
-LOOKAHEAD_BUILD_DIR="$root/build-sanitize" "$root/scripts/build.sh" \
-  -DLOOKAHEAD_SANITIZE=ON -DLOOKAHEAD_BUILD_ROBOT=OFF -DLOOKAHEAD_BUILD_BENCHMARKS=OFF
+echo "== address+undefined sanitizer build (clang) of every library, test suite and fuzzer, all tests"
+"$root/scripts/build-sanitize.sh"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 LOOKAHEAD_SANITIZED=1 \
   ctest --test-dir "$root/build-sanitize" --output-on-failure -j "$jobs"
 
 if [ -x "$root/scripts/fuzz.sh" ]; then
-  echo "== parser fuzzing"
-  "$root/scripts/fuzz.sh" "${LOOKAHEAD_FUZZ_SECONDS:-60}"
+  echo "== fuzzing every parser of outside input"
+  "$root/scripts/fuzz.sh" "${LOOKAHEAD_FUZZ_SECONDS:-20}"
 fi
 echo "== all tests passed"

@@ -1,0 +1,1 @@
+<robot name="f"><link name="base"/><link name="tip"/><joint name="free" type="floating"><parent link="base"/><child link="tip"/></joint></robot>
