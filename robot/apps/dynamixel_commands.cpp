@@ -4,6 +4,7 @@
 #include <signal.h>
 
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include "lookahead/robot/dynamixel/errors.hpp"
 #include "lookahead/robot/dynamixel/pty_simulator.hpp"
 #include "lookahead/robot/dynamixel/serial_port.hpp"
+#include "lookahead/support/option_values.hpp"
 
 namespace po = boost::program_options;
 namespace dxl = lookahead::robot::dynamixel;
@@ -83,6 +85,68 @@ int run_reporting(const char* name, F&& body) {
   }
 }
 
+// `dxl read` and `dxl write` at --addr of servo `id` (an ID write goes through change_id).
+int read_or_write(dxl::Bus& bus, const po::variables_map& vm, const std::string& action,
+                  std::uint8_t id) {
+  const auto model_of = [&](std::uint8_t servo) -> std::optional<dxl::Model> {
+    const dxl::Bytes data = bus.read(servo, 0, 2);
+    return dxl::model_from_number(static_cast<std::uint16_t>(data[0] | (data[1] << 8)));
+  };
+  if (action != "read" && action != "write") throw UsageError("unknown action '" + action + "'");
+  if (!vm.count("addr")) throw UsageError("missing --addr");
+  const std::string addr_text = vm["addr"].as<std::string>();
+  const std::optional<dxl::Model> model = model_of(id);
+  const dxl::RegisterInfo* info = nullptr;
+  long address = 0;
+  if (!addr_text.empty() && std::isalpha(static_cast<unsigned char>(addr_text[0]))) {
+    if (!model) throw UsageError("register names need a known model; use a numeric --addr");
+    info = dxl::find_register(*model, addr_text);
+    if (!info)
+      throw UsageError(std::string(dxl::to_string(*model)) + " has no register '" + addr_text +
+                       "'");
+    address = info->address;
+  } else {
+    address = parse_integer(addr_text, "--addr", 0, 255);
+    if (model) info = dxl::register_at(*model, static_cast<std::uint8_t>(address));
+  }
+  long size = info ? info->size : 1;
+  if (vm.count("size")) size = parse_integer(vm["size"].as<std::string>(), "--size", 1, 2);
+  if (info && size != info->size) {
+    throw UsageError(std::string(info->name) + " is " + std::to_string(info->size) +
+                     " byte(s), not " + std::to_string(size));
+  }
+  if (action == "read") {
+    const dxl::Bytes data =
+        bus.read(id, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(size));
+    const long value = size == 1 ? data[0] : (data[0] | (data[1] << 8));
+    std::cout << "ID " << int(id) << " addr " << address;
+    if (info) std::cout << " (" << info->name << ")";
+    std::cout << " = " << value;
+    if (info && !info->unit.empty()) std::cout << " [" << info->unit << "]";
+    std::cout << "\n";
+    return 0;
+  }
+  if (!vm.count("value")) throw UsageError("missing --value");
+  const long value =
+      parse_integer(vm["value"].as<std::string>(), "--value", 0, size == 1 ? 255 : 65535);
+  if (info) {
+    if (info->access == dxl::Access::ReadOnly)
+      throw UsageError(std::string(info->name) + " is read-only");
+    dxl::check_raw_range(*model, *info, value);
+  }
+  if (address == 3 && size == 1) {  // the ID: awaited under the new ID, never a duplicate
+    if (value > dxl::kMaxId) throw UsageError("--value: an ID is 0..253");
+    bus.change_id(id, static_cast<std::uint8_t>(value));
+    std::cout << "ID " << int(id) << " is now ID " << value << "\n";
+    return 0;
+  }
+  dxl::Bytes data = {static_cast<std::uint8_t>(value & 0xFF)};
+  if (size == 2) data.push_back(static_cast<std::uint8_t>(value >> 8));
+  bus.write(id, static_cast<std::uint8_t>(address), data);
+  std::cout << "ID " << int(id) << " addr " << address << " <- " << value << "\n";
+  return 0;
+}
+
 const char* kDxlUsage =
     "usage: robot dxl ping|read|write|scan --port DEV [--baud B] [--id N]\n"
     "                 [--addr A|NAME --size S --value V] [--latency-ms T] [--retries R]\n"
@@ -92,6 +156,24 @@ const char* kDxlUsage =
     "  write  write --value at --addr; range-checked against the servo's control table\n"
     "  scan   ping IDs 0..253 and list the servos that answer\n"
     "exit codes: 0 ok, 1 no answer, 30 bad arguments, 31 configuration, 32 device/protocol\n";
+
+// Boost reads "nan" and "inf" as doubles: range-check before any value reaches the bus.
+double checked_baud(const po::variables_map& vm) {
+  const double baud = vm["baud"].as<double>();
+  if (!(std::isfinite(baud) && baud > 0)) throw UsageError("--baud must be a positive number");
+  return baud;
+}
+
+dxl::BusOptions checked_bus_options(const po::variables_map& vm) {
+  const double latency_ms = vm["latency-ms"].as<double>();
+  const int retries = vm["retries"].as<int>();
+  if (!(latency_ms >= 0 && latency_ms <= 1000)) throw UsageError("--latency-ms must be in 0..1000");
+  if (retries < 0 || retries > 10) throw UsageError("--retries must be in 0..10");
+  dxl::BusOptions options;
+  options.retries = retries;
+  options.latency = std::chrono::microseconds(static_cast<long>(latency_ms * 1000));
+  return options;
+}
 
 int run_dxl(const std::vector<std::string>& args) {
   return run_reporting("dxl", [&]() -> int {
@@ -120,20 +202,13 @@ int run_dxl(const std::vector<std::string>& args) {
       throw UsageError("missing action (ping, read, write or scan)\n" + std::string(kDxlUsage));
     if (!vm.count("port")) throw UsageError("missing --port");
     const std::string action = vm["action"].as<std::string>();
-    dxl::SerialPort port(vm["port"].as<std::string>(), vm["baud"].as<double>());
-    dxl::BusOptions bus_options;
-    bus_options.retries = vm["retries"].as<int>();
-    bus_options.latency =
-        std::chrono::microseconds(static_cast<long>(vm["latency-ms"].as<double>() * 1000));
+    dxl::BusOptions bus_options = checked_bus_options(vm);
+    dxl::SerialPort port(vm["port"].as<std::string>(), checked_baud(vm));
     if (action == "scan") {
       bus_options.retries = 0;
       if (vm["latency-ms"].defaulted()) bus_options.latency = std::chrono::milliseconds(5);
     }
     dxl::Bus bus(port, bus_options);
-    auto model_of = [&](std::uint8_t id) -> std::optional<dxl::Model> {
-      const dxl::Bytes data = bus.read(id, 0, 2);
-      return dxl::model_from_number(static_cast<std::uint16_t>(data[0] | (data[1] << 8)));
-    };
     auto describe = [&](std::uint8_t id) {
       const dxl::Bytes data = bus.read(id, 0, 3);
       const auto number = static_cast<std::uint16_t>(data[0] | (data[1] << 8));
@@ -169,53 +244,7 @@ int run_dxl(const std::vector<std::string>& args) {
       std::cout << describe(id) << "\n";
       return 0;
     }
-    if (action != "read" && action != "write") throw UsageError("unknown action '" + action + "'");
-    if (!vm.count("addr")) throw UsageError("missing --addr");
-    const std::string addr_text = vm["addr"].as<std::string>();
-    const std::optional<dxl::Model> model = model_of(id);
-    const dxl::RegisterInfo* info = nullptr;
-    long address = 0;
-    if (!addr_text.empty() && std::isalpha(static_cast<unsigned char>(addr_text[0]))) {
-      if (!model) throw UsageError("register names need a known model; use a numeric --addr");
-      info = dxl::find_register(*model, addr_text);
-      if (!info)
-        throw UsageError(std::string(dxl::to_string(*model)) + " has no register '" + addr_text +
-                         "'");
-      address = info->address;
-    } else {
-      address = parse_integer(addr_text, "--addr", 0, 255);
-      if (model) info = dxl::register_at(*model, static_cast<std::uint8_t>(address));
-    }
-    long size = info ? info->size : 1;
-    if (vm.count("size")) size = parse_integer(vm["size"].as<std::string>(), "--size", 1, 2);
-    if (info && size != info->size) {
-      throw UsageError(std::string(info->name) + " is " + std::to_string(info->size) +
-                       " byte(s), not " + std::to_string(size));
-    }
-    if (action == "read") {
-      const dxl::Bytes data =
-          bus.read(id, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(size));
-      const long value = size == 1 ? data[0] : (data[0] | (data[1] << 8));
-      std::cout << "ID " << int(id) << " addr " << address;
-      if (info) std::cout << " (" << info->name << ")";
-      std::cout << " = " << value;
-      if (info && !info->unit.empty()) std::cout << " [" << info->unit << "]";
-      std::cout << "\n";
-      return 0;
-    }
-    if (!vm.count("value")) throw UsageError("missing --value");
-    const long value =
-        parse_integer(vm["value"].as<std::string>(), "--value", 0, size == 1 ? 255 : 65535);
-    if (info) {
-      if (info->access == dxl::Access::ReadOnly)
-        throw UsageError(std::string(info->name) + " is read-only");
-      dxl::check_raw_range(*model, *info, value);
-    }
-    dxl::Bytes data = {static_cast<std::uint8_t>(value & 0xFF)};
-    if (size == 2) data.push_back(static_cast<std::uint8_t>(value >> 8));
-    bus.write(id, static_cast<std::uint8_t>(address), data);
-    std::cout << "ID " << int(id) << " addr " << address << " <- " << value << "\n";
-    return 0;
+    return read_or_write(bus, vm, action, id);
   });
 }
 
@@ -234,13 +263,10 @@ std::pair<std::uint8_t, double> parse_fault(const std::string& text, const std::
   const auto id =
       static_cast<std::uint8_t>(parse_integer(text.substr(0, colon), what + " ID", 0, dxl::kMaxId));
   try {
-    std::size_t used = 0;
-    const std::string number = text.substr(colon + 1);
-    const double value = std::stod(number, &used);
-    if (used != number.size()) throw std::invalid_argument(number);
-    return {id, value};
-  } catch (const std::exception&) {
-    throw UsageError(what + ": '" + text + "' has no number after the colon");
+    // Probabilities are 0..1, delays at most ten seconds.
+    return {id, lookahead::support::parse_finite(text.substr(colon + 1), what, 0.0, 10000.0)};
+  } catch (const lookahead::support::OptionValueError& error) {
+    throw UsageError(error.what());
   }
 }
 
@@ -253,7 +279,7 @@ int run_dxl_sim(const std::vector<std::string>& args) {
         "corrupt", po::value<std::vector<std::string>>(), "ID:probability of a corrupted reply")(
         "delay", po::value<std::vector<std::string>>(), "ID:milliseconds added to each reply")(
         "dead", po::value<std::vector<std::string>>(), "ID of a servo that never answers")(
-        "seed", po::value<std::uint32_t>(), "seed of the fault injection RNG");
+        "seed", po::value<std::string>(), "seed of the fault injection RNG (0..4294967295)");
     po::variables_map vm;
     po::store(po::command_line_parser(args).options(options).run(), vm);
     po::notify(vm);
@@ -265,7 +291,14 @@ int run_dxl_sim(const std::vector<std::string>& args) {
         vm.count("config")
             ? dxl::SimulatorConfig::from_arm(dxl::load_arm_config(vm["config"].as<std::string>()))
             : dxl::SimulatorConfig::thesis_arm();
-    if (vm.count("seed")) config.seed = vm["seed"].as<std::uint32_t>();
+    if (vm.count("seed")) {
+      try {
+        config.seed = static_cast<std::uint32_t>(lookahead::support::parse_integer(
+            vm["seed"].as<std::string>(), "--seed", 0, 4294967295LL));
+      } catch (const lookahead::support::OptionValueError& error) {
+        throw UsageError(error.what());
+      }
+    }
     std::map<std::uint8_t, dxl::FaultConfig> faults;
     auto each = [&](const char* name, auto&& apply) {
       if (!vm.count(name)) return;
