@@ -26,3 +26,9 @@ if(LOOKAHEAD_BUILD_BENCHMARKS)
     endif()
   endforeach()
 endif()
+
+# search_equivalence: expansion counts per (problem, configuration) under a deterministic
+# budget, to check that a change of the search code leaves its behaviour exactly as it was.
+lookahead_add_program(search_equivalence
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/search_equivalence/search_equivalence.cpp
+  LINKS lookahead_planner)

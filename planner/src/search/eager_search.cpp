@@ -98,7 +98,7 @@ void eager_search(SearchContext& ctx, SearchResult& result) {
       if (status == NodeStatus::New) {
         // One expansion of a wide task can evaluate thousands of states (childsnack with 20
         // children: 8.7k successors, 0.9 s with FF), so the limits are looked at here too.
-        if (auto stop = ctx.check_limits(open.memory_bytes())) {
+        if (auto stop = ctx.check_clock_limits(open.memory_bytes())) {
           result.status = *stop;
           return;
         }

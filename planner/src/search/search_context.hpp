@@ -69,6 +69,13 @@ class SearchContext {
   // limit must still be seen well within the CLI watchdog's one-second grace). Returns the
   // status that ends the search when a limit is hit. open_bytes: the caller's open-list memory.
   std::optional<SearchStatus> check_limits(std::size_t open_bytes) {
+    if (options.max_expansions && stats.expanded >= *options.max_expansions)
+      return SearchStatus::OutOfTime;
+    return check_clock_limits(open_bytes);
+  }
+  // The time and memory limits only, for checks inside an expansion (the expansion budget
+  // is counted in whole expansions).
+  std::optional<SearchStatus> check_clock_limits(std::size_t open_bytes) {
     if ((++ticks_ & 15) != 0) return std::nullopt;
     return check_limits_now(open_bytes);
   }

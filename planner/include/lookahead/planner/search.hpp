@@ -62,6 +62,9 @@ struct SearchOptions {
   std::uint32_t random_seed = 1;
   std::optional<std::chrono::duration<double>> time_limit;  // wall clock, from search start
   std::optional<std::size_t> memory_limit_mb;  // limit on the search's own data structures
+  // Deterministic budget: the search stops with OutOfTime before expanding state number
+  // max_expansions + 1. Unlike a time limit, runs under it repeat exactly (benchmarks use it).
+  std::optional<std::uint64_t> max_expansions;
   const SearchObserver* observer = nullptr;
 };
 
