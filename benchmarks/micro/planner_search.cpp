@@ -15,6 +15,7 @@
 
 #include "lookahead/planner/planner.hpp"
 #include "lookahead/planner/search/heuristic.hpp"
+#include "lookahead/planner/search/state.hpp"
 #include "lookahead/planner/search/state_registry.hpp"
 #include "lookahead/planner/search/successor_generator.hpp"
 
@@ -58,9 +59,9 @@ const GroundTask& task_for(const std::string& key) {
 }
 
 // The first `count` states of a breadth-first exploration, as fact bitsets.
-const std::vector<std::vector<std::uint64_t>>& sample_states(const std::string& key,
+const std::vector<FactState>& sample_states(const std::string& key,
                                                              std::size_t count = 2000) {
-  static std::map<std::string, std::vector<std::vector<std::uint64_t>>> cache;
+  static std::map<std::string, std::vector<FactState>> cache;
   auto& states = cache[key];
   if (!states.empty()) return states;
   const GroundTask& task = task_for(key);
@@ -68,22 +69,21 @@ const std::vector<std::vector<std::uint64_t>>& sample_states(const std::string& 
   StateRegistry registry(packer);
   SuccessorGenerator generator(task);
   OperatorEffects effects(task);
-  std::vector<std::uint64_t> bits(packer.fact_words() + 1, 0), succ;
-  for (FactId f : task.initial_state) set_fact(bits.data(), f);
-  registry.insert(bits.data());
+  FactState bits = FactState::initial(task), succ = bits;
+  registry.insert(bits.bits());
   std::vector<OperatorId> ops;
   for (StateId next = 0; next < registry.size() && registry.size() < count; ++next) {
-    registry.unpack(next, bits.data());
+    registry.unpack(next, bits.bits());
     ops.clear();
-    generator.applicable(bits.data(), ops);
+    generator.applicable(bits.bits(), ops);
     for (OperatorId op : ops) {
       succ = bits;
-      effects.apply(op, succ.data());
-      registry.insert(succ.data());
+      effects.apply(op, succ.bits());
+      registry.insert(succ.bits());
     }
   }
   for (StateId id = 0; id < registry.size() && id < count; ++id) {
-    registry.unpack(id, bits.data());
+    registry.unpack(id, bits.bits());
     states.push_back(bits);
   }
   return states;
@@ -97,7 +97,7 @@ void BM_SuccessorGeneration(benchmark::State& state, std::string key) {
   std::size_t i = 0, total = 0;
   for (auto _ : state) {
     ops.clear();
-    generator.applicable(states[i].data(), ops);
+    generator.applicable(states[i].bits(), ops);
     total += ops.size();
     benchmark::DoNotOptimize(ops.data());
     if (++i == states.size()) i = 0;
@@ -114,8 +114,8 @@ void BM_StateInsertion(benchmark::State& state, std::string key) {
   StatePacker packer(task);
   for (auto _ : state) {
     StateRegistry registry(packer);
-    for (const auto& s : states) benchmark::DoNotOptimize(registry.insert(s.data()));
-    for (const auto& s : states) benchmark::DoNotOptimize(registry.insert(s.data()));  // hits
+    for (const auto& s : states) benchmark::DoNotOptimize(registry.insert(s.bits()));
+    for (const auto& s : states) benchmark::DoNotOptimize(registry.insert(s.bits()));  // hits
   }
   state.counters["bytes_per_state"] = static_cast<double>((packer.packed_bits() + 31) / 32 * 4);
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(2 * states.size()));
@@ -129,7 +129,7 @@ void BM_Heuristic(benchmark::State& state, std::string key, HeuristicKind kind) 
   std::size_t i = 0;
   for (auto _ : state) {
     preferred.clear();
-    benchmark::DoNotOptimize(h->evaluate(states[i].data(), &preferred));
+    benchmark::DoNotOptimize(h->evaluate(states[i].bits(), &preferred));
     if (++i == states.size()) i = 0;
   }
   state.SetItemsProcessed(state.iterations());

@@ -1,53 +1,63 @@
 // Breadth-first search with duplicate detection and the goal test at generation. States get
 // ids in the order they are first generated, which is breadth-first order, so the FIFO
-// queue is simply the id range [next, registry.size()): no separate open list.
+// queue is simply the id range [next, registered states): no separate open list.
 
-#include "search_context.hpp"
+#include "search_engine.hpp"
 
 namespace lookahead::planner::detail {
 
-void breadth_first_search(SearchContext& ctx, SearchResult& result) {
-  std::vector<std::uint64_t> state(ctx.words + 1), successors;
-  std::vector<OperatorId> ops;
-  for (FactId f : ctx.task.initial_state) set_fact(state.data(), f);
-  const StateId init = ctx.insert(state.data()).first;
-  ctx.nodes[init].set_status(NodeStatus::Open);
-  if (ctx.goal(state.data())) {
-    ctx.extract_plan(init, result);
-    return;
+namespace {
+
+class BreadthFirstSearch final : public SearchEngine {
+ public:
+  explicit BreadthFirstSearch(SearchContext& ctx)
+      : SearchEngine(ctx), state_(ctx.space.make_state()) {}
+
+  std::optional<SearchStatus> initialize() override {
+    const StateId init = ctx_.start(state_, nullptr)->id;
+    ctx_.space.open_initial(init, 0);
+    if (ctx_.goal(state_.bits())) return ctx_.solved(init);
+    return std::nullopt;
   }
-  for (StateId next = 0; next < ctx.registry.size(); ++next) {
-    if (auto stop = ctx.check_limits(0)) {
-      result.status = *stop;
-      return;
-    }
-    ctx.registry.unpack(next, state.data());
-    ++ctx.stats.expanded;
-    SearchNode& node = ctx.nodes[next];
-    node.set_status(NodeStatus::Closed);
-    ops.clear();
-    ctx.successors.applicable(state.data(), ops);
-    // Build and stage all successors first, so that their hash-table lookups overlap.
-    ctx.stage_successors(state, ops, successors);
-    const std::size_t stride = ctx.words + 1;
-    for (std::size_t i = 0; i < ops.size(); ++i) {
-      const OperatorId op = ops[i];
-      const std::uint64_t* succ = successors.data() + i * stride;
-      ++ctx.stats.generated;
-      const auto [id, is_new] = ctx.insert_staged(i);
+
+  std::optional<SearchStatus> step() override {
+    if (auto solved = expand(next_)) return solved;
+    if (++next_ == ctx_.space.size()) return SearchStatus::Unsolvable;
+    return std::nullopt;
+  }
+
+  std::size_t memory_bytes() const override { return 0; }
+
+ private:
+  // Generates the successors of `id`; Solved when one is a goal.
+  std::optional<SearchStatus> expand(StateId id) {
+    SearchSpace& space = ctx_.space;
+    space.unpack(id, state_);
+    ++ctx_.stats.expanded;
+    space.close(id);
+    ops_.clear();
+    ctx_.successors.applicable(state_.bits(), ops_);
+    space.stage_successors(state_, ops_, ctx_.effects);
+    const Cost g = space.node(id).g;
+    for (std::size_t i = 0; i < ops_.size(); ++i) {
+      ++ctx_.stats.generated;
+      const auto [child, is_new] = space.insert_staged(i);
       if (!is_new) continue;
-      SearchNode& child = ctx.nodes[id];
-      child.parent = next;
-      child.op = op;
-      child.g = SearchContext::checked_g(Cost{node.g} + ctx.effects.cost(op));
-      child.set_status(NodeStatus::Open);
-      if (ctx.goal(succ)) {
-        ctx.extract_plan(id, result);
-        return;
-      }
+      space.open(child, id, ops_[i], g + ctx_.effects.cost(ops_[i]), 0);
+      if (ctx_.goal(space.staged(i).bits())) return ctx_.solved(child);
     }
+    return std::nullopt;
   }
-  result.status = SearchStatus::Unsolvable;
+
+  FactState state_;
+  std::vector<OperatorId> ops_;
+  StateId next_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<SearchEngine> make_breadth_first_search(SearchContext& ctx) {
+  return std::make_unique<BreadthFirstSearch>(ctx);
 }
 
 }  // namespace lookahead::planner::detail

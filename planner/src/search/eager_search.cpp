@@ -1,14 +1,13 @@
-// Eager best-first search: A* (f = g + h, ties on lower h, FIFO after that, reopening closed
-// nodes when a cheaper path appears), weighted A* (f = g + round(w * h), same ties and
-// reopening), and greedy best-first (h only, no reopening, optional preferred-operator
-// alternation). Successors are evaluated when generated; the goal test is at expansion,
-// which A* needs for optimality.
-
-#include <cmath>
+// Eager best-first search: successors are evaluated when generated, the goal test is at
+// expansion (which A* needs for optimality). The ordering policy makes it A* (f = g + h),
+// weighted A* (f = g + round(w * h)), both reopening closed nodes when a cheaper path
+// appears, or greedy best-first search (h only, no reopening, with the optional alternation
+// with a preferred-operator list, boosted on every new best h).
 
 #include "open_list.hpp"
+#include "orderings.hpp"
 #include "preferred_marks.hpp"
-#include "search_context.hpp"
+#include "search_engine.hpp"
 
 namespace lookahead::planner::detail {
 
@@ -16,125 +15,121 @@ namespace {
 
 constexpr std::int64_t kBoost = 1000;
 
-struct Keys {
-  Cost primary;
-  Cost secondary;
+template <class Ordering>
+class EagerSearch final : public SearchEngine {
+ public:
+  EagerSearch(SearchContext& ctx, Ordering ordering, bool use_preferred)
+      : SearchEngine(ctx),
+        evaluator_(ctx.task, ctx.options.heuristic, use_preferred, ctx.stats),
+        open_(ordering),
+        state_(ctx.space.make_state()),
+        preferred_marks_(ctx.task.operators.size()) {}
+
+  std::optional<SearchStatus> initialize() override {
+    const auto start = ctx_.start(state_, &evaluator_);
+    if (!start) return SearchStatus::Unsolvable;
+    ctx_.space.open_initial(start->id, start->h);
+    open_.push(0, start->h, false, start->id);
+    best_h_ = start->h;
+    return std::nullopt;
+  }
+
+  std::optional<SearchStatus> step() override {
+    const StateId id = open_.pop();
+    if (!ctx_.space.node(id).is_closed()) {
+      if (auto decided = expand(id)) return decided;
+    }
+    if (open_.empty()) return SearchStatus::Unsolvable;
+    return std::nullopt;
+  }
+
+  std::size_t memory_bytes() const override {
+    return open_.memory_bytes() + evaluator_.memory_bytes();
+  }
+
+ private:
+  // Expands `id` unless it is a goal (Solved); a status when a limit is hit meanwhile.
+  std::optional<SearchStatus> expand(StateId id) {
+    SearchSpace& space = ctx_.space;
+    space.unpack(id, state_);
+    const SearchNode& node = space.node(id);
+    if constexpr (Ordering::kReportsF) ctx_.report_f(Cost{node.g} + node.h);
+    if (ctx_.goal(state_)) return ctx_.solved(id);
+    space.close(id);
+    ++ctx_.stats.expanded;
+    ops_.clear();
+    ctx_.successors.applicable(state_.bits(), ops_);
+    if (evaluator_.uses_preferred()) preferred_marks_.assign(evaluator_.preferred(id));
+    space.stage_successors(state_, ops_, ctx_.effects);
+    const Cost parent_g = node.g;
+    for (std::size_t i = 0; i < ops_.size(); ++i) {
+      ++ctx_.stats.generated;
+      const StateId child = space.insert_staged(i).first;
+      const Cost g = parent_g + ctx_.effects.cost(ops_[i]);
+      const SearchNode& c = space.node(child);
+      if (c.is_new()) {
+        if (auto stop = ctx_.check_clock_limits(memory_bytes())) return stop;
+        generate(id, ops_[i], child, g, space.staged(i));
+      } else if (!c.is_dead_end() && g < c.g) {
+        improve_path(id, ops_[i], child, g);
+      }
+    }
+    return std::nullopt;
+  }
+
+  // A new successor: evaluated, then opened or marked a dead end.
+  void generate(StateId parent, OperatorId op, StateId child, Cost g, StateView state) {
+    const Cost h = evaluator_.evaluate(child, state);
+    if (h == kDeadEnd) {
+      ctx_.space.mark_dead_end(child);
+      return;
+    }
+    ctx_.space.open(child, parent, op, g, h);
+    const bool preferred = evaluator_.uses_preferred() && preferred_marks_.contains(op);
+    open_.push(g, ctx_.space.node(child).h, preferred, child);
+    if (h < best_h_) {
+      best_h_ = h;
+      if (evaluator_.uses_preferred()) open_.boost_preferred(kBoost);
+    }
+    ctx_.report_h(h);
+  }
+
+  // A cheaper path to a known node: reopened (A*, weighted A*) or only re-parented (greedy).
+  void improve_path(StateId parent, OperatorId op, StateId child, Cost g) {
+    SearchSpace& space = ctx_.space;
+    if constexpr (!Ordering::kReopen) {
+      space.update_parent(child, parent, op, g);
+    } else {
+      if (space.node(child).is_closed()) ++ctx_.stats.reopened;
+      space.reopen(child, parent, op, g);
+      open_.push(g, space.node(child).h, false, child);
+    }
+  }
+
+  Evaluator evaluator_;
+  OrderedAlternationList<StateId, Ordering> open_;
+  FactState state_;
+  std::vector<OperatorId> ops_;
+  PreferredMarks preferred_marks_;
+  Cost best_h_ = kDeadEnd;
 };
 
 }  // namespace
 
-void eager_search(SearchContext& ctx, SearchResult& result) {
-  const SearchAlgorithm algorithm = ctx.options.algorithm;
-  const bool greedy = algorithm == SearchAlgorithm::EagerGreedy;
-  const bool reopen = !greedy;
-  const double weight = algorithm == SearchAlgorithm::WeightedAStar ? ctx.options.weight : 1.0;
-  const bool use_preferred = greedy && ctx.wants_preferred();
-  auto keys = [&](Cost g, Cost h) -> Keys {
-    if (greedy) return {h, 0};
-    if (weight == 1.0) return {g + h, h};
-    return {g + static_cast<Cost>(std::llround(weight * static_cast<double>(h))), h};
-  };
-
-  AlternationOpenList<StateId> open;
-  std::vector<std::uint64_t> state(ctx.words + 1), successors;
-  std::vector<OperatorId> ops, preferred;
-  PreferredMarks preferred_marks(ctx.task.operators.size());
-
-  for (FactId f : ctx.task.initial_state) set_fact(state.data(), f);
-  const StateId init = ctx.insert(state.data()).first;
-  const Cost h0 = ctx.evaluate(state.data(), nullptr);
-  ctx.stats.initial_h = h0 == kDeadEnd ? -1 : h0;
-  if (h0 == kDeadEnd) {
-    result.status = SearchStatus::Unsolvable;
-    return;
+std::unique_ptr<SearchEngine> make_eager_search(SearchContext& ctx) {
+  const SearchOptions& o = ctx.options;
+  switch (o.algorithm) {
+    case SearchAlgorithm::EagerGreedy:
+      return std::make_unique<EagerSearch<GreedyOrdering>>(ctx, GreedyOrdering{},
+                                                           o.preferred_operators);
+    case SearchAlgorithm::WeightedAStar:
+      if (o.weight != 1.0)
+        return std::make_unique<EagerSearch<WeightedAStarOrdering>>(
+            ctx, WeightedAStarOrdering{o.weight}, false);
+      [[fallthrough]];
+    default:
+      return std::make_unique<EagerSearch<AStarOrdering>>(ctx, AStarOrdering{}, false);
   }
-  {
-    SearchNode& n = ctx.nodes[init];
-    n.g = 0;
-    n.h = clamp_h(h0);
-    n.set_status(NodeStatus::Open);
-    const Keys k = keys(0, h0);
-    open.regular().push(k.primary, k.secondary, init);
-    ctx.report_h(h0);
-  }
-  Cost best_h = h0;
-
-  while (!open.empty()) {
-    if (auto stop = ctx.check_limits(open.memory_bytes())) {
-      result.status = *stop;
-      return;
-    }
-    const StateId id = open.pop();
-    SearchNode& node = ctx.nodes[id];
-    if (node.get_status() == NodeStatus::Closed) continue;
-    ctx.registry.unpack(id, state.data());
-    if (!greedy) ctx.report_f(Cost{node.g} + node.h);
-    if (ctx.goal(state.data())) {
-      ctx.extract_plan(id, result);
-      return;
-    }
-    node.set_status(NodeStatus::Closed);
-    ++ctx.stats.expanded;
-
-    ops.clear();
-    ctx.successors.applicable(state.data(), ops);
-    if (use_preferred) {
-      // Helpful actions of the expanded state (evaluated again: nodes do not store them).
-      preferred.clear();
-      ctx.evaluate(state.data(), &preferred);
-      preferred_marks.assign(preferred);
-    }
-    // Build and stage all successors first, so that their hash-table lookups overlap.
-    ctx.stage_successors(state, ops, successors);
-    const std::size_t stride = ctx.words + 1;
-    for (std::size_t i = 0; i < ops.size(); ++i) {
-      const OperatorId op = ops[i];
-      const std::uint64_t* succ = successors.data() + i * stride;
-      ++ctx.stats.generated;
-      const StateId sid = ctx.insert_staged(i).first;
-      SearchNode& child = ctx.nodes[sid];
-      const Cost g = Cost{node.g} + ctx.effects.cost(op);
-      const NodeStatus status = child.get_status();
-      if (status == NodeStatus::New) {
-        // One expansion of a wide task can evaluate thousands of states (childsnack with 20
-        // children: 8.7k successors, 0.9 s with FF), so the limits are looked at here too.
-        if (auto stop = ctx.check_clock_limits(open.memory_bytes())) {
-          result.status = *stop;
-          return;
-        }
-        const Cost h = ctx.evaluate(succ, nullptr);
-        if (h == kDeadEnd) {
-          child.set_status(NodeStatus::DeadEnd);
-          continue;
-        }
-        child.g = SearchContext::checked_g(g);
-        child.h = clamp_h(h);
-        child.parent = id;
-        child.op = op;
-        child.set_status(NodeStatus::Open);
-        const Keys k = keys(g, child.h);
-        open.regular().push(k.primary, k.secondary, sid);
-        if (use_preferred && preferred_marks.contains(op))
-          open.preferred().push(k.primary, k.secondary, sid);
-        if (h < best_h) {
-          // Progress on h: give the preferred list a run of picks.
-          best_h = h;
-          if (use_preferred) open.boost_preferred(kBoost);
-        }
-        ctx.report_h(h);
-      } else if (status != NodeStatus::DeadEnd && g < child.g) {
-        child.g = SearchContext::checked_g(g);
-        child.parent = id;
-        child.op = op;
-        if (!reopen) continue;  // greedy: better parent, same place in the open list
-        if (status == NodeStatus::Closed) ++ctx.stats.reopened;
-        child.set_status(NodeStatus::Open);
-        const Keys k = keys(g, child.h);
-        open.regular().push(k.primary, k.secondary, sid);
-      }
-    }
-  }
-  result.status = SearchStatus::Unsolvable;
 }
 
 }  // namespace lookahead::planner::detail

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
+#include "lookahead/planner/search/state.hpp"
 
 namespace lookahead::planner::detail {
 
@@ -16,6 +17,7 @@ class GoalTest {
       if ((bits[w] & positive_[w]) != positive_[w] || (bits[w] & negative_[w]) != 0) return false;
     return true;
   }
+  bool operator()(StateView state) const { return (*this)(state.bits()); }
   // Number of goal conditions (positive and negative) not satisfied.
   std::size_t unsatisfied(const std::uint64_t* bits) const;
 

@@ -12,31 +12,36 @@
 // the lists are picked by the lowest priority counter (regular, preferred, type-based on
 // ties), each pick raising the counter by one, and a boost lowers only the preferred list's.
 
-#include <algorithm>
-
 #include "open_list.hpp"
+#include "orderings.hpp"
 #include "preferred_marks.hpp"
-#include "search_context.hpp"
+#include "search_engine.hpp"
 #include "type_based_open_list.hpp"
 
 namespace lookahead::planner::detail {
 
 namespace {
+
 constexpr std::int64_t kBoost = 1000;
 struct Pending {
   StateId parent;
   OperatorId op;
 };
 
-// The regular and preferred lists and, optionally, the type-based one (never picked when
-// empty, so without type-based exploration this is the two-list alternation).
+// The regular and preferred lists, ordered by the policy, and optionally the type-based one
+// (never picked when empty, so without type-based exploration this is the two-list
+// alternation).
+template <class Ordering>
 class LazyOpenLists {
  public:
-  LazyOpenLists(bool types, std::uint32_t seed) : use_types_(types), types_(seed) {}
-  void push(Cost key, Cost g, bool preferred, const Pending& p) {
-    lists_[0].push(key, 0, p);
-    if (preferred) lists_[1].push(key, 0, p);
-    if (use_types_) types_.push(key, g, p);
+  LazyOpenLists(Ordering ordering, bool types, std::uint32_t seed)
+      : ordering_(ordering), use_types_(types), types_(seed) {}
+  // parent_h orders the pair; g is the successor's path cost (its type with parent_h).
+  void push(Cost parent_h, Cost g, bool preferred, const Pending& p) {
+    const OrderKeys k = ordering_(g, parent_h);
+    lists_[0].push(k.primary, k.secondary, p);
+    if (preferred) lists_[1].push(k.primary, k.secondary, p);
+    if (use_types_) types_.push(parent_h, g, p);
   }
   bool empty() const { return lists_[0].empty() && lists_[1].empty() && types_.empty(); }
   void boost_preferred(std::int64_t amount) { rule_.boost(1, amount); }
@@ -51,93 +56,101 @@ class LazyOpenLists {
  private:
   bool list_empty(std::size_t i) const { return i == 2 ? types_.empty() : lists_[i].empty(); }
 
+  Ordering ordering_;
   bool use_types_;
   BucketOpenList<Pending> lists_[2];
   TypeBasedOpenList<Pending> types_;
   AlternationRule<3> rule_;
 };
-}  // namespace
 
-void lazy_greedy_search(SearchContext& ctx, SearchResult& result) {
-  const bool use_preferred = ctx.wants_preferred();
-  LazyOpenLists open(ctx.options.type_exploration, ctx.options.random_seed);
-  std::vector<std::uint64_t> state(ctx.words + 1), succ(ctx.words + 1);
-  std::vector<OperatorId> ops, preferred;
-  PreferredMarks preferred_marks(ctx.task.operators.size());
+class LazyGreedySearch final : public SearchEngine {
+ public:
+  explicit LazyGreedySearch(SearchContext& ctx)
+      : SearchEngine(ctx),
+        evaluator_(ctx.task, ctx.options.heuristic, ctx.options.preferred_operators, ctx.stats),
+        open_(GreedyOrdering{}, ctx.options.type_exploration, ctx.options.random_seed),
+        state_(ctx.space.make_state()),
+        succ_(ctx.space.make_state()),
+        preferred_marks_(ctx.task.operators.size()) {}
 
-  for (FactId f : ctx.task.initial_state) set_fact(state.data(), f);
-  StateId current = ctx.insert(state.data()).first;
-  const Cost h0 = ctx.evaluate(state.data(), use_preferred ? &preferred : nullptr);
-  ctx.stats.initial_h = h0 == kDeadEnd ? -1 : h0;
-  if (h0 == kDeadEnd) {
-    result.status = SearchStatus::Unsolvable;
-    return;
+  std::optional<SearchStatus> initialize() override {
+    const auto start = ctx_.start(state_, &evaluator_);
+    if (!start) return SearchStatus::Unsolvable;
+    ctx_.space.open_initial(start->id, start->h);
+    current_ = start->id;
+    best_h_ = start->h;
+    return std::nullopt;
   }
-  ctx.nodes[current].g = 0;
-  ctx.nodes[current].h = clamp_h(h0);
-  ctx.report_h(h0);
-  Cost best_h = h0;
 
-  while (true) {
-    if (auto stop = ctx.check_limits(open.memory_bytes())) {
-      result.status = *stop;
-      return;
-    }
-    // Expand `current`: its state is in `state`, its preferred operators in `preferred`.
-    SearchNode& node = ctx.nodes[current];
-    if (ctx.goal(state.data())) {
-      ctx.extract_plan(current, result);
-      return;
-    }
-    node.set_status(NodeStatus::Closed);
-    ++ctx.stats.expanded;
-    ops.clear();
-    ctx.successors.applicable(state.data(), ops);
-    if (use_preferred) {
-      preferred_marks.assign(preferred);
-    }
+  // Expands the current state, then makes the next new state popped current.
+  std::optional<SearchStatus> step() override {
+    if (ctx_.goal(state_)) return ctx_.solved(current_);
+    expand();
+    if (!fetch_next()) return SearchStatus::Unsolvable;
+    return std::nullopt;
+  }
+
+  std::size_t memory_bytes() const override {
+    return open_.memory_bytes() + evaluator_.memory_bytes();
+  }
+
+ private:
+  // Pushes a pair per applicable operator of the current state (in state_).
+  void expand() {
+    ctx_.space.close(current_);
+    ++ctx_.stats.expanded;
+    ops_.clear();
+    ctx_.successors.applicable(state_.bits(), ops_);
+    const bool use_preferred = evaluator_.uses_preferred();
+    if (use_preferred) preferred_marks_.assign(evaluator_.preferred(current_));
+    const SearchNode& node = ctx_.space.node(current_);
     const Cost key = node.h;
-    for (OperatorId op : ops)
-      open.push(key, Cost{node.g} + ctx.effects.cost(op),
-                use_preferred && preferred_marks.contains(op), Pending{current, op});
+    for (OperatorId op : ops_)
+      open_.push(key, Cost{node.g} + ctx_.effects.cost(op),
+                 use_preferred && preferred_marks_.contains(op), Pending{current_, op});
+  }
 
-    // Fetch the next state to expand.
-    bool found = false;
-    while (!open.empty()) {
-      const Pending p = open.pop();
-      ctx.registry.unpack(p.parent, succ.data());
-      ctx.effects.apply(p.op, succ.data());
-      ++ctx.stats.generated;
-      const StateId sid = ctx.insert(succ.data()).first;
-      SearchNode& child = ctx.nodes[sid];
-      if (child.get_status() != NodeStatus::New) continue;
-      const SearchNode& parent = ctx.nodes[p.parent];
-      preferred.clear();
-      const Cost h = ctx.evaluate(succ.data(), use_preferred ? &preferred : nullptr);
+  // Pops pairs until one leads to a new state that is not a dead end; false when none is left.
+  bool fetch_next() {
+    SearchSpace& space = ctx_.space;
+    while (!open_.empty()) {
+      const Pending p = open_.pop();
+      space.unpack(p.parent, succ_);
+      ctx_.effects.apply(p.op, succ_.bits());
+      ++ctx_.stats.generated;
+      const StateId id = space.insert(succ_).first;
+      if (!space.node(id).is_new()) continue;
+      const Cost h = evaluator_.evaluate(id, succ_);
       if (h == kDeadEnd) {
-        child.set_status(NodeStatus::DeadEnd);
+        space.mark_dead_end(id);
         continue;
       }
-      child.g = SearchContext::checked_g(Cost{parent.g} + ctx.effects.cost(p.op));
-      child.h = clamp_h(h);
-      child.parent = p.parent;
-      child.op = p.op;
-      child.set_status(NodeStatus::Open);
-      if (h < best_h) {
-        best_h = h;
-        if (use_preferred) open.boost_preferred(kBoost);
+      space.open(id, p.parent, p.op, Cost{space.node(p.parent).g} + ctx_.effects.cost(p.op), h);
+      if (h < best_h_) {
+        best_h_ = h;
+        if (evaluator_.uses_preferred()) open_.boost_preferred(kBoost);
       }
-      ctx.report_h(h);
-      current = sid;
-      std::swap(state, succ);
-      found = true;
-      break;
+      ctx_.report_h(h);
+      current_ = id;
+      std::swap(state_, succ_);
+      return true;
     }
-    if (!found) {
-      result.status = SearchStatus::Unsolvable;
-      return;
-    }
+    return false;
   }
+
+  Evaluator evaluator_;
+  LazyOpenLists<GreedyOrdering> open_;
+  FactState state_, succ_;
+  std::vector<OperatorId> ops_;
+  PreferredMarks preferred_marks_;
+  StateId current_ = kNoState;
+  Cost best_h_ = kDeadEnd;
+};
+
+}  // namespace
+
+std::unique_ptr<SearchEngine> make_lazy_greedy_search(SearchContext& ctx) {
+  return std::make_unique<LazyGreedySearch>(ctx);
 }
 
 }  // namespace lookahead::planner::detail

@@ -10,6 +10,8 @@
 // AlternationOpenList alternates between a regular and a preferred list by AlternationRule;
 // boosting (on a new best h) lowers the preferred list's counter by `boost`, giving it that
 // many consecutive picks (Fast Downward's alternation with boost_preferred = 1000).
+// OrderedAlternationList puts an ordering policy (orderings.hpp) in front of it: entries are
+// pushed with their (g, h) and the ordering turns them into keys.
 
 #include <cstddef>
 #include <cstdint>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
+#include "orderings.hpp"
 #include "segmented_array.hpp"
 
 namespace lookahead::planner::detail {
@@ -145,6 +148,27 @@ class AlternationOpenList {
  private:
   BucketOpenList<Entry> lists_[2];
   AlternationRule<2> rule_;
+};
+
+template <class Entry, class Ordering>
+class OrderedAlternationList {
+ public:
+  explicit OrderedAlternationList(Ordering ordering) : ordering_(ordering) {}
+  const Ordering& ordering() const { return ordering_; }
+  // Into the regular list, and into the preferred list too when `preferred`.
+  void push(Cost g, Cost h, bool preferred, const Entry& e) {
+    const OrderKeys k = ordering_(g, h);
+    lists_.regular().push(k.primary, k.secondary, e);
+    if (preferred) lists_.preferred().push(k.primary, k.secondary, e);
+  }
+  bool empty() const { return lists_.empty(); }
+  void boost_preferred(std::int64_t amount) { lists_.boost_preferred(amount); }
+  Entry pop() { return lists_.pop(); }
+  std::size_t memory_bytes() const { return lists_.memory_bytes(); }
+
+ private:
+  Ordering ordering_;
+  AlternationOpenList<Entry> lists_;
 };
 
 }  // namespace lookahead::planner::detail

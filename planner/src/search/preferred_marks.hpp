@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
@@ -15,7 +16,7 @@ class PreferredMarks {
  public:
   explicit PreferredMarks(std::size_t num_operators) : stamp_(num_operators, 0) {}
 
-  void assign(const std::vector<OperatorId>& preferred) {
+  void assign(std::span<const OperatorId> preferred) {
     if (++epoch_ == 0) {  // wrapped around: old stamps could collide
       std::fill(stamp_.begin(), stamp_.end(), 0);
       epoch_ = 1;

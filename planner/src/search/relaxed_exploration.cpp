@@ -44,9 +44,16 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
   true_fact = task_facts;
   goal_fact = task_facts + 1;
   num_facts = task_facts + 2;
-  const auto n = static_cast<std::uint32_t>(task.operators.size());
-  num_task_ops = n + 1;
+  num_task_ops = static_cast<std::uint32_t>(task.operators.size()) + 1;
+  add_operators(task, merge_equal_preconditions);
+  add_effects(task);
+  build_inverse_lists();
+}
 
+// The relaxed operators with their preconditions (and the goal operator), merged by
+// precondition set when asked.
+void RelaxedTask::add_operators(const GroundTask& task, bool merge_equal_preconditions) {
+  const auto n = static_cast<std::uint32_t>(task.operators.size());
   // Straight into the flat pools (a task can have a million operators: no vector per operator).
   std::size_t pre_total = task.goal.size() + 1, eff_total = 1, neg_total = 0;
   for (const auto& op : task.operators) {
@@ -104,7 +111,10 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
   neg_begin.push_back(static_cast<std::uint32_t>(neg.size()));
   num_ops = goal_op + 1;
   pre_begin.push_back(static_cast<std::uint32_t>(pre.size()));
+}
 
+void RelaxedTask::add_effects(const GroundTask& task) {
+  const auto n = static_cast<std::uint32_t>(task.operators.size());
   // Effects, relaxed operator by relaxed operator: the members in increasing task id (a
   // counting sort), each fact once, credited to the first member adding it; then interned
   // as an effect set. Sets are sequences, not sorted: offers keep the order they had without
@@ -161,7 +171,9 @@ RelaxedTask::RelaxedTask(const GroundTask& task, bool merge_equal_preconditions)
   eff_begin.push_back(static_cast<std::uint32_t>(eff.size()));
   // Worth a check per offer only if sets are shared enough.
   use_effect_sets = 4 * set_fact.size() <= 3 * eff.size();
+}
 
+void RelaxedTask::build_inverse_lists() {
   // The inverse lists by counting sort; operators stay in increasing order within a fact.
   auto invert = [&](const std::vector<std::uint32_t>& begin, const std::vector<std::uint32_t>& pool,
                     std::vector<std::uint32_t>& inv_begin, std::vector<std::uint32_t>& inv) {

@@ -28,9 +28,8 @@
 // - Supporter ties: the supporter is the *last* precondition, in the operator's sorted
 //   precondition list, among those of maximal cost, not whichever of them happened to be
 //   popped last. reduce_max keeps the same rule, so an incremental LM-cut sees exactly the
-//   supporters a full recomputation would, and both give the same value. (Last rather than
-//   first: on depot p03 and blocks 9-0, A* expanded 28k and 9.8k states instead of 45k and
-//   17k; the old mixed rule expanded 39k and 13k.)
+//   supporters a full recomputation would, and both give the same value. (Why the last
+//   rather than the first: benchmarks/RESULTS.md, "Figures moved out of code comments".)
 // - Each fact keeps an intrusive doubly-linked list of the fired operators it supports, kept
 //   up to date by reduce_max. LM-cut's cut search and reduce_max walk these lists instead of
 //   scanning every operator that has the fact as a precondition and testing its supporter:
@@ -52,8 +51,8 @@ struct RelaxedTask {
   // the same cost become one relaxed operator with the union of their add effects (each
   // effect remembering the first task operator that adds it). They would fire together at
   // the same cost anyway, so fact costs are unchanged, but one counter is decremented
-  // instead of many: satellite p33 has 993k operators and 12.8k precondition sets, miconic
-  // s30-0 3,600 and 90. hmax, hadd and FF use it; LM-cut lowers costs per operator and so
+  // instead of many (large grounded tasks have far fewer precondition sets than operators).
+  // hmax, hadd and FF use it; LM-cut lowers costs per operator and so
   // needs one relaxed operator per task operator.
   explicit RelaxedTask(const GroundTask& task, bool merge_equal_preconditions = false);
 
@@ -73,9 +72,8 @@ struct RelaxedTask {
   std::vector<std::uint32_t> eff_of_begin, eff_of;  // fact -> ops adding it
   std::vector<std::int32_t> num_pre;                // op -> number of preconditions
   std::vector<Cost> cost;                           // op -> cost (goal op: 0)
-  // Effect sets: operators with the same add effects (in the same order) share one
-  // (logistics98 prob20: 14,950 relaxed operators, 3,459 sets; satellite p33: 12,836 and
-  // 4,941). A set's lowest offer in an exploration bounds the cost of all its facts, so a
+  // Effect sets: operators with the same add effects (in the same order) share one. A set's
+  // lowest offer in an exploration bounds the cost of all its facts, so a
   // dearer offer skips the whole set.
   std::uint32_t num_sets = 0;
   bool use_effect_sets = false;                    // sets hold at most 3/4 of the effect entries
@@ -84,6 +82,11 @@ struct RelaxedTask {
   std::vector<std::uint32_t> relaxed_of;  // the relaxed operator it belongs to
   // For helpful actions: full applicability needs the negative preconditions too.
   std::vector<std::uint32_t> neg_begin, neg;
+
+ private:
+  void add_operators(const GroundTask& task, bool merge_equal_preconditions);
+  void add_effects(const GroundTask& task);
+  void build_inverse_lists();
 };
 
 enum class Combine { Add, Max };
@@ -148,8 +151,7 @@ class RelaxedExploration {
   // Packed operator state (explorations without supporters): one uint64 per operator, the
   // sum of popped precondition costs (then the total) above kUnsatBits bits of unsatisfied
   // preconditions, so a touch is one add (c << kUnsatBits) - 1 on 8 bytes instead of two
-  // updates of a 16-byte OpState: half the memory an exploration walks over (logistics98
-  // prob28: 128k relaxed operators). Exact while the sums fit; a pop above
+  // updates of a 16-byte OpState: half the memory an exploration walks over. Exact while the sums fit; a pop above
   // packed_cost_cap_ or a total above 2 * kPackedLimit (costs near 2^40) makes explore()
   // start again with OpState.
   static constexpr int kUnsatBits = 16;

@@ -4,37 +4,50 @@
 #include <new>
 #include <stdexcept>
 
-#include "search_context.hpp"
+#include "search_engine.hpp"
 
 namespace lookahead::planner {
 
 namespace detail {
 
-SearchContext::SearchContext(const GroundTask& t, const SearchOptions& o, SearchStatistics& s)
+SearchContext::SearchContext(const GroundTask& t, const SearchOptions& o, SearchResult& r)
     : task(t),
       options(o),
-      stats(s),
-      packer(t),
-      registry(packer),
+      result(r),
+      stats(r.statistics),
+      space(t),
       successors(t),
       effects(t),
       goal(t),
-      words(packer.fact_words()),
       start_(std::chrono::steady_clock::now()),
       last_progress_(start_) {
-  if (o.algorithm != SearchAlgorithm::BreadthFirst) heuristic = make_heuristic(o.heuristic, t);
   if (o.time_limit)
     deadline_ =
         start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(*o.time_limit);
   if (o.memory_limit_mb) memory_limit_bytes_ = *o.memory_limit_mb * std::size_t{1024} * 1024;
-  stats.state_bytes = registry.bytes_per_state();
+  stats.state_bytes = space.bytes_per_state();
 }
 
-std::optional<SearchStatus> SearchContext::check_limits_now(std::size_t open_bytes) {
+std::optional<SearchContext::Start> SearchContext::start(FactState& state, Evaluator* evaluator) {
+  state = FactState::initial(task);
+  const StateId id = space.insert(state).first;
+  if (!evaluator) return Start{id, 0};
+  const Cost h = evaluator->evaluate(id, state);
+  stats.initial_h = h == kDeadEnd ? -1 : h;
+  if (h == kDeadEnd) return std::nullopt;
+  report_h(h);
+  return Start{id, h};
+}
+
+SearchStatus SearchContext::solved(StateId goal_state) {
+  space.trace_path(goal_state, task, result);
+  return SearchStatus::Solved;
+}
+
+std::optional<SearchStatus> SearchContext::check_limits_now(std::size_t other_bytes) {
   const auto now = std::chrono::steady_clock::now();
   if (deadline_ && now >= *deadline_) return SearchStatus::OutOfTime;
-  if (memory_limit_bytes_ != 0 &&
-      registry.memory_bytes() + nodes.memory_bytes() + open_bytes > memory_limit_bytes_)
+  if (memory_limit_bytes_ != 0 && space.memory_bytes() + other_bytes > memory_limit_bytes_)
     return SearchStatus::OutOfMemory;
   if (options.observer && options.observer->on_progress &&
       now - last_progress_ >= std::chrono::seconds(1)) {
@@ -60,22 +73,34 @@ void SearchContext::report_f(Cost f) {
     options.observer->on_new_f_layer(f, stats.expanded);
 }
 
-void SearchContext::extract_plan(StateId goal_state, SearchResult& result) {
-  result.plan.clear();
-  result.cost = 0;
-  for (StateId s = goal_state; nodes[s].parent != kNoState; s = nodes[s].parent) {
-    result.plan.push_back(nodes[s].op);
-    result.cost += task.operators[nodes[s].op].cost;
+namespace {
+
+std::unique_ptr<SearchEngine> make_engine(SearchContext& ctx) {
+  switch (ctx.options.algorithm) {
+    case SearchAlgorithm::BreadthFirst:
+      return make_breadth_first_search(ctx);
+    case SearchAlgorithm::AStar:
+    case SearchAlgorithm::WeightedAStar:
+    case SearchAlgorithm::EagerGreedy:
+      return make_eager_search(ctx);
+    case SearchAlgorithm::LazyGreedy:
+      return make_lazy_greedy_search(ctx);
+    case SearchAlgorithm::EnforcedHillClimbing:
+      return make_enforced_hill_climbing(ctx);
   }
-  std::reverse(result.plan.begin(), result.plan.end());
-  result.status = SearchStatus::Solved;
+  throw std::invalid_argument("search: unknown algorithm");
 }
 
-std::int32_t SearchContext::checked_g(Cost g) {
-  if (g > std::numeric_limits<std::int32_t>::max() - 1)
-    throw std::overflow_error("search: path cost exceeds the 32-bit g range");
-  return static_cast<std::int32_t>(g);
+// initialize(), then step() until the search is decided, checking the limits before each step.
+SearchStatus run(SearchContext& ctx, SearchEngine& engine) {
+  if (auto status = engine.initialize()) return *status;
+  while (true) {
+    if (auto stop = ctx.check_limits(engine.memory_bytes())) return *stop;
+    if (auto status = engine.step()) return *status;
+  }
 }
+
+}  // namespace
 
 }  // namespace detail
 
@@ -87,24 +112,14 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
     throw std::invalid_argument("search: weighted A* needs a weight >= 1");
   const auto start = std::chrono::steady_clock::now();
   try {
-    detail::SearchContext ctx(task, options, result.statistics);
-    switch (options.algorithm) {
-      case SearchAlgorithm::BreadthFirst:
-        detail::breadth_first_search(ctx, result);
-        break;
-      case SearchAlgorithm::AStar:
-      case SearchAlgorithm::WeightedAStar:
-      case SearchAlgorithm::EagerGreedy:
-        detail::eager_search(ctx, result);
-        break;
-      case SearchAlgorithm::LazyGreedy:
-        detail::lazy_greedy_search(ctx, result);
-        break;
-      case SearchAlgorithm::EnforcedHillClimbing:
-        detail::enforced_hill_climbing(ctx, result);
-        break;
+    detail::SearchContext ctx(task, options, result);
+    auto engine = detail::make_engine(ctx);
+    result.status = detail::run(ctx, *engine);
+    if (result.status != SearchStatus::Solved) {
+      result.plan.clear();
+      result.cost = 0;
     }
-    result.statistics.registered_states = ctx.registry.size();
+    result.statistics.registered_states = ctx.space.size();
   } catch (const std::bad_alloc&) {
     result.status = SearchStatus::OutOfMemory;
     result.plan.clear();
@@ -116,25 +131,28 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
 }
 
 namespace {
-struct AlgorithmName {
-  SearchAlgorithm algorithm;
-  const char* name;
+constexpr AlgorithmInfo kAlgorithms[] = {
+    {SearchAlgorithm::BreadthFirst, "bfs", "breadth-first search, goal test at generation"},
+    {SearchAlgorithm::AStar, "astar", "A* (f = g + h), optimal with an admissible heuristic"},
+    {SearchAlgorithm::EagerGreedy, "gbf", "eager greedy best-first search on h"},
+    {SearchAlgorithm::LazyGreedy, "lazy-gbf",
+     "lazy greedy best-first search with preferred operators and type-based exploration"},
+    {SearchAlgorithm::WeightedAStar, "wastar", "weighted A* (f = g + w * h, --weight)"},
+    {SearchAlgorithm::EnforcedHillClimbing, "ehc",
+     "enforced hill-climbing (FF's search; incomplete)"},
 };
-constexpr AlgorithmName kAlgorithms[] = {
-    {SearchAlgorithm::BreadthFirst, "bfs"},     {SearchAlgorithm::AStar, "astar"},
-    {SearchAlgorithm::EagerGreedy, "gbf"},      {SearchAlgorithm::LazyGreedy, "lazy-gbf"},
-    {SearchAlgorithm::WeightedAStar, "wastar"}, {SearchAlgorithm::EnforcedHillClimbing, "ehc"},
-};
-struct HeuristicName {
-  HeuristicKind kind;
-  const char* name;
-};
-constexpr HeuristicName kHeuristics[] = {
-    {HeuristicKind::Blind, "blind"}, {HeuristicKind::GoalCount, "goalcount"},
-    {HeuristicKind::HMax, "hmax"},   {HeuristicKind::HAdd, "hadd"},
-    {HeuristicKind::FF, "ff"},       {HeuristicKind::LmCut, "lmcut"},
+constexpr HeuristicInfo kHeuristics[] = {
+    {HeuristicKind::Blind, "blind", "0 in goal states, else the cheapest action cost"},
+    {HeuristicKind::GoalCount, "goalcount", "number of unsatisfied goals"},
+    {HeuristicKind::HMax, "hmax", "max-cost delete relaxation (admissible)"},
+    {HeuristicKind::HAdd, "hadd", "additive delete relaxation"},
+    {HeuristicKind::FF, "ff", "FF's relaxed plan cost, with helpful actions"},
+    {HeuristicKind::LmCut, "lmcut", "landmark-cut (admissible)"},
 };
 }  // namespace
+
+std::span<const AlgorithmInfo> search_algorithms() { return kAlgorithms; }
+std::span<const HeuristicInfo> heuristics() { return kHeuristics; }
 
 std::optional<SearchAlgorithm> parse_search_algorithm(const std::string& name) {
   for (const auto& a : kAlgorithms)
@@ -150,13 +168,13 @@ std::optional<HeuristicKind> parse_heuristic(const std::string& name) {
 
 std::string to_string(SearchAlgorithm algorithm) {
   for (const auto& a : kAlgorithms)
-    if (a.algorithm == algorithm) return a.name;
+    if (a.algorithm == algorithm) return std::string(a.name);
   return "unknown";
 }
 
 std::string to_string(HeuristicKind heuristic) {
   for (const auto& h : kHeuristics)
-    if (h.kind == heuristic) return h.name;
+    if (h.kind == heuristic) return std::string(h.name);
   return "unknown";
 }
 

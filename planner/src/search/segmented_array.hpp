@@ -3,8 +3,8 @@
 // never copies what is stored (a vector's doubling does, and over its life touches about twice
 // the memory it ends up holding), and new blocks are not zeroed, so their pages are first
 // touched when an entry is written. Lazy search pushes every (state, operator) pair it sees
-// into its open lists, most of which are never popped: on logistics98 prob20 the open lists'
-// vector growth was about 60 % of the process's page faults and a 7 % memmove.
+// into its open lists, most of which are never popped, so this matters there
+// (benchmarks/RESULTS.md has the measurement).
 //
 // For trivially copyable entries only (open list entries: ids). clear() keeps the blocks.
 

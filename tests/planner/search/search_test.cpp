@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string_view>
+
 #include <chrono>
 #include <random>
 #include <utility>
@@ -365,6 +368,62 @@ TEST(Search, NamesRoundTrip) {
     EXPECT_EQ(parse_heuristic(to_string(h)), h);
   EXPECT_FALSE(parse_heuristic("hm"));
   EXPECT_EQ(to_string(SearchStatus::OutOfMemory), "out-of-memory");
+}
+
+TEST(Search, AlgorithmAndHeuristicListsNameEveryOptionOnce) {
+  std::set<std::string_view> names;
+  for (const AlgorithmInfo& a : search_algorithms()) {
+    EXPECT_EQ(parse_search_algorithm(std::string(a.name)), a.algorithm);
+    EXPECT_FALSE(a.description.empty()) << a.name;
+    EXPECT_TRUE(names.insert(a.name).second) << a.name;
+  }
+  EXPECT_EQ(names.size(), 6u);
+  names.clear();
+  for (const HeuristicInfo& h : heuristics()) {
+    EXPECT_EQ(parse_heuristic(std::string(h.name)), h.kind);
+    EXPECT_FALSE(h.description.empty()) << h.name;
+    EXPECT_TRUE(names.insert(h.name).second) << h.name;
+  }
+  EXPECT_EQ(names.size(), 6u);
+}
+
+TEST(Search, ExpansionBudgetStopsEverySearchDeterministically) {
+  const GroundTask task = counter(12);
+  for (auto a : {SearchAlgorithm::BreadthFirst, SearchAlgorithm::AStar,
+                 SearchAlgorithm::EagerGreedy, SearchAlgorithm::LazyGreedy}) {
+    SearchOptions o;
+    o.algorithm = a;
+    o.heuristic = HeuristicKind::Blind;
+    o.max_expansions = 100;
+    const SearchResult first = search(task, o);
+    const SearchResult second = search(task, o);
+    EXPECT_EQ(first.status, SearchStatus::OutOfTime) << to_string(a);
+    EXPECT_EQ(first.statistics.expanded, 100u) << to_string(a);
+    EXPECT_EQ(second.statistics.generated, first.statistics.generated) << to_string(a);
+    EXPECT_EQ(second.statistics.evaluated, first.statistics.evaluated) << to_string(a);
+  }
+}
+
+TEST(Search, EnforcedHillClimbingPlanIsASimplePathThroughThePlateau) {
+  // From s, goal count is flat until the goal; the breadth-first search from s finds the goal
+  // by a--b--goal. The plan is traced in the search space and must apply from the initial
+  // state and visit no state twice.
+  const GroundTask task = TaskBuilder()
+                              .op("to-a", {"s"}, {"a"}, {"s"})
+                              .op("back", {"a"}, {"s"}, {"a"})
+                              .op("to-b", {"a"}, {"b"}, {"a"})
+                              .op("finish", {"b"}, {"goal"}, {"b"})
+                              .init({"s"})
+                              .goal({"goal"})
+                              .build();
+  SearchOptions o;
+  o.algorithm = SearchAlgorithm::EnforcedHillClimbing;
+  o.heuristic = HeuristicKind::GoalCount;
+  o.preferred_operators = false;
+  const SearchResult r = search(task, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.plan.size(), 3u);
+  EXPECT_EQ(testing::plan_cost(task, r.plan), 3);
 }
 
 }  // namespace

@@ -92,29 +92,29 @@ TEST(StateRegistry, StagedBatchesGiveTheSameIdsAsSingleInserts) {
     StateRegistry single(packer), staged(packer);
     std::mt19937 rng(7);
     const std::size_t words = fact_words(task);
-    std::vector<std::uint64_t> batch;
+    std::vector<FactState> batch;
     for (int round = 0; round < 3000; ++round) {
       const std::size_t n = 1 + rng() % 12;
-      batch.assign(n * (words + 1), 0);
+      batch.assign(n, FactState(words));
       staged.clear_staged();
       for (std::size_t i = 0; i < n; ++i) {
-        std::uint64_t* bits = batch.data() + i * (words + 1);
-        if (grouped) set_fact(bits, rng() % 3);  // at most one fact of the first group
-        for (int k = 0; k < 3; ++k) set_fact(bits, static_cast<FactId>(10 + rng() % 20));  // g* facts
-        staged.stage(bits);
+        FactState& state = batch[i];
+        if (grouped) state.set(rng() % 3);  // at most one fact of the first group
+        for (int k = 0; k < 3; ++k) state.set(static_cast<FactId>(10 + rng() % 20));  // g* facts
+        staged.stage(state.bits());
       }
       for (std::size_t i = 0; i < n; ++i) {
-        const auto expected = single.insert(batch.data() + i * (words + 1));
+        const auto expected = single.insert(batch[i].bits());
         const auto got = staged.insert_staged(i);
         ASSERT_EQ(got, expected) << "round " << round << " item " << i;
       }
     }
     EXPECT_GT(single.size(), 1000u);  // the table grew several times
     ASSERT_EQ(staged.size(), single.size());
-    std::vector<std::uint64_t> a(words + 1), b(words + 1);
+    FactState a(words), b(words);
     for (StateId id = 0; id < single.size(); ++id) {
-      single.unpack(id, a.data());
-      staged.unpack(id, b.data());
+      single.unpack(id, a.bits());
+      staged.unpack(id, b.bits());
       ASSERT_EQ(a, b) << id;
     }
   }

@@ -12,7 +12,9 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
@@ -56,8 +58,7 @@ struct SearchOptions {
   bool preferred_operators = true;  // greedy searches and EHC, with FF (helpful actions)
   // Lazy greedy search: also alternate with a type-based open list (random picks among
   // (h, g) buckets), which gets greedy search out of plateaus; seeded, so runs repeat. On by
-  // default: over the 506 IPC problems in benchmarks/ipc it solved 3 more within 20 s and
-  // needed 28 % fewer expansions on those both variants solve (benchmarks/RESULTS.md).
+  // default (its measurement is in benchmarks/RESULTS.md).
   bool type_exploration = true;
   std::uint32_t random_seed = 1;
   std::optional<std::chrono::duration<double>> time_limit;  // wall clock, from search start
@@ -78,6 +79,19 @@ struct SearchResult {
 SearchResult search(const GroundTask& task, const SearchOptions& options);
 
 // Names for options and statuses, as used on the command line ("astar", "lmcut", ...).
+struct AlgorithmInfo {
+  SearchAlgorithm algorithm;
+  std::string_view name;
+  std::string_view description;  // one line, for help texts
+};
+struct HeuristicInfo {
+  HeuristicKind kind;
+  std::string_view name;
+  std::string_view description;
+};
+// Every algorithm and heuristic, in the order a help text lists them.
+std::span<const AlgorithmInfo> search_algorithms();
+std::span<const HeuristicInfo> heuristics();
 std::optional<SearchAlgorithm> parse_search_algorithm(const std::string& name);
 std::optional<HeuristicKind> parse_heuristic(const std::string& name);
 std::string to_string(SearchAlgorithm algorithm);

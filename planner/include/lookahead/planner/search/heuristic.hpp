@@ -1,5 +1,5 @@
 #pragma once
-// Heuristic evaluation on fact bitsets (see state_registry.hpp for the layout).
+// Heuristic evaluation on fact bitsets (state.hpp).
 //
 // A heuristic is built once per task and keeps its own scratch space, so evaluate() does no
 // allocation in steady state. It returns the estimate, or kDeadEnd when the state provably
@@ -13,6 +13,7 @@
 
 #include "lookahead/planner/ground_task.hpp"
 #include "lookahead/planner/search.hpp"
+#include "lookahead/planner/search/state.hpp"
 
 namespace lookahead::planner {
 
@@ -23,6 +24,9 @@ class Heuristic {
   virtual ~Heuristic() = default;
   virtual Cost evaluate(const std::uint64_t* fact_bits, std::vector<OperatorId>* preferred) = 0;
   Cost evaluate(const std::uint64_t* fact_bits) { return evaluate(fact_bits, nullptr); }
+  Cost evaluate(StateView state, std::vector<OperatorId>* preferred = nullptr) {
+    return evaluate(state.bits(), preferred);
+  }
   // True when evaluate() can report preferred operators.
   virtual bool provides_preferred() const { return false; }
   // True when the estimate never exceeds the optimal cost (A* then returns optimal plans).

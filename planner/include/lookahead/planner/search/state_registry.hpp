@@ -1,9 +1,8 @@
 #pragma once
 // Packed states and the registry that owns them.
 //
-// The search works on *fact bitsets*: one bit per fact of the GroundTask, in uint64_t words
-// (bit f of word f/64 is fact f). That is what successor generation and heuristics read.
-// The registry *stores* each distinct state once, in a possibly smaller packed layout: when
+// The search works on *fact bitsets* (state.hpp): one bit per fact of the GroundTask, in
+// uint64_t words. That is what successor generation and heuristics read. The registry *stores* each distinct state once, in a possibly smaller packed layout: when
 // the task has mutex groups, each group becomes one small integer field of
 // ceil(log2(size+1)) bits (0 = no fact of the group true, i = the i-th fact), and every
 // other fact keeps one bit. Fields never straddle a word. Without mutex groups the packed
@@ -25,26 +24,12 @@
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
+#include "lookahead/planner/search/state.hpp"
 
 namespace lookahead::planner {
 
 using StateId = std::uint32_t;
 inline constexpr StateId kNoState = 0xffffffffu;
-
-// Number of uint64_t words of a fact bitset for a task.
-inline std::size_t fact_words(const GroundTask& task) {
-  return (task.num_facts() + 63) / 64;
-}
-
-inline bool test_fact(const std::uint64_t* bits, FactId f) {
-  return (bits[f >> 6] >> (f & 63)) & 1u;
-}
-inline void set_fact(std::uint64_t* bits, FactId f) {
-  bits[f >> 6] |= std::uint64_t{1} << (f & 63);
-}
-inline void clear_fact(std::uint64_t* bits, FactId f) {
-  bits[f >> 6] &= ~(std::uint64_t{1} << (f & 63));
-}
 
 // The packed layout of a task's states (see the header comment).
 class StatePacker {

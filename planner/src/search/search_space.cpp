@@ -1,0 +1,83 @@
+#include "search_space.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace lookahead::planner::detail {
+
+std::int32_t checked_g(Cost g) {
+  if (g > std::numeric_limits<std::int32_t>::max() - 1)
+    throw std::overflow_error("search: path cost exceeds the 32-bit g range");
+  return static_cast<std::int32_t>(g);
+}
+
+SearchSpace::SearchSpace(const GroundTask& task)
+    : packer_(task),
+      registry_(packer_),
+      stride_(std::max<std::size_t>(packer_.fact_words(), 1)) {}
+
+std::pair<StateId, bool> SearchSpace::insert(StateView state) {
+  auto r = registry_.insert(state.bits());
+  if (r.second) nodes_.ensure(registry_.size());
+  return r;
+}
+
+void SearchSpace::stage_successors(const FactState& state, const std::vector<OperatorId>& ops,
+                                   const OperatorEffects& effects) {
+  batch_.resize(ops.size() * stride_);
+  registry_.clear_staged();
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    std::uint64_t* bits = batch_.data() + i * stride_;
+    std::copy_n(state.bits(), stride_, bits);
+    effects.apply(ops[i], bits);
+    registry_.stage(bits);
+  }
+}
+
+std::pair<StateId, bool> SearchSpace::insert_staged(std::size_t i) {
+  auto r = registry_.insert_staged(i);
+  if (r.second) nodes_.ensure(registry_.size());
+  return r;
+}
+
+void SearchSpace::set_parent(StateId id, StateId parent, OperatorId op, Cost g) {
+  SearchNode& n = nodes_[id];
+  n.g = checked_g(g);
+  n.parent = parent;
+  n.op = op;
+}
+
+void SearchSpace::open_initial(StateId id, Cost h) {
+  SearchNode& n = nodes_[id];
+  n.g = 0;
+  n.h = clamp_h(h);
+  set_status(id, NodeStatus::Open);
+}
+
+void SearchSpace::open(StateId id, StateId parent, OperatorId op, Cost g, Cost h) {
+  set_parent(id, parent, op, g);
+  nodes_[id].h = clamp_h(h);
+  set_status(id, NodeStatus::Open);
+}
+
+void SearchSpace::reopen(StateId id, StateId parent, OperatorId op, Cost g) {
+  set_parent(id, parent, op, g);
+  set_status(id, NodeStatus::Open);
+}
+
+void SearchSpace::update_parent(StateId id, StateId parent, OperatorId op, Cost g) {
+  set_parent(id, parent, op, g);
+}
+
+void SearchSpace::trace_path(StateId goal, const GroundTask& task, SearchResult& result) const {
+  result.plan.clear();
+  result.cost = 0;
+  for (StateId s = goal; nodes_[s].parent != kNoState; s = nodes_[s].parent) {
+    result.plan.push_back(nodes_[s].op);
+    result.cost += task.operators[nodes_[s].op].cost;
+  }
+  std::reverse(result.plan.begin(), result.plan.end());
+  result.status = SearchStatus::Solved;
+}
+
+}  // namespace lookahead::planner::detail
