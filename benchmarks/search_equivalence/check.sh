@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Checks that the search expands exactly the states it expanded when the baseline was recorded:
 # runs build/bin/search_equivalence on benchmarks/ipc (all 506 problems, every configuration,
-# deterministic expansion budgets) and compares its output with baseline.tsv line by line.
+# deterministic expansion budgets) and compares its output with baseline.tsv by compare.awk
+# (equal fields, except the evaluation counts and EHC plans that the search redesign lowered on
+# purpose). baseline.tsv was recorded from the search code before the redesign (commit 6c3606f).
 #   benchmarks/search_equivalence/check.sh [BUILD_DIR]        compare (exit 1 on a difference)
 #   RECORD=1 benchmarks/search_equivalence/check.sh [BUILD_DIR] write a new baseline
 set -euo pipefail
@@ -16,9 +18,7 @@ if [[ "${RECORD:-0}" == 1 ]]; then
   echo "recorded $(wc -l < "$out") runs in $here/baseline.tsv"
   exit 0
 fi
-if diff "$here/baseline.tsv" "$out"; then
-  echo "identical: $(wc -l < "$out") runs"
-else
+if ! awk -f "$here/compare.awk" "$here/baseline.tsv" "$out"; then
   echo "search behaviour differs from baseline.tsv (lines above: < baseline, > now)"
   exit 1
 fi

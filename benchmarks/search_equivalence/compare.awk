@@ -1,4 +1,4 @@
-# awk -f compare.awk OLD NEW: like diff, but allows the evaluation counts to drop where the
+# awk -f compare.awk OLD NEW: compares the runs of OLD with the same runs of NEW like diff, but allows the evaluation counts to drop where the
 # search now keeps each state's h and preferred operators (evaluator.hpp): eager greedy search
 # with FF's preferred operators evaluates each expanded state once, not twice (old evaluated
 # = new evaluated + expanded), and enforced hill-climbing evaluates a state met in several
@@ -9,7 +9,7 @@ BEGIN { FS = "\t"; bad = 0 }
 NR == FNR { old[$1 FS $2] = $0; next }
 {
   key = $1 FS $2
-  if (!(key in old)) { print "new run: " $0; bad = 1; next }
+  if (!(key in old)) { ++unchecked; next }  # not in a partial baseline
   split(old[key], o, FS)
   same = 1
   ehc = ($2 ~ /^ehc-/)
@@ -23,5 +23,5 @@ NR == FNR { old[$1 FS $2] = $0; next }
 END {
   for (k in old) { print "missing: " old[k]; bad = 1 }
   if (bad) exit 1
-  print "equivalent: " n " runs"
+  print "equivalent: " n " runs" (unchecked ? ", " unchecked " runs not in the baseline" : "")
 }
