@@ -64,8 +64,9 @@ class EagerSearch final : public SearchEngine {
     const Cost parent_g = node.g;
     for (std::size_t i = 0; i < ops_.size(); ++i) {
       ++ctx_.stats.generated;
-      const StateId child = space.insert_staged(i).first;
       const Cost g = parent_g + ctx_.effects.cost(ops_[i]);
+      if (ctx_.options.cost_bound && g >= *ctx_.options.cost_bound) continue;
+      const StateId child = space.insert_staged(i).first;
       const SearchNode& c = space.node(child);
       if (c.is_new()) {
         if (auto stop = ctx_.check_clock_limits(memory_bytes())) return stop;

@@ -87,6 +87,8 @@ std::unique_ptr<SearchEngine> make_engine(SearchContext& ctx) {
       return make_lazy_greedy_search(ctx);
     case SearchAlgorithm::EnforcedHillClimbing:
       return make_enforced_hill_climbing(ctx);
+    case SearchAlgorithm::LamaFirst:
+      return make_lama_first_search(ctx);
   }
   throw std::invalid_argument("search: unknown algorithm");
 }
@@ -104,12 +106,11 @@ SearchStatus run(SearchContext& ctx, SearchEngine& engine) {
 
 }  // namespace detail
 
-SearchResult search(const GroundTask& task, const SearchOptions& options) {
+namespace {
+
+// One search, without anytime improvement.
+SearchResult search_once(const GroundTask& task, const SearchOptions& options) {
   SearchResult result;
-  if (task.operators.size() >= detail::SearchNode::kNoOp)
-    throw std::length_error("search: too many operators for 30-bit operator ids");
-  if (options.algorithm == SearchAlgorithm::WeightedAStar && !(options.weight >= 1.0))
-    throw std::invalid_argument("search: weighted A* needs a weight >= 1");
   const auto start = std::chrono::steady_clock::now();
   try {
     detail::SearchContext ctx(task, options, result);
@@ -130,6 +131,67 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
   return result;
 }
 
+void add_statistics(SearchStatistics& total, const SearchStatistics& s) {
+  total.expanded += s.expanded;
+  total.generated += s.generated;
+  total.evaluated += s.evaluated;
+  total.reopened += s.reopened;
+  total.registered_states += s.registered_states;
+}
+
+// Records a plan that improves on the result's: into plans, and to the observer.
+void record_plan(SearchResult& result, const SearchOptions& options) {
+  result.plans.push_back(FoundPlan{result.plan, result.cost});
+  if (options.observer && options.observer->on_plan_found)
+    options.observer->on_plan_found(result.plan, result.cost);
+}
+
+// Restarting weighted A* with FF, weights 5, 3, 2, 1, each bounded by the best cost so far.
+// A plan moves on to the next weight (weight 1 repeats); an exhausted bounded space does too
+// (with weight 1 that proves the best plan optimal, and the search ends); a limit ends it.
+void improve(const GroundTask& task, const SearchOptions& options, SearchResult& result,
+             std::chrono::steady_clock::time_point start) {
+  for (const double weight : {5.0, 3.0, 2.0, 1.0}) {
+    while (true) {
+      SearchOptions o = options;
+      o.anytime = false;
+      o.algorithm = weight == 1.0 ? SearchAlgorithm::AStar : SearchAlgorithm::WeightedAStar;
+      o.heuristic = HeuristicKind::FF;
+      o.weight = weight;
+      o.cost_bound = result.cost;
+      if (options.time_limit) {
+        o.time_limit = *options.time_limit - (std::chrono::steady_clock::now() - start);
+        if (o.time_limit->count() <= 0) return;
+      }
+      const SearchResult r = search_once(task, o);
+      add_statistics(result.statistics, r.statistics);
+      if (r.status == SearchStatus::OutOfTime || r.status == SearchStatus::OutOfMemory) return;
+      if (r.status != SearchStatus::Solved || r.cost >= result.cost) break;
+      result.plan = r.plan;
+      result.cost = r.cost;
+      record_plan(result, options);
+      if (weight != 1.0) break;
+    }
+  }
+}
+
+}  // namespace
+
+SearchResult search(const GroundTask& task, const SearchOptions& options) {
+  if (task.operators.size() >= detail::SearchNode::kNoOp)
+    throw std::length_error("search: too many operators for 30-bit operator ids");
+  if (options.algorithm == SearchAlgorithm::WeightedAStar && !(options.weight >= 1.0))
+    throw std::invalid_argument("search: weighted A* needs a weight >= 1");
+  const auto start = std::chrono::steady_clock::now();
+  SearchResult result = search_once(task, options);
+  if (!options.anytime || result.status != SearchStatus::Solved) return result;
+  record_plan(result, options);
+  improve(task, options, result, start);
+  result.statistics.search_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
 namespace {
 constexpr AlgorithmInfo kAlgorithms[] = {
     {SearchAlgorithm::BreadthFirst, "bfs", "breadth-first search, goal test at generation"},
@@ -140,6 +202,8 @@ constexpr AlgorithmInfo kAlgorithms[] = {
     {SearchAlgorithm::WeightedAStar, "wastar", "weighted A* (f = g + w * h, --weight)"},
     {SearchAlgorithm::EnforcedHillClimbing, "ehc",
      "enforced hill-climbing (FF's search; incomplete)"},
+    {SearchAlgorithm::LamaFirst, "lama-first",
+     "LAMA's first iteration: lazy greedy on FF and landmark count with preferred operators"},
 };
 constexpr HeuristicInfo kHeuristics[] = {
     {HeuristicKind::Blind, "blind", "0 in goal states, else the cheapest action cost"},
@@ -153,6 +217,20 @@ constexpr HeuristicInfo kHeuristics[] = {
 
 std::span<const AlgorithmInfo> search_algorithms() { return kAlgorithms; }
 std::span<const HeuristicInfo> heuristics() { return kHeuristics; }
+
+constexpr std::string_view kConfigurations[] = {"lama-first", "lama"};
+
+std::span<const std::string_view> configuration_names() { return kConfigurations; }
+
+std::optional<SearchOptions> named_configuration(std::string_view alias) {
+  if (alias != "lama-first" && alias != "lama") return std::nullopt;
+  SearchOptions o;
+  o.algorithm = SearchAlgorithm::LamaFirst;
+  o.heuristic = HeuristicKind::FF;
+  o.preferred_operators = true;
+  o.anytime = alias == "lama";
+  return o;
+}
 
 std::optional<SearchAlgorithm> parse_search_algorithm(const std::string& name) {
   for (const auto& a : kAlgorithms)

@@ -377,7 +377,7 @@ TEST(Search, AlgorithmAndHeuristicListsNameEveryOptionOnce) {
     EXPECT_FALSE(a.description.empty()) << a.name;
     EXPECT_TRUE(names.insert(a.name).second) << a.name;
   }
-  EXPECT_EQ(names.size(), 6u);
+  EXPECT_EQ(names.size(), 7u);
   names.clear();
   for (const HeuristicInfo& h : heuristics()) {
     EXPECT_EQ(parse_heuristic(std::string(h.name)), h.kind);

@@ -21,7 +21,15 @@
 
 namespace lookahead::planner {
 
-enum class SearchAlgorithm { BreadthFirst, AStar, EagerGreedy, LazyGreedy, WeightedAStar, EnforcedHillClimbing };
+enum class SearchAlgorithm {
+  BreadthFirst,
+  AStar,
+  EagerGreedy,
+  LazyGreedy,
+  WeightedAStar,
+  EnforcedHillClimbing,
+  LamaFirst,  // LAMA's first iteration: lazy greedy on FF and landmark count (heuristic ignored)
+};
 enum class HeuristicKind { Blind, GoalCount, HMax, HAdd, FF, LmCut };
 
 enum class SearchStatus {
@@ -49,6 +57,8 @@ struct SearchObserver {
   std::function<void(Cost f, std::uint64_t expanded)> on_new_f_layer;
   // Every ~1 s of search: expansions so far and rate.
   std::function<void(std::uint64_t expanded, double expansions_per_second)> on_progress;
+  // Anytime search: each plan as it is found, each cheaper than the one before.
+  std::function<void(const std::vector<OperatorId>& plan, Cost cost)> on_plan_found;
 };
 
 struct SearchOptions {
@@ -66,14 +76,26 @@ struct SearchOptions {
   // Deterministic budget: the search stops with OutOfTime before expanding state number
   // max_expansions + 1. Unlike a time limit, runs under it repeat exactly (benchmarks use it).
   std::optional<std::uint64_t> max_expansions;
+  // Eager searches: successors with path cost >= the bound are not generated.
+  std::optional<Cost> cost_bound;
+  // Anytime plan improvement (LAMA): after the first plan, restarting weighted A* with FF and
+  // weights 5, 3, 2, 1, each bounded by the best cost so far, until the time limit (or until
+  // A* with weight 1 exhausts its bounded space, which proves the last plan optimal).
+  bool anytime = false;
   const SearchObserver* observer = nullptr;
+};
+
+struct FoundPlan {
+  std::vector<OperatorId> plan;
+  Cost cost = 0;
 };
 
 struct SearchResult {
   SearchStatus status = SearchStatus::Unsolvable;
-  std::vector<OperatorId> plan;
+  std::vector<OperatorId> plan;  // the best plan found
   Cost cost = 0;
-  SearchStatistics statistics;
+  SearchStatistics statistics;  // summed over all iterations of an anytime search
+  std::vector<FoundPlan> plans;  // anytime search: every plan found, strictly improving
 };
 
 SearchResult search(const GroundTask& task, const SearchOptions& options);
@@ -92,6 +114,11 @@ struct HeuristicInfo {
 // Every algorithm and heuristic, in the order a help text lists them.
 std::span<const AlgorithmInfo> search_algorithms();
 std::span<const HeuristicInfo> heuristics();
+
+// Named configurations as Fast Downward's aliases: "lama-first" (LAMA's first iteration) and
+// "lama" (the same, then anytime improvement). Other options keep their defaults.
+std::optional<SearchOptions> named_configuration(std::string_view alias);
+std::span<const std::string_view> configuration_names();
 std::optional<SearchAlgorithm> parse_search_algorithm(const std::string& name);
 std::optional<HeuristicKind> parse_heuristic(const std::string& name);
 std::string to_string(SearchAlgorithm algorithm);

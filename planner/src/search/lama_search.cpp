@@ -1,0 +1,191 @@
+// LAMA's first iteration (Richter and Westphal 2010; Fast Downward's lama-first): lazy greedy
+// best-first search with two heuristics, FF and landmark count, each with a regular and a
+// preferred-operator open list of (parent, operator) pairs keyed by the parent's value. The
+// four lists alternate (Fast Downward's rule); every new best value of either heuristic
+// boosts both preferred lists by 1000 picks. An operator is preferred when either heuristic
+// prefers it. FF sees every action cost plus one, so zero-cost actions do not flatten it; the
+// landmark count is path-dependent (landmark_count.hpp): a state's accepted landmarks come
+// from the parent that first reached it. The goal test is at expansion, no reopening.
+
+#include <algorithm>
+
+#include "landmark_count.hpp"
+#include "landmark_graph.hpp"
+#include "open_list.hpp"
+#include "preferred_marks.hpp"
+#include "search_engine.hpp"
+
+namespace lookahead::planner::detail {
+
+namespace {
+
+constexpr std::int64_t kBoost = 1000;
+struct Pending {
+  StateId parent;
+  OperatorId op;
+};
+
+GroundTask plus_one_costs(const GroundTask& task) {
+  GroundTask t = task;
+  for (GroundOperator& op : t.operators) op.cost += 1;
+  return t;
+}
+
+// The four lists: FF, FF preferred, landmarks, landmarks preferred.
+class LamaOpenLists {
+ public:
+  void push(Cost ff_key, Cost lm_key, bool preferred, const Pending& p) {
+    lists_[0].push(ff_key, 0, p);
+    lists_[2].push(lm_key, 0, p);
+    if (preferred) {
+      lists_[1].push(ff_key, 0, p);
+      lists_[3].push(lm_key, 0, p);
+    }
+  }
+  bool empty() const {
+    return std::all_of(std::begin(lists_), std::end(lists_), [](const auto& l) { return l.empty(); });
+  }
+  void boost_preferred() {
+    rule_.boost(1, kBoost);
+    rule_.boost(3, kBoost);
+  }
+  Pending pop() { return lists_[rule_.pick([this](std::size_t i) { return !lists_[i].empty(); })].pop(); }
+  std::size_t memory_bytes() const {
+    std::size_t b = 0;
+    for (const auto& l : lists_) b += l.memory_bytes();
+    return b;
+  }
+
+ private:
+  BucketOpenList<Pending> lists_[4];
+  AlternationRule<4> rule_;
+};
+
+class LamaFirstSearch final : public SearchEngine {
+ public:
+  explicit LamaFirstSearch(SearchContext& ctx)
+      : SearchEngine(ctx),
+        plus_one_(plus_one_costs(ctx.task)),
+        ff_(make_heuristic(HeuristicKind::FF, plus_one_)),
+        graph_(ctx.task),
+        landmarks_(ctx.task, graph_),
+        state_(ctx.space.make_state()),
+        succ_(ctx.space.make_state()),
+        marks_(ctx.task.operators.size()) {}
+
+  std::optional<SearchStatus> initialize() override {
+    const StateId id = ctx_.start(state_, nullptr)->id;
+    ensure(id);
+    landmarks_.initial_accepted(state_, accepted(id));
+    if (!evaluate(id, state_)) {
+      ctx_.stats.initial_h = -1;
+      return SearchStatus::Unsolvable;
+    }
+    ctx_.stats.initial_h = ff_h_[id];
+    ctx_.report_h(ff_h_[id]);
+    ctx_.space.open_initial(id, ff_h_[id]);
+    current_ = id;
+    best_ff_ = ff_h_[id];
+    best_lm_ = lm_h_[id];
+    return std::nullopt;
+  }
+
+  std::optional<SearchStatus> step() override {
+    if (ctx_.goal(state_)) return ctx_.solved(current_);
+    expand();
+    if (!fetch_next()) return SearchStatus::Unsolvable;
+    return std::nullopt;
+  }
+
+  std::size_t memory_bytes() const override {
+    return open_.memory_bytes() + accepted_.capacity() * sizeof(std::uint64_t) +
+           ff_h_.memory_bytes() + lm_h_.memory_bytes();
+  }
+
+ private:
+  std::uint64_t* accepted(StateId id) { return accepted_.data() + std::size_t{id} * words(); }
+  std::size_t words() const { return landmarks_.words(); }
+  void ensure(StateId id) {
+    if (accepted_.size() < (std::size_t{id} + 1) * words())
+      accepted_.resize(std::max(accepted_.size() * 2, (std::size_t{id} + 1) * words()), 0);
+    ff_h_.ensure(std::size_t{id} + 1);
+    lm_h_.ensure(std::size_t{id} + 1);
+  }
+
+  // Both heuristics for `id` (its accepted set must be set); false for a dead end.
+  bool evaluate(StateId id, StateView state) {
+    ++ctx_.stats.evaluated;
+    ff_preferred_.clear();
+    const Cost ff = ff_->evaluate(state.bits(), &ff_preferred_);
+    const Cost lm = ff == kDeadEnd ? kDeadEnd : landmarks_.value(accepted(id), state);
+    ff_h_[id] = ff;
+    lm_h_[id] = lm;
+    return ff != kDeadEnd && lm != kDeadEnd;
+  }
+
+  void expand() {
+    ctx_.space.close(current_);
+    ++ctx_.stats.expanded;
+    ops_.clear();
+    ctx_.successors.applicable(state_.bits(), ops_);
+    preferred_ = ff_preferred_;
+    landmarks_.preferred(accepted(current_), state_, ops_, preferred_);
+    marks_.assign(preferred_);
+    for (OperatorId op : ops_)
+      open_.push(ff_h_[current_], lm_h_[current_], marks_.contains(op), Pending{current_, op});
+  }
+
+  bool fetch_next() {
+    SearchSpace& space = ctx_.space;
+    while (!open_.empty()) {
+      const Pending p = open_.pop();
+      space.unpack(p.parent, succ_);
+      ctx_.effects.apply(p.op, succ_.bits());
+      ++ctx_.stats.generated;
+      const StateId id = space.insert(succ_).first;
+      if (!space.node(id).is_new()) continue;
+      ensure(id);
+      landmarks_.child_accepted(accepted(p.parent), succ_, accepted(id));
+      if (!evaluate(id, succ_)) {
+        space.mark_dead_end(id);
+        continue;
+      }
+      space.open(id, p.parent, p.op, Cost{space.node(p.parent).g} + ctx_.effects.cost(p.op),
+                 ff_h_[id]);
+      progress(id);
+      current_ = id;
+      std::swap(state_, succ_);
+      return true;
+    }
+    return false;
+  }
+
+  void progress(StateId id) {
+    bool better = false;
+    if (ff_h_[id] < best_ff_) best_ff_ = ff_h_[id], better = true;
+    if (lm_h_[id] < best_lm_) best_lm_ = lm_h_[id], better = true;
+    if (better) open_.boost_preferred();
+    ctx_.report_h(ff_h_[id]);
+  }
+
+  GroundTask plus_one_;
+  std::unique_ptr<Heuristic> ff_;
+  LandmarkGraph graph_;
+  LandmarkCount landmarks_;
+  LamaOpenLists open_;
+  FactState state_, succ_;
+  std::vector<OperatorId> ops_, ff_preferred_, preferred_;
+  PreferredMarks marks_;
+  std::vector<std::uint64_t> accepted_;  // words() per state id
+  PerStateData<Cost> ff_h_, lm_h_;
+  StateId current_ = kNoState;
+  Cost best_ff_ = kDeadEnd, best_lm_ = kDeadEnd;
+};
+
+}  // namespace
+
+std::unique_ptr<SearchEngine> make_lama_first_search(SearchContext& ctx) {
+  return std::make_unique<LamaFirstSearch>(ctx);
+}
+
+}  // namespace lookahead::planner::detail

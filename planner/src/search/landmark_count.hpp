@@ -1,0 +1,48 @@
+#pragma once
+// The landmark-count heuristic (LAMA, Richter and Westphal 2010), path-dependent: each state
+// carries the set of *accepted* landmarks of the path that reached it. A landmark is
+// accepted in a state when it was accepted in the parent, or it is true in the state and all
+// its greedy-necessary parents were accepted in the parent. An accepted landmark is
+// *required again* when it is false in the state and it is a goal or ordered greedy-
+// necessarily before a landmark that is not accepted. h = number of landmarks not accepted
+// plus number required again; a dead end when one of them has no achiever. Preferred
+// operators: the applicable operators that achieve a landmark that is not accepted but has
+// all parents accepted, or one that is required again.
+
+#include <cstdint>
+#include <vector>
+
+#include "landmark_graph.hpp"
+#include "lookahead/planner/search/heuristic.hpp"
+#include "lookahead/planner/search/state.hpp"
+
+namespace lookahead::planner::detail {
+
+class LandmarkCount {
+ public:
+  LandmarkCount(const GroundTask& task, const LandmarkGraph& graph);
+
+  // Words of one accepted set.
+  std::size_t words() const { return words_; }
+  void initial_accepted(StateView state, std::uint64_t* accepted) const;
+  void child_accepted(const std::uint64_t* parent, StateView child, std::uint64_t* out) const;
+  // h for a state with this accepted set; kDeadEnd when a needed landmark has no achiever.
+  Cost value(const std::uint64_t* accepted, StateView state) const;
+  // Appends the preferred operators among `applicable`.
+  void preferred(const std::uint64_t* accepted, StateView state,
+                 const std::vector<OperatorId>& applicable, std::vector<OperatorId>& out) const;
+
+ private:
+  bool holds(std::uint32_t lm, StateView state) const;
+  bool is_accepted(const std::uint64_t* accepted, std::uint32_t lm) const {
+    return (accepted[lm >> 6] >> (lm & 63)) & 1u;
+  }
+  bool required_again(const std::uint64_t* accepted, std::uint32_t lm, StateView state) const;
+  bool parents_accepted(const std::uint64_t* accepted, std::uint32_t lm) const;
+
+  const LandmarkGraph& graph_;
+  std::size_t words_;
+  std::vector<std::vector<std::uint32_t>> achieves_;  // operator -> landmarks it adds a fact of
+};
+
+}  // namespace lookahead::planner::detail

@@ -1,0 +1,140 @@
+#include "landmark_graph.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace lookahead::planner::detail {
+
+LandmarkGraph::LandmarkGraph(const GroundTask& task)
+    : task_(task),
+      simple_of_(task.num_facts(), -1),
+      adders_(task.num_facts()),
+      pre_of_(task.num_facts()),
+      group_of_(task.num_facts(), -1) {
+  for (OperatorId o = 0; o < task.operators.size(); ++o) {
+    for (FactId f : task.operators[o].add_effects) adders_[f].push_back(o);
+    for (FactId f : task.operators[o].preconditions) pre_of_[f].push_back(o);
+  }
+  for (std::size_t g = 0; g < task.mutex_groups.size(); ++g)
+    for (FactId f : task.mutex_groups[g]) group_of_[f] = static_cast<std::int64_t>(g);
+  std::vector<std::uint32_t> queue;
+  for (FactId f : task.goal) landmarks_[add({f}, queue)].goal = true;
+  for (std::size_t next = 0; next < queue.size(); ++next) back_chain(queue[next], queue);
+}
+
+std::size_t LandmarkGraph::num_orderings() const {
+  std::size_t n = 0;
+  for (const Landmark& lm : landmarks_) n += lm.parents.size();
+  return n;
+}
+
+std::int64_t LandmarkGraph::simple_landmark(FactId f) const { return simple_of_[f]; }
+
+// The landmark with exactly these facts, created (and queued for back-chaining) when new.
+std::uint32_t LandmarkGraph::add(std::vector<FactId> facts, std::vector<std::uint32_t>& queue) {
+  std::sort(facts.begin(), facts.end());
+  if (facts.size() == 1 && simple_of_[facts[0]] >= 0)
+    return static_cast<std::uint32_t>(simple_of_[facts[0]]);
+  for (std::uint32_t i = 0; i < landmarks_.size(); ++i)
+    if (landmarks_[i].facts == facts) return i;
+  const auto id = static_cast<std::uint32_t>(landmarks_.size());
+  Landmark lm;
+  lm.facts = facts;
+  for (FactId f : facts) {
+    if (std::binary_search(task_.initial_state.begin(), task_.initial_state.end(), f))
+      lm.initially_true = true;
+    lm.achievers.insert(lm.achievers.end(), adders_[f].begin(), adders_[f].end());
+  }
+  std::sort(lm.achievers.begin(), lm.achievers.end());
+  lm.achievers.erase(std::unique(lm.achievers.begin(), lm.achievers.end()), lm.achievers.end());
+  if (facts.size() == 1) simple_of_[facts[0]] = id;
+  landmarks_.push_back(std::move(lm));
+  queue.push_back(id);
+  return id;
+}
+
+void LandmarkGraph::order(std::uint32_t before, std::uint32_t after) {
+  if (before == after) return;
+  auto& parents = landmarks_[after].parents;
+  if (std::find(parents.begin(), parents.end(), before) != parents.end()) return;
+  parents.push_back(before);
+  landmarks_[before].children.push_back(after);
+}
+
+void LandmarkGraph::reachable_without(const Landmark& lm, std::vector<char>& reached) const {
+  const std::size_t n = task_.operators.size();
+  std::vector<char> excluded(n, 0);
+  for (OperatorId o : lm.achievers) excluded[o] = 1;
+  std::vector<std::uint32_t> unsatisfied(n);
+  std::vector<FactId> stack;
+  reached.assign(task_.num_facts(), 0);
+  auto reach = [&](FactId f) {
+    if (!reached[f]) {
+      reached[f] = 1;
+      stack.push_back(f);
+    }
+  };
+  auto fire = [&](OperatorId o) {
+    for (FactId f : task_.operators[o].add_effects) reach(f);
+  };
+  for (OperatorId o = 0; o < n; ++o) {
+    unsatisfied[o] = static_cast<std::uint32_t>(task_.operators[o].preconditions.size());
+    if (unsatisfied[o] == 0 && !excluded[o]) fire(o);
+  }
+  for (FactId f : task_.initial_state) reach(f);
+  while (!stack.empty()) {
+    const FactId f = stack.back();
+    stack.pop_back();
+    for (OperatorId o : pre_of_[f])
+      if (--unsatisfied[o] == 0 && !excluded[o]) fire(o);
+  }
+}
+
+// Finds the first achievers of landmark `id` and the landmarks they share.
+void LandmarkGraph::back_chain(std::uint32_t id, std::vector<std::uint32_t>& queue) {
+  if (landmarks_[id].initially_true) return;
+  std::vector<char> reached;
+  reachable_without(landmarks_[id], reached);
+  std::vector<OperatorId> first;
+  for (OperatorId o : landmarks_[id].achievers) {
+    const auto& pre = task_.operators[o].preconditions;
+    if (std::all_of(pre.begin(), pre.end(), [&](FactId f) { return reached[f] != 0; }))
+      first.push_back(o);
+  }
+  landmarks_[id].first_achievers = first;
+  if (first.empty()) return;  // unreachable: the heuristic reports a dead end
+  // Preconditions shared by every first achiever: simple landmarks.
+  std::map<FactId, std::size_t> count;
+  // Per mutex group, the preconditions of the first achievers in it, and how many achievers
+  // have one.
+  std::map<std::int64_t, std::pair<std::vector<FactId>, std::size_t>> groups;
+  for (OperatorId o : first) {
+    std::map<std::int64_t, bool> seen;
+    for (FactId f : task_.operators[o].preconditions) {
+      ++count[f];
+      const std::int64_t g = group_of_[f];
+      if (g < 0) continue;
+      auto& entry = groups[g];
+      entry.first.push_back(f);
+      if (!seen[g]) ++entry.second;
+      seen[g] = true;
+    }
+  }
+  std::vector<FactId> shared;
+  for (const auto& [f, c] : count)
+    if (c == first.size()) shared.push_back(f);
+  for (FactId f : shared) order(add({f}, queue), id);
+  for (auto& [g, entry] : groups) {
+    if (entry.second != first.size()) continue;
+    std::vector<FactId> facts = entry.first;
+    std::sort(facts.begin(), facts.end());
+    facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
+    if (facts.size() < 2 || facts.size() > kMaxDisjunction) continue;
+    // A disjunction containing a simple landmark says nothing new.
+    if (std::any_of(facts.begin(), facts.end(), [&](FactId f) { return simple_of_[f] >= 0; }))
+      continue;
+    order(add(facts, queue), id);
+  }
+}
+
+}  // namespace lookahead::planner::detail

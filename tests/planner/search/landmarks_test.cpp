@@ -1,0 +1,183 @@
+// Landmark generation (RHW back-chaining with disjunctive landmarks and greedy-necessary
+// orderings), the path-dependent landmark count, LAMA's first iteration and anytime search.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "../../../planner/src/search/landmark_count.hpp"
+#include "../../../planner/src/search/landmark_graph.hpp"
+#include "lookahead/planner/search.hpp"
+#include "task_builder.hpp"
+
+namespace lookahead::planner {
+namespace {
+
+using detail::LandmarkCount;
+using detail::LandmarkGraph;
+using testing::TaskBuilder;
+
+// The landmark with exactly these facts, or -1.
+std::int64_t find(const LandmarkGraph& g, const GroundTask& t, std::vector<std::string> names) {
+  std::vector<FactId> facts;
+  for (const auto& n : names)
+    facts.push_back(static_cast<FactId>(
+        std::find(t.fact_names.begin(), t.fact_names.end(), n) - t.fact_names.begin()));
+  std::sort(facts.begin(), facts.end());
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g.landmarks()[i].facts == facts) return static_cast<std::int64_t>(i);
+  return -1;
+}
+
+bool ordered(const LandmarkGraph& g, std::int64_t before, std::int64_t after) {
+  const auto& p = g.landmarks()[static_cast<std::size_t>(after)].parents;
+  return std::find(p.begin(), p.end(), before) != p.end();
+}
+
+TEST(Landmarks, ChainGivesEveryStepWithGreedyNecessaryOrderings) {
+  // a -> b -> c, plus a side fact d that only one of two achievers of c needs: not a landmark.
+  const GroundTask t = TaskBuilder()
+                           .op("ab", {"a"}, {"b"}, {"a"})
+                           .op("bc", {"b"}, {"c"}, {})
+                           .op("dc", {"b", "d"}, {"c"}, {})
+                           .op("get-d", {"a"}, {"d"}, {})
+                           .init({"a"})
+                           .goal({"c"})
+                           .build();
+  const LandmarkGraph g(t);
+  const auto a = find(g, t, {"a"}), b = find(g, t, {"b"}), c = find(g, t, {"c"});
+  ASSERT_GE(a, 0);
+  ASSERT_GE(b, 0);
+  ASSERT_GE(c, 0);
+  EXPECT_EQ(find(g, t, {"d"}), -1);
+  EXPECT_EQ(g.size(), 3u);
+  EXPECT_TRUE(g.landmarks()[static_cast<std::size_t>(c)].goal);
+  EXPECT_TRUE(g.landmarks()[static_cast<std::size_t>(a)].initially_true);
+  EXPECT_TRUE(ordered(g, b, c));
+  EXPECT_TRUE(ordered(g, a, b));
+  EXPECT_EQ(g.num_orderings(), 2u);
+}
+
+TEST(Landmarks, MutexGroupGivesADisjunctiveLandmark) {
+  // The robot must be at x or at y to deliver; neither alone is a landmark, the disjunction
+  // is, and "at-z" (where both moves start) is ordered before it.
+  const GroundTask t = TaskBuilder()
+                           .op("go-x", {"at-z"}, {"at-x"}, {"at-z"})
+                           .op("go-y", {"at-z"}, {"at-y"}, {"at-z"})
+                           .op("deliver-x", {"at-x"}, {"done"}, {})
+                           .op("deliver-y", {"at-y"}, {"done"}, {})
+                           .mutex({"at-x", "at-y", "at-z"})
+                           .init({"at-z"})
+                           .goal({"done"})
+                           .build();
+  const LandmarkGraph g(t);
+  const auto done = find(g, t, {"done"}), xy = find(g, t, {"at-x", "at-y"});
+  const auto z = find(g, t, {"at-z"});
+  ASSERT_GE(xy, 0);
+  ASSERT_GE(z, 0);
+  EXPECT_TRUE(g.landmarks()[static_cast<std::size_t>(xy)].disjunctive());
+  EXPECT_EQ(find(g, t, {"at-x"}), -1);
+  EXPECT_EQ(find(g, t, {"at-y"}), -1);
+  EXPECT_TRUE(ordered(g, xy, done));
+  EXPECT_TRUE(ordered(g, z, xy));
+  // Without the mutex group there is no disjunctive landmark.
+  GroundTask plain = t;
+  plain.mutex_groups.clear();
+  EXPECT_EQ(find(LandmarkGraph(plain), plain, {"at-x", "at-y"}), -1);
+}
+
+TEST(Landmarks, CountAlongAPathAcceptsAndRequiresAgain) {
+  // Goal {a, c}; reaching b deletes a, so a becomes required again until "restore".
+  const GroundTask t = TaskBuilder()
+                           .op("ab", {"a"}, {"b"}, {"a"})
+                           .op("bc", {"b"}, {"c"}, {})
+                           .op("restore", {"c"}, {"a"}, {})
+                           .init({"a"})
+                           .goal({"a", "c"})
+                           .build();
+  const LandmarkGraph g(t);
+  ASSERT_EQ(g.size(), 3u);  // a, b, c
+  const LandmarkCount count(t, g);
+  FactState s = FactState::initial(t);
+  std::vector<std::uint64_t> acc(count.words()), next(count.words());
+  count.initial_accepted(s, acc.data());
+  EXPECT_EQ(count.value(acc.data(), s), 2);  // b and c not accepted
+  const std::vector<std::pair<OperatorId, Cost>> path = {{0, 2}, {1, 1}, {2, 0}};
+  for (const auto& [op, expected] : path) {
+    FactState succ = s;
+    for (FactId f : t.operators[op].delete_effects) succ.clear(f);
+    for (FactId f : t.operators[op].add_effects) succ.set(f);
+    count.child_accepted(acc.data(), succ, next.data());
+    EXPECT_EQ(count.value(next.data(), succ), expected) << t.operators[op].name;
+    s = succ;
+    acc = next;
+  }
+  // Preferred operators in the initial state: "ab" achieves b, whose parent a is accepted.
+  std::vector<std::uint64_t> init(count.words());
+  count.initial_accepted(FactState::initial(t), init.data());
+  std::vector<OperatorId> preferred;
+  count.preferred(init.data(), FactState::initial(t), {0}, preferred);
+  EXPECT_EQ(preferred, std::vector<OperatorId>{0});
+}
+
+TEST(Landmarks, LamaFirstSolvesAndDetectsUnsolvable) {
+  const GroundTask t = TaskBuilder()
+                           .op("go-x", {"at-z"}, {"at-x"}, {"at-z"})
+                           .op("go-y", {"at-z"}, {"at-y"}, {"at-z"})
+                           .op("deliver-x", {"at-x"}, {"done"}, {}, 0)
+                           .op("deliver-y", {"at-y"}, {"done"}, {})
+                           .mutex({"at-x", "at-y", "at-z"})
+                           .init({"at-z"})
+                           .goal({"done"})
+                           .build();
+  const SearchOptions o = *named_configuration("lama-first");
+  const SearchResult r = search(t, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(testing::plan_cost(t, r.plan), r.cost);
+  GroundTask dead = t;
+  dead.goal.push_back(dead.goal[0] == 0 ? 1 : 0);  // at-z and done together: never
+  std::sort(dead.goal.begin(), dead.goal.end());
+  EXPECT_NE(search(dead, o).status, SearchStatus::Solved);
+  EXPECT_FALSE(named_configuration("lama-last"));
+}
+
+TEST(Anytime, PlansStrictlyImproveAndAreValid) {
+  // The expensive direct action comes first in operator order, so the greedy first plan takes
+  // it; weighted A* then finds the three-step route, and A* with weight 1 proves it optimal.
+  const GroundTask t = TaskBuilder()
+                           .op("direct", {"s"}, {"g"}, {"s"}, 10)
+                           .op("s-m1", {"s"}, {"m1"}, {"s"}, 1)
+                           .op("m1-m2", {"m1"}, {"m2"}, {"m1"}, 1)
+                           .op("m2-g", {"m2"}, {"g"}, {"m2"}, 1)
+                           .init({"s"})
+                           .goal({"g"})
+                           .build();
+  SearchOptions o = *named_configuration("lama");
+  o.algorithm = SearchAlgorithm::LazyGreedy;  // a greedy first plan, then improvement
+  o.preferred_operators = false;
+  o.type_exploration = false;
+  std::vector<Cost> seen;
+  SearchObserver observer;
+  observer.on_plan_found = [&](const std::vector<OperatorId>& plan, Cost cost) {
+    EXPECT_EQ(testing::plan_cost(t, plan), cost);
+    seen.push_back(cost);
+  };
+  o.observer = &observer;
+  const SearchResult r = search(t, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  ASSERT_GE(r.plans.size(), 2u);
+  for (std::size_t i = 0; i < r.plans.size(); ++i) {
+    EXPECT_EQ(testing::plan_cost(t, r.plans[i].plan), r.plans[i].cost) << i;
+    if (i > 0) {
+      EXPECT_LT(r.plans[i].cost, r.plans[i - 1].cost) << i;
+    }
+  }
+  EXPECT_EQ(r.plans.front().cost, 10);
+  EXPECT_EQ(r.cost, 3);
+  EXPECT_EQ(r.plan, r.plans.back().plan);
+  EXPECT_EQ(seen.size(), r.plans.size());
+}
+
+}  // namespace
+}  // namespace lookahead::planner
