@@ -38,6 +38,8 @@ struct Config {
   // Expansions at scale 1: eager searches on wide tasks evaluate thousands of states per
   // expansion, so they get fewer.
   std::uint64_t budget;
+  bool anytime = false;
+  bool on_request = false;  // only with --configs (not part of the equivalence check)
 };
 
 // Every algorithm, every heuristic, and the option switches that change the search.
@@ -56,6 +58,8 @@ constexpr Config kConfigs[] = {
     {"ehc-ff", SearchAlgorithm::EnforcedHillClimbing, HeuristicKind::FF, true, false, 50},
     {"ehc-hadd-nopref", SearchAlgorithm::EnforcedHillClimbing, HeuristicKind::HAdd, false, false,
      20},
+    {"lama-first", SearchAlgorithm::LamaFirst, HeuristicKind::FF, true, false, 500, false, true},
+    {"lama", SearchAlgorithm::LamaFirst, HeuristicKind::FF, true, false, 500, true, true},
 };
 
 std::vector<std::string> split(const std::string& text) {
@@ -95,13 +99,19 @@ void run_problem(const std::string& label, const GroundTask& task,
     options.heuristic = c->heuristic;
     options.preferred_operators = c->preferred_operators;
     options.type_exploration = c->type_exploration;
-    options.max_expansions = c->budget * scale;
+    options.max_expansions = c->budget * scale;  // per iteration of an anytime search
+    options.anytime = c->anytime;
     const SearchResult r = search(task, options);
     const SearchStatistics& s = r.statistics;
     std::cout << label << '\t' << c->name << '\t' << to_string(r.status) << '\t' << s.expanded
               << '\t' << s.generated << '\t' << s.evaluated << '\t' << s.reopened << '\t'
               << s.initial_h << '\t' << r.cost << '\t' << r.plan.size() << '\t' << std::hex
-              << plan_hash(r.plan) << std::dec << '\n';
+              << plan_hash(r.plan) << std::dec;
+    if (c->anytime) {
+      std::cout << "\tplans";
+      for (const FoundPlan& p : r.plans) std::cout << ' ' << p.cost;
+    }
+    std::cout << '\n';
   }
   std::cout.flush();
 }
@@ -127,7 +137,7 @@ int main(int argc, char** argv) {
   }
   std::vector<const Config*> configs;
   for (const Config& c : kConfigs)
-    if (wanted_configs.empty() ||
+    if ((wanted_configs.empty() && !c.on_request) ||
         std::find(wanted_configs.begin(), wanted_configs.end(), c.name) != wanted_configs.end())
       configs.push_back(&c);
   const fs::path root = positional[0];

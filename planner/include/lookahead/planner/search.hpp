@@ -6,6 +6,11 @@
 //   options.heuristic = HeuristicKind::LmCut;
 //   SearchResult result = search(task, options);
 //
+// Or a configuration by the name users know from Fast Downward:
+//
+//   SearchOptions lama = *named_configuration("lama");  // LAMA-first, then anytime
+//   lama.time_limit = std::chrono::seconds(300);
+//
 // Search owns its state registry, per-state data and open lists; nothing outlives the call.
 
 #include <chrono>
