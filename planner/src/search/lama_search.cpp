@@ -161,9 +161,9 @@ class LamaFirstSearch final : public SearchEngine {
   }
 
   void progress(StateId id) {
-    bool better = false;
-    if (ff_h_[id] < best_ff_) best_ff_ = ff_h_[id], better = true;
-    if (lm_h_[id] < best_lm_) best_lm_ = lm_h_[id], better = true;
+    const bool better = ff_h_[id] < best_ff_ || lm_h_[id] < best_lm_;
+    best_ff_ = std::min(best_ff_, ff_h_[id]);
+    best_lm_ = std::min(best_lm_, lm_h_[id]);
     if (better) open_.boost_preferred();
     ctx_.report_h(ff_h_[id]);
   }
