@@ -6,6 +6,11 @@
 //   options.heuristic = HeuristicKind::LmCut;
 //   SearchResult result = search(task, options);
 //
+// Or a configuration by the name users know from Fast Downward:
+//
+//   SearchOptions lama = *named_configuration("lama");  // LAMA-first, then anytime
+//   lama.time_limit = std::chrono::seconds(300);
+//
 // Search owns its state registry, per-state data and open lists; nothing outlives the call.
 //
 // Exceptions: search() throws std::invalid_argument for a malformed task or options (a weighted
@@ -18,14 +23,24 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
 
 namespace lookahead::planner {
 
-enum class SearchAlgorithm { BreadthFirst, AStar, EagerGreedy, LazyGreedy, WeightedAStar, EnforcedHillClimbing };
+enum class SearchAlgorithm {
+  BreadthFirst,
+  AStar,
+  EagerGreedy,
+  LazyGreedy,
+  WeightedAStar,
+  EnforcedHillClimbing,
+  LamaFirst,  // LAMA's first iteration: lazy greedy on FF and landmark count (heuristic ignored)
+};
 enum class HeuristicKind { Blind, GoalCount, HMax, HAdd, FF, LmCut };
 
 enum class SearchStatus {
@@ -53,6 +68,8 @@ struct SearchObserver {
   std::function<void(Cost f, std::uint64_t expanded)> on_new_f_layer;
   // Every ~1 s of search: expansions so far and rate.
   std::function<void(std::uint64_t expanded, double expansions_per_second)> on_progress;
+  // Anytime search: each plan as it is found, each cheaper than the one before.
+  std::function<void(const std::vector<OperatorId>& plan, Cost cost)> on_plan_found;
 };
 
 struct SearchOptions {
@@ -62,25 +79,57 @@ struct SearchOptions {
   bool preferred_operators = true;  // greedy searches and EHC, with FF (helpful actions)
   // Lazy greedy search: also alternate with a type-based open list (random picks among
   // (h, g) buckets), which gets greedy search out of plateaus; seeded, so runs repeat. On by
-  // default: over the 506 IPC problems in benchmarks/ipc it solved 3 more within 20 s and
-  // needed 28 % fewer expansions on those both variants solve (benchmarks/RESULTS.md).
+  // default (its measurement is in benchmarks/RESULTS.md).
   bool type_exploration = true;
   std::uint32_t random_seed = 1;
   std::optional<std::chrono::duration<double>> time_limit;  // wall clock, from search start
   std::optional<std::size_t> memory_limit_mb;  // limit on the search's own data structures
+  // Deterministic budget: the search stops with OutOfTime before expanding state number
+  // max_expansions + 1. Unlike a time limit, runs under it repeat exactly (benchmarks use it).
+  std::optional<std::uint64_t> max_expansions;
+  // Eager searches: successors with path cost >= the bound are not generated.
+  std::optional<Cost> cost_bound;
+  // Anytime plan improvement (LAMA): after the first plan, restarting weighted A* with FF and
+  // weights 5, 3, 2, 1, each bounded by the best cost so far, until the time limit (or until
+  // A* with weight 1 exhausts its bounded space, which proves the last plan optimal).
+  bool anytime = false;
   const SearchObserver* observer = nullptr;
+};
+
+struct FoundPlan {
+  std::vector<OperatorId> plan;
+  Cost cost = 0;
 };
 
 struct SearchResult {
   SearchStatus status = SearchStatus::Unsolvable;
-  std::vector<OperatorId> plan;
+  std::vector<OperatorId> plan;  // the best plan found
   Cost cost = 0;
-  SearchStatistics statistics;
+  SearchStatistics statistics;  // summed over all iterations of an anytime search
+  std::vector<FoundPlan> plans;  // anytime search: every plan found, strictly improving
 };
 
 SearchResult search(const GroundTask& task, const SearchOptions& options);
 
 // Names for options and statuses, as used on the command line ("astar", "lmcut", ...).
+struct AlgorithmInfo {
+  SearchAlgorithm algorithm;
+  std::string_view name;
+  std::string_view description;  // one line, for help texts
+};
+struct HeuristicInfo {
+  HeuristicKind kind;
+  std::string_view name;
+  std::string_view description;
+};
+// Every algorithm and heuristic, in the order a help text lists them.
+std::span<const AlgorithmInfo> search_algorithms();
+std::span<const HeuristicInfo> heuristics();
+
+// Named configurations as Fast Downward's aliases: "lama-first" (LAMA's first iteration) and
+// "lama" (the same, then anytime improvement). Other options keep their defaults.
+std::optional<SearchOptions> named_configuration(std::string_view alias);
+std::span<const std::string_view> configuration_names();
 std::optional<SearchAlgorithm> parse_search_algorithm(const std::string& name);
 std::optional<HeuristicKind> parse_heuristic(const std::string& name);
 std::string to_string(SearchAlgorithm algorithm);
