@@ -24,7 +24,13 @@ class Evaluator {
             SearchStatistics& stats);
 
   // h of state `id` (kDeadEnd for a dead end), computed on the first call for the state.
-  Cost evaluate(StateId id, StateView state);
+  Cost evaluate(StateId id, StateView state) {
+    h_.ensure(std::size_t{id} + 1);
+    if (h_[id] != kUnknown) return h_[id];
+    ++stats_.evaluated;
+    if (!preferred_) return h_[id] = heuristic_->evaluate(state.bits(), nullptr);
+    return h_[id] = evaluate_with_preferred(id, state);
+  }
   // h of a state evaluated before.
   Cost known_h(StateId id) const { return h_[id]; }
   // The preferred operators found when `id` was evaluated (empty unless uses_preferred()).
@@ -44,6 +50,8 @@ class Evaluator {
     std::uint32_t begin = 0;
     std::uint32_t count = 0;
   };
+
+  Cost evaluate_with_preferred(StateId id, StateView state);
 
   std::unique_ptr<Heuristic> heuristic_;
   bool preferred_;

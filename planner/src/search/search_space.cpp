@@ -5,10 +5,8 @@
 
 namespace lookahead::planner::detail {
 
-std::int32_t checked_g(Cost g) {
-  if (g > std::numeric_limits<std::int32_t>::max() - 1)
-    throw std::overflow_error("search: path cost exceeds the 32-bit g range");
-  return static_cast<std::int32_t>(g);
+void throw_g_overflow() {
+  throw std::overflow_error("search: path cost exceeds the 32-bit g range");
 }
 
 SearchSpace::SearchSpace(const GroundTask& task)
@@ -34,39 +32,11 @@ void SearchSpace::stage_successors(const FactState& state, const std::vector<Ope
   }
 }
 
-std::pair<StateId, bool> SearchSpace::insert_staged(std::size_t i) {
-  auto r = registry_.insert_staged(i);
-  if (r.second) nodes_.ensure(registry_.size());
-  return r;
-}
-
-void SearchSpace::set_parent(StateId id, StateId parent, OperatorId op, Cost g) {
-  SearchNode& n = nodes_[id];
-  n.g = checked_g(g);
-  n.parent = parent;
-  n.op = op;
-}
-
 void SearchSpace::open_initial(StateId id, Cost h) {
   SearchNode& n = nodes_[id];
   n.g = 0;
   n.h = clamp_h(h);
   set_status(id, NodeStatus::Open);
-}
-
-void SearchSpace::open(StateId id, StateId parent, OperatorId op, Cost g, Cost h) {
-  set_parent(id, parent, op, g);
-  nodes_[id].h = clamp_h(h);
-  set_status(id, NodeStatus::Open);
-}
-
-void SearchSpace::reopen(StateId id, StateId parent, OperatorId op, Cost g) {
-  set_parent(id, parent, op, g);
-  set_status(id, NodeStatus::Open);
-}
-
-void SearchSpace::update_parent(StateId id, StateId parent, OperatorId op, Cost g) {
-  set_parent(id, parent, op, g);
 }
 
 void SearchSpace::trace_path(StateId goal, const GroundTask& task, SearchResult& result) const {

@@ -45,7 +45,11 @@ inline std::int32_t clamp_h(Cost h) {
   constexpr Cost limit = std::numeric_limits<std::int32_t>::max() - 1;
   return static_cast<std::int32_t>(h > limit ? limit : h);
 }
-std::int32_t checked_g(Cost g);
+[[noreturn]] void throw_g_overflow();
+inline std::int32_t checked_g(Cost g) {
+  if (g > std::numeric_limits<std::int32_t>::max() - 1) throw_g_overflow();
+  return static_cast<std::int32_t>(g);
+}
 
 class SearchSpace {
  public:
@@ -66,15 +70,28 @@ class SearchSpace {
   void stage_successors(const FactState& state, const std::vector<OperatorId>& ops,
                         const OperatorEffects& effects);
   StateView staged(std::size_t i) const { return StateView(batch_.data() + i * stride_); }
-  std::pair<StateId, bool> insert_staged(std::size_t i);
+  std::pair<StateId, bool> insert_staged(std::size_t i) {
+    auto r = registry_.insert_staged(i);
+    if (r.second) nodes_.ensure(registry_.size());
+    return r;
+  }
 
   const SearchNode& node(StateId id) const { return nodes_[id]; }
 
   // Node transitions. open(): a new node reached from `parent` by `op` with path cost g.
   void open_initial(StateId id, Cost h);
-  void open(StateId id, StateId parent, OperatorId op, Cost g, Cost h);
-  void reopen(StateId id, StateId parent, OperatorId op, Cost g);
-  void update_parent(StateId id, StateId parent, OperatorId op, Cost g);
+  void open(StateId id, StateId parent, OperatorId op, Cost g, Cost h) {
+    set_parent(id, parent, op, g);
+    nodes_[id].h = clamp_h(h);
+    set_status(id, NodeStatus::Open);
+  }
+  void reopen(StateId id, StateId parent, OperatorId op, Cost g) {
+    set_parent(id, parent, op, g);
+    set_status(id, NodeStatus::Open);
+  }
+  void update_parent(StateId id, StateId parent, OperatorId op, Cost g) {
+    set_parent(id, parent, op, g);
+  }
   void close(StateId id) { set_status(id, NodeStatus::Closed); }
   void mark_dead_end(StateId id) { set_status(id, NodeStatus::DeadEnd); }
   // Back to open without a new parent (enforced hill-climbing takes nodes off its path).
@@ -87,7 +104,12 @@ class SearchSpace {
   void set_status(StateId id, NodeStatus s) {
     nodes_[id].status = static_cast<std::uint32_t>(s);
   }
-  void set_parent(StateId id, StateId parent, OperatorId op, Cost g);
+  void set_parent(StateId id, StateId parent, OperatorId op, Cost g) {
+    SearchNode& n = nodes_[id];
+    n.g = checked_g(g);
+    n.parent = parent;
+    n.op = op;
+  }
 
   StatePacker packer_;
   StateRegistry registry_;
