@@ -154,8 +154,12 @@ int main(int argc, char** argv) {
     for (const auto& [domain, problem] : problems_of(dir)) {
       const std::string label = dir.filename().string() + "/" + problem.filename().string();
       try {
-        const GroundTask task = ground(load_files(domain.string(), problem.string()));
-        run_problem(label, task, configs, scale);
+        GroundingResult grounding = ground(load_files(domain.string(), problem.string()));
+        if (!grounding.task) {
+          std::cout << label << "\tunsolvable by grounding\n";
+          continue;
+        }
+        run_problem(label, *grounding.task, configs, scale);
       } catch (const std::exception& e) {
         std::cout << label << "\terror\t" << e.what() << '\n';
         ++failures;

@@ -42,7 +42,7 @@ const char* status_name(planner::SearchStatus status) {
 }
 
 std::string action_string(const planner::PlanStep& step) {
-  std::string text = "(" + step.action;
+  std::string text = "(" + step.name;
   for (const auto& argument : step.arguments) text += " " + argument;
   return text + ")";
 }
