@@ -16,6 +16,7 @@
 
 #include "configs.hpp"
 #include "lookahead/support/output_file.hpp"
+#include "lookahead/support/version.hpp"
 #include "report.hpp"
 #include "run_list.hpp"
 #include "runner.hpp"
@@ -51,6 +52,7 @@ void print_usage(std::ostream& out) {
          "  suite report DIR [--compare A B] [--size objects|operators|name] ...\n"
          "  suite list (--suite FILE | --domains FOLDER...) [--problems-per-domain N]\n"
          "  suite configs\n"
+         "  suite --version\n"
          "`suite COMMAND --help` lists a command's options.\n";
 }
 
@@ -420,6 +422,10 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   const std::string command = argv[1];
+  if (command == "--version") {
+    std::cout << lookahead::support::version_line("suite") << "\n";
+    return 0;
+  }
   try {
     int code = dispatch(command, std::vector<std::string>(argv + 2, argv + argc));
     lookahead::support::finish_stdout();

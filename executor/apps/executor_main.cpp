@@ -34,6 +34,7 @@
 #include "lookahead/support/data_directory.hpp"
 #include "lookahead/support/option_values.hpp"
 #include "lookahead/support/output_file.hpp"
+#include "lookahead/support/version.hpp"
 
 namespace po = boost::program_options;
 using namespace lookahead::executor;
@@ -70,7 +71,8 @@ struct TaskFiles {
 };
 
 void print_usage(std::ostream& out) {
-  out << "usage: executor scenarios\n"
+  out << "usage: executor --version\n"
+         "       executor scenarios\n"
          "       executor run --scenario NAME [--seed N] [--search S] [--heuristic H]\n"
          "                    [--trace FILE] [--world sim|fake] [--max-steps N] [--quiet]\n"
          "                    [--binding FILE [--domain FILE]]\n"
@@ -237,7 +239,9 @@ int manual(const std::vector<std::string>& arguments) {
   description.add_options()("help,h", "this help")("frames", po::value(&frames),
                                                    "folder of *_rgb.png + *_depth.png pairs")(
       "kinect", "grab frames from a Kinect (libfreenect builds only)")(
-      "camera", po::value(&camera), "camera calibration JSON (default: Kinect v1 registered)")(
+      "camera", po::value(&camera),
+      "camera calibration JSON with the camera's pose in the robot frame (default: the data\n"
+      "directory's robot/config/camera_kinect_v1.json, the simulated Kinect's mount)")(
       "no-wait", "do not wait for Enter after each action")("search", po::value(&search),
                                                             "search algorithm")(
       "heuristic", po::value(&heuristic), "heuristic")("trace", po::value(&trace_path),
@@ -274,6 +278,7 @@ int manual(const std::vector<std::string>& arguments) {
     if (!task_files.domain.empty()) config.domain_path = task_files.domain;
     TableStackBinding binding(config);
     LibraryPlanner planner(binding.domain_path(), search_options);
+    if (camera.empty()) camera = data_dir + "/robot/config/camera_kinect_v1.json";
     ManualWorld world(ManualWorldOptions{frames, camera, vm.count("no-wait") == 0}, std::cin,
                       std::cout);
     StepObservers observers;
@@ -311,6 +316,10 @@ int main(int argc, char** argv) {
       arguments[0] == "help") {
     print_usage(arguments.empty() ? std::cerr : std::cout);
     return arguments.empty() ? kUsageError : 0;
+  }
+  if (arguments[0] == "--version") {
+    std::cout << lookahead::support::version_line("executor") << "\n";
+    return 0;
   }
   const std::string command = arguments[0];
   arguments.erase(arguments.begin());

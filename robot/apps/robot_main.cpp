@@ -3,6 +3,7 @@
 
 #include "command_registry.hpp"
 #include "lookahead/support/output_file.hpp"
+#include "lookahead/support/version.hpp"
 
 namespace {
 
@@ -12,7 +13,8 @@ void print_usage(std::ostream& out) {
     out << "  " << name << std::string(name.size() < 10 ? 10 - name.size() : 1, ' ')
         << command.summary << "\n";
   }
-  out << "\n`robot <command> --help` describes a command's options.\n";
+  out << "\n`robot <command> --help` describes a command's options; `robot --version` prints\n"
+         "the version and git revision.\n";
 }
 
 }  // namespace
@@ -25,6 +27,10 @@ int main(int argc, char** argv) {
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
     print_usage(std::cout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::cout << lookahead::support::version_line("robot") << "\n";
     return 0;
   }
   auto& registry = lookahead::robot::app::command_registry();

@@ -56,3 +56,31 @@ TEST(ExecutorCli, SeedOutsideItsRangeIsAUsageError) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string standard_output_of(const std::string& command, int& exit_code) {
+  std::string output;
+  FILE* pipe = ::popen((command + " 2>/dev/null").c_str(), "r");
+  if (pipe == nullptr) return output;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = ::pclose(pipe);
+  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return output;
+}
+
+// Every program answers --version with its name, the project version and the git revision.
+TEST(ProgramsCli, EveryProgramPrintsItsVersion) {
+  for (const std::string program : {"executor", "robot", "planner", "suite"}) {
+    const std::string path = LOOKAHEAD_BIN_DIR "/" + program;
+    if (!std::filesystem::exists(path)) continue;  // suite: not built without benchmarks
+    int exit_code = -1;
+    const std::string output = standard_output_of(path + " --version", exit_code);
+    EXPECT_EQ(exit_code, 0) << program;
+    EXPECT_EQ(output.rfind(program + " (Lookahead) ", 0), 0u) << output;
+    EXPECT_NE(output.find(", revision "), std::string::npos) << output;
+  }
+}
+
+}  // namespace

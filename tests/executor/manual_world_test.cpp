@@ -69,7 +69,31 @@ TEST(ManualWorld, EmptyFolderIsAnError) {
   std::filesystem::create_directories(dir);
   std::istringstream in;
   std::ostringstream out;
-  EXPECT_THROW(ManualWorld(ManualWorldOptions{dir.string(), "", false}, in, out), WorldError);
+  const std::string camera = LOOKAHEAD_SOURCE_DIR "/robot/config/camera_kinect_v1.json";
+  try {
+    ManualWorld(ManualWorldOptions{dir.string(), camera, false}, in, out);
+    ADD_FAILURE() << "an empty folder was accepted";
+  } catch (const WorldError& error) {
+    EXPECT_EQ(std::string(error.what()).find("camera-to-robot"), std::string::npos) << error.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// A calibration without the camera's pose in the robot frame would make the person move fruit
+// to camera coordinates: refused before any instruction is given.
+TEST(ManualWorld, CameraWithoutRobotTransformIsRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / "executor_manual_identity";
+  std::filesystem::create_directories(dir);
+  per::save_calibration(per::kinect_v1_registered(), (dir / "camera.json").string());
+  std::istringstream in;
+  std::ostringstream out;
+  try {
+    ManualWorld(ManualWorldOptions{dir.string(), (dir / "camera.json").string(), false}, in, out);
+    ADD_FAILURE() << "an identity camera-to-robot transform was accepted";
+  } catch (const WorldError& error) {
+    EXPECT_NE(std::string(error.what()).find("camera-to-robot"), std::string::npos) << error.what();
+  }
+  EXPECT_TRUE(out.str().empty());
   std::filesystem::remove_all(dir);
 }
 #endif

@@ -49,6 +49,15 @@ ManualWorld::ManualWorld(ManualWorldOptions options, std::istream& in, std::ostr
   } catch (const std::exception& error) {
     throw WorldError(std::string("camera calibration: ") + error.what());
   }
+  // Without a camera-to-robot transform every position would be in camera coordinates, and
+  // the person would be told to put fruit where the camera's frame says, not the table's.
+  if (m.calibration.camera_to_robot.isApprox(Eigen::Isometry3d::Identity())) {
+    throw WorldError(
+        "the camera calibration has no camera-to-robot transform (camera_to_robot is the "
+        "identity), so positions would be camera coordinates; give --camera a file with the "
+        "camera's pose in the robot frame (robot/config/camera_kinect_v1.json has the simulated "
+        "Kinect's mount)");
+  }
   m.localiser = std::make_unique<per::Localiser>(m.calibration);
   if (m.options.frames_dir.empty()) {
     if (!per::kinect_available()) {
