@@ -1,7 +1,7 @@
 # support: what every program shares at its edges: guarded reading of outside input,
 # checked atomic output, option values with units, the version string.
 lookahead_add_library(lookahead_support SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src
-  PUBLIC_LINKS nlohmann_json::nlohmann_json)
+  PRIVATE_LINKS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 find_package(Git QUIET)
 set(LOOKAHEAD_GIT_REVISION "unknown")
 if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)

@@ -20,7 +20,7 @@ function(lookahead_add_test_suite name)
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-lookahead_add_test_suite(support DIR ${CMAKE_CURRENT_SOURCE_DIR}/support LINKS lookahead_support)
+lookahead_add_test_suite(support DIR ${CMAKE_CURRENT_SOURCE_DIR}/support LINKS lookahead_support nlohmann_json::nlohmann_json)
 lookahead_add_test_suite(grammar DIR ${CMAKE_CURRENT_SOURCE_DIR}/grammar LINKS lookahead_grammar)
 lookahead_add_test_suite(planner_search DIR ${CMAKE_CURRENT_SOURCE_DIR}/planner/search
   LINKS lookahead_planner_search)
