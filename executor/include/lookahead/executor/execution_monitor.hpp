@@ -6,6 +6,8 @@
 //
 // Failures are counted per object, not per action: after a failed grasp the loop looks again
 // and replans, so the retry may be a different ground action on the same object.
+//
+// Exceptions: none but std::bad_alloc.
 
 #include <map>
 #include <optional>

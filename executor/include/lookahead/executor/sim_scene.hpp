@@ -2,6 +2,8 @@
 // What the simulation's camera sees of a TableWorld: the perception::Scene the renderer draws
 // (the basket, and the fruit on the table that are not scripted hidden) and the camera pose.
 // SimWorld renders it every observation; tests use it to check perception on the same frames.
+//
+// Exceptions: none but std::bad_alloc.
 
 #include <cstdint>
 

@@ -4,6 +4,9 @@
 // phase and step). A run is right when it ends as its scenario expects: the goal reached with
 // every fruit truly in the basket in order, the out-of-reach fruit reported (and only it
 // left), or the impossible goal proved unreachable before acting.
+//
+// Exceptions: parse_seed_list()/scenario lists throw std::invalid_argument naming the bad
+//  text; a run's own failure is recorded in its result, not thrown.
 
 #include <cstdint>
 #include <functional>

@@ -2,6 +2,9 @@
 // One step of a plan: an action schema's name and its arguments' names, lower case. The one
 // type for a ground action across layers: the planner's plans and the executor's actions
 // (executor::GroundAction) are both PlanSteps, built from a ground task's ids.
+//
+// Exceptions: none but std::bad_alloc; plan_step() and the atom lookups expect ids of
+//  the task they are given (out-of-range ids are a caller's bug, not checked).
 
 #include <string>
 #include <vector>

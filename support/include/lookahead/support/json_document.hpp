@@ -11,6 +11,8 @@
 //   - nesting deeper than kMaxJsonDepth (recursive walks over the document stay bounded).
 // path() holds the field ("rgb.fx", "joints[2].min_deg"), empty for syntax errors; reason() is
 // the message without the file, for callers that put the file into their own error type.
+//
+// Exceptions: JsonDocumentError (above); nothing else but std::bad_alloc.
 
 #include <cstddef>
 #include <nlohmann/json.hpp>

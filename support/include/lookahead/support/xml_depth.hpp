@@ -11,6 +11,8 @@
 // instructions and declarations, honours quoted attribute values, and does not count
 // self-closing elements (<a/>) as an open level. It does not validate the text; malformed XML
 // is left to the parser, which then fails at a bounded depth.
+//
+// Exceptions: none: the scan only reads the text.
 
 #include <cstddef>
 #include <string_view>

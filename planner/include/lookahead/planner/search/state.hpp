@@ -7,6 +7,8 @@
 // StateView is a read-only view of one state; FactState owns one state's words. A FactState
 // always has at least one word, even for a task without facts: the registry copies whole
 // words in and out, and a buffer of zero words would have no valid address to copy to.
+//
+// Exceptions: none but std::bad_alloc (FactState's allocation); views do not check indices.
 
 #include <algorithm>
 #include <cstddef>

@@ -1,6 +1,9 @@
 #pragma once
 // Per-pixel fruit colour classes from the colour detector's default HSV ranges
 // (color_detector.hpp): what share of an object looks like an apple, a banana or the basket.
+//
+// Exceptions: none but std::bad_alloc and OpenCV's cv::Exception on an image that is not
+//  8-bit BGR.
 
 #include <array>
 #include <cstdint>

@@ -11,6 +11,8 @@
 // the rest of the blob is flooded from the markers, highest pixels first (a watershed on the
 // inverted height), so each pixel goes to the object whose top it slopes up to. Parts are split
 // again until no cue remains.
+//
+// Exceptions: none but std::bad_alloc and OpenCV's cv::Exception on mismatched masks.
 
 #include <vector>
 

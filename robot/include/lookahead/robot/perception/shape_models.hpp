@@ -15,6 +15,8 @@
 // residual scales the sphere's score. Confidence = shape score x colour score (the share of
 // the part's pixels in the class' colours, full at 60 %), so a blob of the wrong size or the
 // wrong colour is never confidently fruit.
+//
+// Exceptions: none but std::bad_alloc: a fit that cannot be made gives a zero confidence.
 
 #include <Eigen/Core>
 #include <optional>

@@ -11,6 +11,9 @@
 //
 // The normal is oriented towards the camera, so `height(p)` is positive above the table.
 // Cost: one pass over a subsample (every `stride`-th pixel in both directions).
+//
+// Exceptions: PerceptionError (bad_value) for a bad stride or hypothesis count;
+//  std::bad_alloc.
 
 #include <Eigen/Core>
 #include <cstdint>

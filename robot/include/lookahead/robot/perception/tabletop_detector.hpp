@@ -15,6 +15,9 @@
 //
 // YOLO: gate_boxes() keeps a box only where a segmented object stands (the object's pixels
 // fill enough of the box) and gives it that object's mask, model centre and class check.
+//
+// Exceptions: PerceptionError (bad_value) from the segmenter's option checks, cv::Exception
+//  from OpenCV on frames whose colour and depth sizes differ; otherwise std::bad_alloc only.
 
 #include <vector>
 

@@ -11,6 +11,8 @@
 //
 // Cost: the height of every pixel is one vectorised expression over the precomputed rays;
 // components and splitting only touch the pixels above the plane.
+//
+// Exceptions: PerceptionError (bad_value) for invalid options; std::bad_alloc.
 
 #include <vector>
 
