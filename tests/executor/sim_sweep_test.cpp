@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "lookahead/executor/sweep.hpp"
 
 namespace lookahead::executor {
@@ -11,6 +13,11 @@ namespace {
 
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
 TEST(SimSweep, EveryScenarioOnSeveralSeeds) {
+  // Motion planning has wall-clock IK budgets; under the sanitizers' slow-down reachable
+  // points run out of budget and are reported out of reach. The Release stage runs this sweep.
+  if (std::getenv("LOOKAHEAD_SANITIZED") != nullptr) {
+    GTEST_SKIP() << "wall-clock IK budgets do not hold under the sanitizers";
+  }
   SweepOptions options;
   options.seeds = {4, 8, 13};
   options.world = WorldKind::simulation;
