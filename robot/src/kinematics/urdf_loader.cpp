@@ -9,7 +9,9 @@
 
 #include "lookahead/robot/kinematics/chain_model.hpp"
 #include "lookahead/support/input_file.hpp"
+#include "lookahead/support/utf8_text.hpp"
 #include "lookahead/support/xml_depth.hpp"
+#include "urdf_joint_graph.hpp"
 
 namespace lookahead::robot::kinematics {
 
@@ -54,6 +56,15 @@ ChainModel load_chain_from_string(const std::string& urdf_xml, const std::string
                      source_name + ": malformed URDF: elements nested " + std::to_string(depth) +
                          " deep, the limit is " + std::to_string(support::kMaxXmlDepth));
   }
+  if (const auto at = support::first_invalid_utf8(urdf_xml)) {
+    throw ModelError(ModelErrorCause::malformed_urdf,
+                     source_name + ": malformed URDF: not UTF-8 text (byte " +
+                         std::to_string(*at) + " is NUL or not part of a UTF-8 character)");
+  }
+  if (const auto problem = detail::joint_graph_problem(urdf_xml)) {
+    throw ModelError(ModelErrorCause::malformed_urdf,
+                     source_name + ": malformed URDF: " + *problem);
+  }
   urdf::ModelInterfaceSharedPtr model;
   std::string parser_messages;
   {
@@ -91,6 +102,10 @@ ChainModel load_chain_from_string(const std::string& urdf_xml, const std::string
       throw ModelError(
           ModelErrorCause::broken_chain,
           source_name + ": tip link '" + tip_link + "' is not below base link '" + base_link + "'");
+    }
+    if (reversed.size() > model->joints_.size()) {
+      throw ModelError(ModelErrorCause::broken_chain,
+                       source_name + ": the joints above tip link '" + tip_link + "' form a cycle");
     }
     reversed.push_back(link->parent_joint);
     link = model->getLink(link->parent_joint->parent_link_name);

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "../../program_runner.hpp"
 #include "lookahead/robot/kinematics/chain_model.hpp"
@@ -42,6 +44,51 @@ TEST(UntrustedUrdf, NestingBeyondTheParsersStackIsRefusedBeforeParsing) {
       << error.what();
   // Real files are far below the limit.
   EXPECT_NO_THROW(testing::iiwa14());
+}
+
+// Found by fuzz_urdf: a joint cycle leaked urdfdom's whole link tree, and a joint from a link
+// to itself made the walk from the tip run until memory ran out.
+TEST(UntrustedUrdf, JointGraphsThatAreNotTreesAreRefusedNamingTheJoints) {
+  const std::string links = R"(<robot name="r"><link name="a"/><link name="b"/><link name="c"/>)";
+  const auto joint = [](const std::string& name, const std::string& parent,
+                        const std::string& child) {
+    return "<joint name=\"" + name + "\" type=\"fixed\"><parent link=\"" + parent +
+           "\"/><child link=\"" + child + "\"/></joint>";
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {joint("j1", "a", "b") + joint("j2", "b", "b"), "joint 'j2' connects link 'b' to itself"},
+      {joint("j1", "a", "b") + joint("j2", "c", "b"),
+       "link 'b' is the child of two joints, 'j1' and 'j2'"},
+      {joint("j1", "b", "c") + joint("j2", "c", "b"), "form a cycle"},
+  };
+  for (const auto& [joints, expected] : cases) {
+    const ModelError error = model_error_of(
+        [&] { load_chain_from_string(links + joints + "</robot>", "a", "b", "graph.urdf"); });
+    EXPECT_EQ(error.cause(), ModelErrorCause::malformed_urdf) << joints;
+    EXPECT_NE(std::string(error.what()).find("graph.urdf: malformed URDF: "), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+  }
+  // A tree with a side branch is fine.
+  const std::string revolute =
+      R"(<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>)"
+      R"(<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)";
+  EXPECT_EQ(load_chain_from_string(links + revolute + joint("j2", "a", "c") + "</robot>", "a", "b",
+                                   "tree.urdf")
+                .joint_count(),
+            1);
+}
+
+// Found by fuzz_urdf: tinyxml read past the end of a name that ended in a truncated UTF-8
+// character.
+TEST(UntrustedUrdf, TextThatIsNotUtf8IsRefusedBeforeParsing) {
+  const std::string truncated = "<robot name=\"r\"><link name=\"a\xEC\xEC\"/><link n\xEC";
+  const ModelError error =
+      model_error_of([&] { load_chain_from_string(truncated, "a", "b", "binary.urdf"); });
+  EXPECT_EQ(error.cause(), ModelErrorCause::malformed_urdf);
+  EXPECT_NE(std::string(error.what()).find("binary.urdf: malformed URDF: not UTF-8 text (byte 29 is NUL"),
+            std::string::npos)
+      << error.what();
 }
 
 TEST(UntrustedUrdf, DevicesAndDirectoriesAreNotRead) {
