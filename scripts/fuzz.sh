@@ -1,26 +1,21 @@
 #!/usr/bin/env bash
 # Fuzzes every parser of outside input with libFuzzer for a bounded time each: builds the
-# targets of tests/fuzz/ in a clang build of their own (build-fuzz/: address + undefined
-# sanitizers, coverage on our libraries, only the fuzzers and what they link), and runs each
-# for N seconds (first argument, default 20)
-# from its committed seed corpus (tests/fuzz/corpus/<target>/ plus the project's own files of
-# that kind). Fails on any crash, leak, timeout, out-of-memory input or broken property.
-# A second argument limits the run to the targets named in it ("grammar plan").
+# targets of tests/fuzz/ in the sanitizer build (scripts/build-sanitize.sh: clang, address +
+# undefined sanitizers, coverage on our libraries) and runs each for N seconds (first
+# argument, default 20) from its committed seed corpus (tests/fuzz/corpus/<target>/ plus the
+# project's own files of that kind). Fails on any crash, leak, timeout, out-of-memory input or
+# broken property. A second argument limits the run to the targets named in it ("grammar plan").
 set -euo pipefail
 seconds="${1:-20}"
 only="${2:-}"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${LOOKAHEAD_FUZZ_BUILD_DIR:-$root/build-fuzz}"
-jobs="${LOOKAHEAD_JOBS:-$(nproc)}"
+build="${LOOKAHEAD_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 corpus_root="$root/tests/fuzz/corpus"
 
 targets=(grammar plan urdf json_files frame dxl_status dxl_instruction)
 if [ -n "$only" ]; then read -r -a targets <<<"$only"; fi
 
-cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Release \
-  -DLOOKAHEAD_BUILD_FUZZERS=ON -DLOOKAHEAD_BUILD_BENCHMARKS=OFF -DLOOKAHEAD_BUILD_PYTHON=OFF \
-  ${LOOKAHEAD_FUZZ_CMAKE_ARGS:-} >/dev/null
-cmake --build "$build" -j "$jobs" --target "${targets[@]/#/fuzz_}"
+LOOKAHEAD_SANITIZE_BUILD_DIR="$build" "$root/scripts/build-sanitize.sh" "${targets[@]/#/fuzz_}"
 
 # seed_dirs TARGET: the committed seeds, and for the PDDL parser the project's domains and
 # the smallest files of each IPC domain (copied, as libFuzzer reads whole directories).

@@ -1,6 +1,6 @@
 # libFuzzer targets for every parser of outside input. Nothing happens unless
-# LOOKAHEAD_BUILD_FUZZERS is ON; it needs clang (scripts/fuzz.sh configures build-fuzz/ with
-# clang++-14). Each target: fuzz_<name>.cpp here, its seed corpus in corpus/<name>/.
+# LOOKAHEAD_BUILD_FUZZERS is ON; it needs clang (scripts/build-sanitize.sh configures
+# build-sanitize/ with clang++-14). Each target: fuzz_<name>.cpp here, its seed corpus in corpus/<name>/.
 if(NOT LOOKAHEAD_BUILD_FUZZERS)
   return()
 endif()

@@ -257,21 +257,32 @@ Scene load_scene(const std::string& path) { return parse_scene(detail::read_text
 
 cv::Vec3b random_fruit_colour(ObjectClass object_class, std::mt19937& rng) {
   auto uniform = [&rng](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  // One statement a draw, so that every compiler draws in one order: value, saturation, hue
+  // (the order of the scenes whose seeds the benchmarks and tests name).
+  auto hsv = [&](int hue_lo, int hue_hi, int saturation_lo, int saturation_hi, int value_lo,
+                 int value_hi) {
+    const int value = uniform(value_lo, value_hi);
+    const int saturation = uniform(saturation_lo, saturation_hi);
+    const int hue = uniform(hue_lo, hue_hi);
+    return hsv_to_bgr(hue, saturation, value);
+  };
   switch (object_class) {
     case ObjectClass::apple:
       if (std::uniform_real_distribution<double>(0, 1)(rng) < 0.65) {
-        // Red apples: crimson to orange-red (hue wraps around 0).
+        // Red apples: crimson to orange-red (hue wraps around 0), hue drawn first.
         int hue = uniform(-9, 8);
         if (hue < 0) hue += 180;
-        return hsv_to_bgr(hue, uniform(150, 235), uniform(110, 215));
+        const int value = uniform(110, 215);
+        const int saturation = uniform(150, 235);
+        return hsv_to_bgr(hue, saturation, value);
       }
       // Green apples: Granny Smith to yellow-green.
-      return hsv_to_bgr(uniform(36, 55), uniform(120, 215), uniform(130, 215));
+      return hsv(36, 55, 120, 215, 130, 215);
     case ObjectClass::banana:
       // Ripe to slightly green-tinged yellow.
-      return hsv_to_bgr(uniform(21, 30), uniform(150, 235), uniform(180, 245));
+      return hsv(21, 30, 150, 235, 180, 245);
     case ObjectClass::basket:
-      return hsv_to_bgr(uniform(102, 118), uniform(150, 230), uniform(110, 200));
+      return hsv(102, 118, 150, 230, 110, 200);
   }
   return {128, 128, 128};
 }
@@ -283,7 +294,9 @@ Scene make_random_scene(const RandomSceneOptions& options, std::mt19937& rng) {
 
   Scene scene;
   scene.seed = static_cast<unsigned>(rng());
-  const Eigen::Vector3d middle(between(-0.1, 0.1), between(-0.1, 0.1), scene.table.height);
+  const double middle_y = between(-0.1, 0.1);  // y before x, as for every published seed
+  const double middle_x = between(-0.1, 0.1);
+  const Eigen::Vector3d middle(middle_x, middle_y, scene.table.height);
 
   std::vector<SceneObject> wanted;
   auto make = [&](ObjectClass object_class) {

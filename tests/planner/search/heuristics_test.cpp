@@ -115,7 +115,9 @@ TEST(Heuristics, OrderingPropertiesOnRandomTasks) {
   std::mt19937 rng(99);
   int solvable = 0;
   for (int round = 0; round < 150; ++round) {
-    GroundTask task = testing::random_task(rng, 4 + rng() % 6, 3 + rng() % 14, round % 2 ? 4 : 1);
+    const std::size_t ops = 3 + rng() % 14;  // before facts, as always drawn
+    const std::size_t facts = 4 + rng() % 6;
+    GroundTask task = testing::random_task(rng, facts, ops, round % 2 ? 4 : 1);
     auto hmax = make_heuristic(HeuristicKind::HMax, task);
     auto hadd = make_heuristic(HeuristicKind::HAdd, task);
     auto ff = make_heuristic(HeuristicKind::FF, task);

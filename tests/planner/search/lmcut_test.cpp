@@ -25,9 +25,12 @@ TEST(LmCut, ReduceMaxEqualsExploringAgain) {
     // Every third round: operators sharing effect sets, and the sets used (an offer that
     // cannot beat the set's lowest is skipped, in reduce_max too).
     const bool shared = round % 3 == 2;
-    const GroundTask task =
-        shared ? testing::random_task_with_twins(rng, 4)
-               : testing::random_task(rng, 6 + rng() % 6, 8 + rng() % 16, round % 2 ? 4 : 1);
+    const auto plain_task = [&] {
+      const std::size_t ops = 8 + rng() % 16;  // before facts, as always drawn
+      const std::size_t facts = 6 + rng() % 6;
+      return testing::random_task(rng, facts, ops, round % 2 ? 4 : 1);
+    };
+    const GroundTask task = shared ? testing::random_task_with_twins(rng, 4) : plain_task();
     detail::RelaxedTask relaxed(task);
     if (shared) relaxed.use_effect_sets = true;
     detail::RelaxedExploration incremental(relaxed), full(relaxed);
@@ -72,7 +75,9 @@ TEST(LmCut, IncrementalEqualsFullRecomputationOnRandomTasks) {
   for (int round = 0; round < 200; ++round) {
     // Unit costs give many hmax ties (where supporter choice matters); costs 0-4 give
     // zero-cost operators (goal zones larger than one fact).
-    GroundTask task = testing::random_task(rng, 6 + rng() % 6, 8 + rng() % 16, round % 2 ? 4 : 1);
+    const std::size_t ops = 8 + rng() % 16;  // before facts, as always drawn
+    const std::size_t facts = 6 + rng() % 6;
+    GroundTask task = testing::random_task(rng, facts, ops, round % 2 ? 4 : 1);
     detail::LmCutHeuristic incremental(task, true);
     detail::LmCutHeuristic full(task, false);
     auto hmax = make_heuristic(HeuristicKind::HMax, task);

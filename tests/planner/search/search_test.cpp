@@ -91,8 +91,10 @@ TEST(Search, AStarIsOptimalOnRandomTasks) {
   std::mt19937 rng(1234);
   int solved = 0, unsolvable = 0;
   for (int round = 0; round < 120; ++round) {
+    const std::size_t ops = 8 + rng() % 20;  // before facts, as always drawn
+    const std::size_t facts = 6 + rng() % 6;
     const GroundTask task =
-        testing::random_task(rng, 6 + rng() % 6, 8 + rng() % 20, round % 2 ? 5 : 1);
+        testing::random_task(rng, facts, ops, round % 2 ? 5 : 1);
     const Cost optimal = testing::optimal_cost(task, testing::initial(task));
     for (auto h : {HeuristicKind::Blind, HeuristicKind::HMax, HeuristicKind::LmCut}) {
       const SearchResult r = run(task, {SearchAlgorithm::AStar, h, false});

@@ -49,7 +49,8 @@ TEST(Camera, ProjectionBackProjectionRoundTripWithKinectDistortion) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(5, 635), v(5, 475), z(0.5, 4.0);
     for (int i = 0; i < 200; ++i) {
-      const Eigen::Vector2d pixel(u(rng), v(rng));
+      const double row = v(rng);  // drawn one a statement: argument order is unspecified
+      const Eigen::Vector2d pixel(u(rng), row);
       const double depth = z(rng);
       const Eigen::Vector3d point = back_project(camera, pixel, depth);
       EXPECT_NEAR(point.z(), depth, 1e-12);

@@ -209,7 +209,8 @@ TEST(Localiser, ThesisWallComparisonMeanVersusMedian) {
     Scene scene;
     scene.seed = unsigned(s);
     const double x = -0.15 + 0.3 * unit(rng);
-    scene.add_apple(x, 0.0, 0.035 + 0.01 * unit(rng), random_fruit_colour(ObjectClass::apple, rng));
+    const cv::Vec3b colour = random_fruit_colour(ObjectClass::apple, rng);  // drawn first
+    scene.add_apple(x, 0.0, 0.035 + 0.01 * unit(rng), colour);
     Occluder wall;  // 15 cm behind the apple
     wall.centre = {0, -0.15, 0.5};
     wall.size = {2.0, 0.02, 1.0};

@@ -17,10 +17,12 @@ inline Scene occluded_fruit_scene(ObjectClass object_class, double distance, dou
   Scene scene;
   scene.seed = static_cast<unsigned>(rng());
   const double x = -0.1 + 0.2 * unit(rng), y = -0.1 + 0.2 * unit(rng);
+  // One draw a statement (argument order is unspecified): the colour, then the size or yaw.
+  const cv::Vec3b colour = random_fruit_colour(object_class, rng);
   if (object_class == ObjectClass::apple) {
-    scene.add_apple(x, y, 0.035 + 0.01 * unit(rng), random_fruit_colour(object_class, rng));
+    scene.add_apple(x, y, 0.035 + 0.01 * unit(rng), colour);
   } else {
-    scene.add_banana(x, y, -M_PI + 2 * M_PI * unit(rng), random_fruit_colour(object_class, rng));
+    scene.add_banana(x, y, -M_PI + 2 * M_PI * unit(rng), colour);
   }
   const Eigen::Vector3d target = scene.objects[0].centre;
   const double elevation = 0.5 + 0.5 * unit(rng), azimuth = -M_PI + 2 * M_PI * unit(rng);
