@@ -37,6 +37,10 @@ if(LOOKAHEAD_BUILD_ROBOT)
     lookahead_add_test_suite(robot_${component} DIR ${CMAKE_CURRENT_SOURCE_DIR}/robot/${component}
       LINKS lookahead_robot_${component})
   endforeach()
+  # splitting_test checks the splitter's internal steps (robot/src/perception/*.hpp).
+  if(TARGET test_robot_perception)
+    target_include_directories(test_robot_perception PRIVATE ${PROJECT_SOURCE_DIR}/robot/src/perception)
+  endif()
   lookahead_add_test_suite(executor DIR ${CMAKE_CURRENT_SOURCE_DIR}/executor LINKS lookahead_executor)
   # The tests of bad input also run the programs (tests/program_runner.hpp).
   foreach(suite robot_kinematics robot_dynamixel robot_perception executor)

@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "height_levels.hpp"
+
 namespace lookahead::robot::perception {
 
 namespace {
@@ -51,13 +53,21 @@ int height_markers(const cv::Mat& mask, const cv::Mat& smooth, const SplitOption
                    cv::Mat& markers) {
   double low = 0, high = 0;
   cv::minMaxLoc(smooth, &low, &high, nullptr, nullptr, mask);
-  cv::Mat above, component_labels, stats, centroids;
   const int min_marker = std::max(4, options.min_part_pixels / 4);
+  std::vector<double> levels;
   for (double level = low + options.step_m; level <= high - options.prominence_m;
        level += options.step_m) {
+    levels.push_back(level);
+  }
+  // Only the levels with two prominent tops are labelled and flooded.
+  const std::vector<bool> two_tops =
+      detail::levels_with_two_tops(mask, smooth, levels, {min_marker, options.prominence_m});
+  cv::Mat above, component_labels, stats, centroids;
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    if (!two_tops[k]) continue;
+    const double level = levels[k];
     above = (smooth >= level) & mask;
     const int count = cv::connectedComponentsWithStats(above, component_labels, stats, centroids, 8, CV_32S);
-    if (count < 3) continue;
     std::vector<double> peak(std::size_t(count), -1.0);
     for (int v = 0; v < smooth.rows; ++v) {
       const int* l = component_labels.ptr<int>(v);
@@ -68,10 +78,10 @@ int height_markers(const cv::Mat& mask, const cv::Mat& smooth, const SplitOption
     }
     std::vector<int> relabel(std::size_t(count), 0);
     int prominent = 0;
-    for (int k = 1; k < count; ++k) {
-      if (stats.at<int>(k, cv::CC_STAT_AREA) >= min_marker &&
-          peak[std::size_t(k)] - level >= options.prominence_m) {
-        relabel[std::size_t(k)] = ++prominent;
+    for (int label = 1; label < count; ++label) {
+      if (stats.at<int>(label, cv::CC_STAT_AREA) >= min_marker &&
+          peak[std::size_t(label)] - level >= options.prominence_m) {
+        relabel[std::size_t(label)] = ++prominent;
       }
     }
     if (prominent < 2) continue;

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "kmeans_1d.hpp"
 #include "lookahead/robot/perception/fruit_colours.hpp"
 
 namespace lookahead::robot::perception {
@@ -126,15 +127,11 @@ std::vector<TabletopPart> split_part(const TabletopPart& part, SizeSplit split) 
   const double angle = 0.5 * std::atan2(2.0 * moments.mu11, moments.mu20 - moments.mu02);
   const double ax = split.along_major ? std::cos(angle) : -std::sin(angle);
   const double ay = split.along_major ? std::sin(angle) : std::cos(angle);
-  cv::Mat coordinate(int(pixels.size()), 1, CV_32F);
+  std::vector<float> coordinate(pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) {
-    coordinate.at<float>(int(i)) = float(ax * pixels[i].x + ay * pixels[i].y);
+    coordinate[i] = float(ax * pixels[i].x + ay * pixels[i].y);
   }
-  cv::Mat labels, centres;
-  cv::setRNGSeed(1);
-  cv::kmeans(coordinate, split.count, labels,
-             cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 20, 0.1), 3,
-             cv::KMEANS_PP_CENTERS, centres);
+  cv::Mat labels(detail::kmeans_1d(coordinate, split.count), true);
   refine_as_segments(pixels, split.count, labels);
   std::vector<TabletopPart> pieces;
   for (int j = 0; j < split.count; ++j) {

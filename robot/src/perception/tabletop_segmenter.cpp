@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -34,8 +35,17 @@ cv::Mat TabletopSegmenter::height_map(const cv::Mat& depth, const SupportPlane& 
 
 // Pixels above the plane by more than the noise, below max_height, minus the farther pixel of
 // every neighbour pair whose depths jump (silhouettes between objects at different distances).
+// Both thresholds depend on the raw depth value only, so they are tabulated once a frame.
 cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& height) const {
   const double unit = geometry_.calibration().depth_unit_m;
+  double deepest = 0;
+  cv::minMaxLoc(depth, nullptr, &deepest);
+  std::vector<double> low(std::size_t(deepest) + 1), limit(low.size());
+  for (std::size_t raw = 1; raw < low.size(); ++raw) {
+    const double z = double(raw) * unit;
+    low[raw] = std::max(options_.min_height_m, options_.noise_factor * kinect_depth_sigma(z));
+    limit[raw] = std::max(options_.depth_edge_m, 4.0 * kinect_depth_sigma(z)) / unit;
+  }
   cv::Mat mask(depth.size(), CV_8UC1, cv::Scalar(0));
   for (int v = 0; v < depth.rows; ++v) {
     const auto* d = depth.ptr<std::uint16_t>(v);
@@ -43,9 +53,7 @@ cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& heig
     auto* m = mask.ptr<std::uint8_t>(v);
     for (int u = 0; u < depth.cols; ++u) {
       if (d[u] == 0) continue;
-      const double z = d[u] * unit;
-      const double low = std::max(options_.min_height_m, options_.noise_factor * kinect_depth_sigma(z));
-      m[u] = h[u] > low && h[u] < options_.max_height_m ? 255 : 0;
+      m[u] = h[u] > low[d[u]] && h[u] < options_.max_height_m ? 255 : 0;
     }
   }
   for (int v = 0; v < depth.rows; ++v) {
@@ -53,10 +61,8 @@ cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& heig
     const auto* below = v + 1 < depth.rows ? depth.ptr<std::uint16_t>(v + 1) : nullptr;
     for (int u = 0; u < depth.cols; ++u) {
       if (d[u] == 0) continue;
-      const double z = d[u] * unit;
-      const double limit = std::max(options_.depth_edge_m, 4.0 * kinect_depth_sigma(z)) / unit;
       auto cut = [&](int uu, int vv, int other) {
-        if (other == 0 || std::abs(int(d[u]) - other) <= limit) return;
+        if (other == 0 || std::abs(int(d[u]) - other) <= limit[d[u]]) return;
         if (other > d[u]) {
           mask.at<std::uint8_t>(vv, uu) = 0;
         } else {
