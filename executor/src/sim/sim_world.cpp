@@ -189,9 +189,10 @@ SimWorld::SimWorld(TableWorld& world, SimWorldOptions options)
     s.simulator = std::make_unique<dxl::PtySimulator>(dxl::SimulatorConfig::from_arm(s.arm_config));
     s.arm_config.port = s.simulator->slave_path();
     // The servos are a thread of this process behind a pty, not a USB adapter: a reply is late
-    // only when the machine is loaded and the thread is not scheduled (seen at load 15 with all
-    // scenarios in parallel). Wait longer before calling it a timeout; nothing else changes.
-    s.arm_config.bus.latency = std::max(s.arm_config.bus.latency, std::chrono::microseconds(150000));
+    // only when the machine is loaded and the thread is not scheduled (seen with nine
+    // simulations starting at once on two loaded cores). Wait up to a second before calling it
+    // a timeout; the simulated servos drop no packets, so nothing else changes.
+    s.arm_config.bus.latency = std::max(s.arm_config.bus.latency, std::chrono::microseconds(1000000));
     if (s.arm_config.gripper) {
       for (const auto& name : s.arm_config.gripper->joints) {
         s.finger_joints.push_back(*s.arm_config.joint_index(name));
