@@ -7,6 +7,11 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${LOOKAHEAD_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 jobs="${LOOKAHEAD_JOBS:-$(nproc)}"
+# A build directory configured with another compiler (an older gcc sanitizer build) starts over:
+# cmake cannot switch compilers in place.
+if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_CXX_COMPILER:.*clang++-14' "$build/CMakeCache.txt"; then
+  rm -rf "$build/CMakeCache.txt" "$build/CMakeFiles"
+fi
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Release \
   -DLOOKAHEAD_SANITIZE=ON -DLOOKAHEAD_BUILD_FUZZERS=ON -DLOOKAHEAD_WERROR=OFF \
   -DLOOKAHEAD_BUILD_BENCHMARKS=OFF -DLOOKAHEAD_BUILD_PYTHON=OFF \
