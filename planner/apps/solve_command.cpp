@@ -14,6 +14,7 @@
 #include "embedded_default.hpp"
 #include "exit_codes.hpp"
 #include "find_domain.hpp"
+#include "numbered_plan_files.hpp"
 #include "lookahead/planner/planner.hpp"
 #include "lookahead/support/option_values.hpp"
 #include "lookahead/support/output_file.hpp"
@@ -38,6 +39,7 @@ po::options_description solve_options() {
       ("exploration", po::value<std::string>(), "lazy-gbf only: type (default; also alternate with a type-based (h, g) open list) | none")
       ("seed", po::value<std::string>()->default_value("1"), "seed of the random choices of type-based exploration (0 to 2^32-1)")
       ("optimal", "optimal plans: A* with LM-cut (unless --search/--heuristic say otherwise)")
+      ("alias", po::value<std::string>(), "a named configuration, as Fast Downward's: lama-first | lama (anytime: each better plan to PLAN-FILE.1, .2, ...)")
       ("plan-file", po::value<std::string>()->default_value("sas_plan"), "write the plan to this file as well as to stdout ('-': stdout only)")
       ("time-limit", po::value<std::string>(), "for the whole run: 30, 30s, 5m, 1h (no unit: seconds); exit 23 when reached")
       ("memory-limit", po::value<std::string>(), "address-space limit: 512M, 2G (no unit: MiB), at most the machine's memory; exit 22 when reached")
@@ -48,8 +50,26 @@ po::options_description solve_options() {
   return options;
 }
 
+// --alias NAME instead of the options that choose a search.
+planner::SearchOptions alias_options(const po::variables_map& vm) {
+  for (const char* chooser : {"search", "heuristic", "optimal", "preferred", "exploration"}) {
+    if (vm.count(chooser)) throw UsageError(std::string("--alias cannot be combined with --") + chooser);
+  }
+  const std::string name = vm["alias"].as<std::string>();
+  auto search = planner::named_configuration(name);
+  if (!search) {
+    std::string names;
+    for (const auto alias : planner::configuration_names()) names += (names.empty() ? "" : " | ") + std::string(alias);
+    throw UsageError("unknown alias '" + name + "' (" + names + ")");
+  }
+  search->random_seed = static_cast<std::uint32_t>(
+      support::parse_integer(vm["seed"].as<std::string>(), "--seed", 0, UINT32_MAX));
+  return *search;
+}
+
 // --search, --heuristic, --weight, --preferred, --exploration, --seed, --optimal.
 planner::SearchOptions search_options(const po::variables_map& vm) {
+  if (vm.count("alias")) return alias_options(vm);
   planner::SearchOptions search;
   const bool optimal = vm.count("optimal") > 0;
   search.algorithm = optimal ? planner::SearchAlgorithm::AStar : planner::SearchAlgorithm::LazyGreedy;
@@ -136,15 +156,35 @@ planner::PlanningProblem load(const std::vector<std::string>& files, bool strict
 // Progress on stderr (unless quiet), statistics after each phase, the watchdog's flag.
 class Reporter {
  public:
-  Reporter(bool quiet, RunStatistics& statistics) : quiet_(quiet), statistics_(statistics) {
+  // `numbered` (may be null): where an anytime search's plans go as they are found.
+  Reporter(bool quiet, RunStatistics& statistics, NumberedPlanFiles* numbered)
+      : quiet_(quiet), statistics_(statistics), numbered_(numbered) {
     observer_.on_phase_start = [this](planner::SolvePhase phase) {
       if (phase == planner::SolvePhase::Search) searching_ = true;
     };
     observer_.on_phase_end = [this](planner::SolvePhase phase, const planner::SolveResult& so_far) {
       if (phase == planner::SolvePhase::Search) searching_ = false;
+      if (phase == planner::SolvePhase::Ground && numbered_ != nullptr) numbered_->set_task(so_far.task);
       statistics_.update(so_far);
       if (!quiet_) print(phase, so_far);
     };
+    if (!quiet_) report_search_progress();
+    search_.on_plan_found = [this](const std::vector<planner::OperatorId>& plan, planner::Cost cost) {
+      if (!quiet_) std::cerr << "plan found: " << plan.size() << " steps, cost " << cost << '\n';
+      if (numbered_ != nullptr) numbered_->write(plan, cost);
+    };
+  }
+  Reporter(const Reporter&) = delete;
+  Reporter& operator=(const Reporter&) = delete;
+
+  void attach(planner::SolveOptions& options) const {
+    options.observer = &observer_;
+    options.search.observer = &search_;
+  }
+  const std::atomic<bool>& searching() const { return searching_; }
+
+ private:
+  void report_search_progress() {
     search_.on_new_best_h = [](planner::Cost h, std::uint64_t expanded) {
       std::cerr << "new best h = " << h << " after " << expanded << " expansions\n";
     };
@@ -155,16 +195,7 @@ class Reporter {
       std::cerr << expanded << " expansions, " << static_cast<std::uint64_t>(rate) << " /s\n";
     };
   }
-  Reporter(const Reporter&) = delete;
-  Reporter& operator=(const Reporter&) = delete;
 
-  void attach(planner::SolveOptions& options) const {
-    options.observer = &observer_;
-    if (!quiet_) options.search.observer = &search_;
-  }
-  const std::atomic<bool>& searching() const { return searching_; }
-
- private:
   static void print(planner::SolvePhase phase, const planner::SolveResult& so_far) {
     if (phase == planner::SolvePhase::Parse) {
       std::cerr << "parsed in " << so_far.parse_seconds << " s\n";
@@ -178,17 +209,22 @@ class Reporter {
 
   bool quiet_;
   RunStatistics& statistics_;
+  NumberedPlanFiles* numbered_;
   planner::SolveObserver observer_;
   planner::SearchObserver search_;
   std::atomic<bool> searching_{false};
 };
 
-// Prints and writes the plan; false (after a message) when it could not be written.
-bool write_plan(const planner::SolveResult& result, const std::string& plan_file) {
+// Prints and writes the plan (an anytime search's are in the numbered files already); false
+// (after a message) when it could not be written.
+bool write_plan(const planner::SolveResult& result, const std::string& plan_file,
+                const NumberedPlanFiles* numbered) {
   const std::string plan = planner::to_ipc_plan(result.plan);
   std::cout << plan;
   bool written = stdout_written();
-  if (plan_file != "-") {
+  if (numbered != nullptr) {
+    written = written && !numbered->failed() && numbered->written() > 0;
+  } else if (plan_file != "-") {
     try {
       support::write_output_file(plan_file, plan);
     } catch (const support::OutputFileError& error) {
@@ -203,8 +239,8 @@ bool write_plan(const planner::SolveResult& result, const std::string& plan_file
   return written;
 }
 
-int report_outcome(const planner::SolveResult& result, const std::string& plan_file, bool quiet,
-                   RunStatistics& statistics) {
+int report_outcome(const planner::SolveResult& result, const std::string& plan_file,
+                   const NumberedPlanFiles* numbered, bool quiet, RunStatistics& statistics) {
   const std::string status = planner::to_string(result.status);
   if (result.unsolvable_by_grounding) {
     std::cerr << "no plan: the goal is unreachable even in the delete relaxation\n";
@@ -214,7 +250,7 @@ int report_outcome(const planner::SolveResult& result, const std::string& plan_f
     std::cerr << "no plan: " << status << '\n';
     return statistics.finish(status, search_exit_code(result.status));
   }
-  if (!write_plan(result, plan_file)) return statistics.finish("output-error", kCriticalError, "output");
+  if (!write_plan(result, plan_file, numbered)) return statistics.finish("output-error", kCriticalError, "output");
   if (!quiet) {
     std::cerr << "solved: " << result.plan.steps.size() << " steps, cost " << result.plan.cost
               << ", " << result.search_statistics.expanded << " expanded in "
@@ -235,8 +271,11 @@ int run_solve(const std::vector<std::string>& arguments, RunStatistics& statisti
   const bool quiet = vm.count("quiet") > 0;
   planner::SolveOptions options;
   options.search = search_options(vm);
+  const std::string plan_file = vm["plan-file"].as<std::string>();
+  std::optional<NumberedPlanFiles> numbered;
+  if (options.search.anytime && plan_file != "-") numbered.emplace(plan_file);
   std::optional<Watchdog> watchdog;
-  Reporter reporter(quiet, statistics);
+  Reporter reporter(quiet, statistics, numbered ? &*numbered : nullptr);
   reporter.attach(options);
   if (vm.count("time-limit")) {
     const std::chrono::duration<double> limit(
@@ -265,7 +304,7 @@ int run_solve(const std::vector<std::string>& arguments, RunStatistics& statisti
     std::cerr << "planner: internal error during the search: " << error.what() << '\n';
     return statistics.finish("internal-error", kSearchCriticalError, "internal");
   }
-  return report_outcome(result, vm["plan-file"].as<std::string>(), quiet, statistics);
+  return report_outcome(result, plan_file, numbered ? &*numbered : nullptr, quiet, statistics);
 }
 
 }  // namespace lookahead::planner_cli

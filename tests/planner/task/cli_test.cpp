@@ -466,6 +466,41 @@ TEST_F(Cli, FollowsFastDownwardConventions) {
   EXPECT_NE(run.out.find("; cost = 42 (general cost)"), std::string::npos) << run.out;
 }
 
+// --alias lama is anytime, as Fast Downward's: each better plan goes to sas_plan.1, .2, ...
+// when it is found (stale numbered files of an earlier run removed first), none to sas_plan.
+TEST_F(Cli, AnytimeAliasWritesNumberedPlanFilesOfFallingCost) {
+  const std::string domain = ipc("elevators-opt08-strips/domain.pddl");
+  const std::string problem = ipc("elevators-opt08-strips/p01.pddl");
+  for (int n = 1; n <= 9; ++n) write("sas_plan." + std::to_string(n), "(stale)\n");
+  const Outcome run = planner("solve " + domain + " " + problem + " --alias lama --time-limit 20");
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_FALSE(fs::exists(dir_ / "sas_plan"));
+  long previous_cost = -1;
+  int files = 0;
+  for (; fs::exists(dir_ / ("sas_plan." + std::to_string(files + 1))); ++files) {
+    const std::string name = "sas_plan." + std::to_string(files + 1);
+    EXPECT_EQ(planner("validate " + domain + " " + problem + " " + name).code, 0) << name;
+    const std::string text = read(dir_ / name);
+    const auto at = text.find("; cost = ");
+    ASSERT_NE(at, std::string::npos) << text;
+    const long cost = std::stol(text.substr(at + 9));
+    if (previous_cost >= 0) {
+      EXPECT_LT(cost, previous_cost) << name;
+    }
+    previous_cost = cost;
+  }
+  ASSERT_GE(files, 1) << run.err;
+  EXPECT_LT(files, 9);  // the stale files are gone, not renumbered
+  EXPECT_EQ(read(dir_ / ("sas_plan." + std::to_string(files))), run.out);  // the best one
+
+  // An alias chooses the search: combined with an option that does, it is a usage error.
+  EXPECT_EQ(planner("solve " + domain + " " + problem + " --alias lama --search astar").code, 2);
+  const Outcome unknown = planner("solve " + domain + " " + problem + " --alias lama-2011");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("unknown alias 'lama-2011' (lama-first | lama)"), std::string::npos)
+      << unknown.err;
+}
+
 TEST_F(Cli, ALoneProblemFindsItsDomainByFastDownwardsRules) {
   const std::string domain_text = read(kRoot / "pddl/boxes-doors/domain.pddl");
   const std::string problem_text = read(kRoot / "pddl/boxes-doors/simple.pddl");
