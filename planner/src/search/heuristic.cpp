@@ -1,6 +1,9 @@
 #include "lookahead/planner/search/heuristic.hpp"
 
+#include <stdexcept>
+
 #include "blind.hpp"
+#include "conditional_relaxation.hpp"
 #include "ff.hpp"
 #include "goal_count.hpp"
 #include "hadd.hpp"
@@ -10,6 +13,18 @@
 namespace lookahead::planner {
 
 std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundTask& task) {
+  if (task.has_conditional_effects()) {
+    switch (kind) {
+      case HeuristicKind::HMax:
+      case HeuristicKind::HAdd:
+      case HeuristicKind::FF:
+        return std::make_unique<detail::ConditionalRelaxationHeuristic>(task, kind);
+      case HeuristicKind::LmCut:
+        throw std::invalid_argument("lmcut does not support conditional effects");
+      default:
+        break;
+    }
+  }
   switch (kind) {
     case HeuristicKind::Blind:
       return std::make_unique<detail::BlindHeuristic>(task);

@@ -177,7 +177,22 @@ void improve(const GroundTask& task, const SearchOptions& options, SearchResult&
 
 }  // namespace
 
+std::string unsupported_configuration(const GroundTask& task, const SearchOptions& options) {
+  const bool heuristic_used = options.algorithm != SearchAlgorithm::BreadthFirst &&
+                              options.algorithm != SearchAlgorithm::LamaFirst;
+  if (!task.has_conditional_effects()) return {};
+  if (options.algorithm == SearchAlgorithm::LamaFirst) {
+    return "lama-first (its landmarks) with conditional effects; use lazy-gbf with ff";
+  }
+  if (heuristic_used && options.heuristic == HeuristicKind::LmCut) {
+    return "lmcut with conditional effects; use hmax for optimal plans, or ff";
+  }
+  return {};
+}
+
 SearchResult search(const GroundTask& task, const SearchOptions& options) {
+  if (const std::string reason = unsupported_configuration(task, options); !reason.empty())
+    throw std::invalid_argument("search: not supported: " + reason);
   if (task.operators.size() >= detail::SearchNode::kNoOp)
     throw std::length_error("search: too many operators for 30-bit operator ids");
   if (options.algorithm == SearchAlgorithm::WeightedAStar && !(options.weight >= 1.0))

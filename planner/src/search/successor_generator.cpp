@@ -153,6 +153,7 @@ OperatorEffects::OperatorEffects(const GroundTask& task) {
   add_begin_.push_back(static_cast<std::uint32_t>(add_.size()));
   pre_begin_.push_back(static_cast<std::uint32_t>(pre_.size()));
   neg_begin_.push_back(static_cast<std::uint32_t>(neg_.size()));
+  if (task.has_conditional_effects()) add_conditional_effects(task);
 }
 
 bool OperatorEffects::applicable(OperatorId op, const std::uint64_t* fact_bits) const {

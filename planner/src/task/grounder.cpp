@@ -9,7 +9,10 @@
 // id <= t: a binding is found when its newest atom is processed, in the first slot holding it.
 // Types, equalities, inequalities and negative static preconditions are checked as soon as
 // their variables are bound; parameters in no positive precondition are enumerated from
-// their type's objects last. Each instance found adds its add effects to the reached set.
+// their type's objects last. Each instance found adds its add effects to the reached set,
+// and those of each binding of a conditional effect whose static literals hold once its
+// positive fluent conditions are reached (bindings still waiting for them are kept, and
+// fired when the fixpoint of the atoms found so far is done).
 //
 // Afterwards static predicates (in no effect) vanish, fluent atoms that are initially true
 // and never deleted are dropped as always true, and the remaining fluent atoms become the
@@ -24,6 +27,7 @@
 #endif
 
 #include "atom_table.hpp"
+#include "effect_bindings.hpp"
 #include "invariants.hpp"
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
@@ -82,9 +86,19 @@ struct Instance {
   std::uint32_t offset;  // arguments in Grounder::instance_arguments_
 };
 
+// A binding of a conditional effect whose positive fluent conditions are not all reached yet.
+struct PendingEffect {
+  const LiftedConditionalEffect* effect;
+  std::uint32_t offset;  // binding in Grounder::pending_bindings_
+};
+
 class Grounder {
  public:
-  explicit Grounder(const LiftedTask& task) : task_(task) {}
+  explicit Grounder(const LiftedTask& task)
+      : task_(task),
+        effect_bindings_(task, [this](const LiftedAtom& atom, const ObjectId* binding) {
+          return lookup(atom, binding) != kNoAtom;
+        }) {}
 
   void run() {
     compile();
@@ -104,20 +118,10 @@ class Grounder {
         enumerate_free(0);
       }
     }
-    for (AtomId t = 0; t < atoms_.size(); ++t) {
-      const PredicateId p = atoms_.predicate(t);
-      for (const auto& [s, slot] : triggers_[p]) {
-        current_ = s;
-        trigger_slot_ = slot;
-        trigger_atom_ = t;
-        auto& bound = bound_[0];
-        bound.clear();
-        if (unify(*compiled_[s].slots[slot], t, bound)) {
-          if (checks_pass()) join(0);
-        }
-        for (auto v : bound) binding_[v] = kUnbound;
-      }
-    }
+    AtomId t = 0;
+    do {
+      for (; t < atoms_.size(); ++t) process(t);
+    } while (fire_pending_effects());
   }
 
   // Builds the ground task from the reached instances, in named stages.
@@ -129,10 +133,36 @@ class Grounder {
     std::vector<char> always_true;
     std::vector<FactId> fact_of;
   };
+  void process(AtomId t) {
+    for (const auto& [s, slot] : triggers_[atoms_.predicate(t)]) {
+      current_ = s;
+      trigger_slot_ = slot;
+      trigger_atom_ = t;
+      auto& bound = bound_[0];
+      bound.clear();
+      if (unify(*compiled_[s].slots[slot], t, bound)) {
+        if (checks_pass()) join(0);
+      }
+      for (auto v : bound) binding_[v] = kUnbound;
+    }
+  }
+  void reach_conditional_effects(const LiftedSchema& schema);
+  bool fluent_conditions_reached(const LiftedConditionalEffect& effect, const ObjectId* binding);
+  void reach_adds(const std::vector<LiftedAtom>& adds, const ObjectId* binding) {
+    for (const auto& atom : adds) {
+      scratch_.clear();
+      for (const auto& term : atom.arguments) scratch_.push_back(grounding::term_value(term, binding));
+      reach(atom.predicate, scratch_);
+    }
+  }
+  bool fire_pending_effects();
   void instantiate_operators(GroundTask& result, std::vector<char>& deleted);
+  void ground_conditional_effects(const LiftedSchema& schema, const ObjectId* arguments,
+                                  GroundOperator& ground, std::vector<char>& deleted);
   std::string operator_name(const LiftedSchema& schema, std::span<const ObjectId> arguments) const;
   Numbering number_facts(GroundTask& result, const std::vector<char>& deleted);
   void simplify_operators(GroundTask& result, const Numbering& numbering);
+  static void simplify_conditional_effects(GroundOperator& ground, const Numbering& numbering);
   bool ground_goal(GroundTask& result, const Numbering& numbering);
   void attach_mutex_groups(GroundTask& result);
   bool fluent(PredicateId p) const { return task_.predicates[p].fluent; }
@@ -271,6 +301,7 @@ class Grounder {
       for (const auto& term : atom.arguments) scratch_.push_back(value(term));
       reach(atom.predicate, scratch_);
     }
+    if (!compiled.schema->conditional_effects.empty()) reach_conditional_effects(*compiled.schema);
   }
 
   const LiftedTask& task_;
@@ -290,7 +321,50 @@ class Grounder {
   AtomId trigger_atom_ = 0;
   std::vector<Instance> instances_;
   std::vector<ObjectId> instance_arguments_;
+  grounding::EffectBindings effect_bindings_;
+  std::vector<PendingEffect> pending_;
+  std::vector<ObjectId> pending_bindings_;
 };
+
+// The conditional effects of the instance in binding_: fired now, or kept pending.
+void Grounder::reach_conditional_effects(const LiftedSchema& schema) {
+  const std::span<const ObjectId> arguments(binding_.data(), schema.arity);
+  for (const auto& effect : schema.conditional_effects) {
+    effect_bindings_.for_each(effect, arguments, [&](const ObjectId* binding) {
+      if (fluent_conditions_reached(effect, binding)) {
+        reach_adds(effect.add_effects, binding);
+        return;
+      }
+      pending_.push_back(PendingEffect{&effect, static_cast<std::uint32_t>(pending_bindings_.size())});
+      pending_bindings_.insert(pending_bindings_.end(), binding,
+                               binding + schema.arity + effect.variables.size());
+    });
+  }
+}
+
+bool Grounder::fluent_conditions_reached(const LiftedConditionalEffect& effect,
+                                         const ObjectId* binding) {
+  for (const auto& atom : effect.condition.positive) {
+    if (fluent(atom.predicate) && lookup(atom, binding) == kNoAtom) return false;
+  }
+  return true;
+}
+
+// Fires the pending effects whose conditions are reached now; true when atoms were added.
+bool Grounder::fire_pending_effects() {
+  const std::size_t before = atoms_.size();
+  std::size_t kept = 0;
+  for (const PendingEffect& pending : pending_) {
+    const ObjectId* binding = pending_bindings_.data() + pending.offset;
+    if (fluent_conditions_reached(*pending.effect, binding)) {
+      reach_adds(pending.effect->add_effects, binding);
+    } else {
+      pending_[kept++] = pending;
+    }
+  }
+  pending_.resize(kept);
+  return atoms_.size() > before;
+}
 
 // A schema's parameter domains, precondition slots and checks.
 CompiledSchema Grounder::compile_conditions(const LiftedSchema& schema,
@@ -457,7 +531,10 @@ void Grounder::instantiate_operators(GroundTask& result, std::vector<char>& dele
     }
     sort_unique(ground.delete_effects);
     for (AtomId id : ground.delete_effects) deleted[id] = 1;
-    const std::span<const ObjectId> argument_list(arguments, schema.parameters.size());
+    if (!schema.conditional_effects.empty()) {
+      ground_conditional_effects(schema, arguments, ground, deleted);
+    }
+    const std::span<const ObjectId> argument_list(arguments, schema.arity);
     ground.schema = static_cast<SchemaId>(&schema - task_.schemas.data());
     for (ObjectId o : argument_list) ground.arguments.push_back(o);
     ground.name = operator_name(schema, argument_list);
@@ -466,6 +543,45 @@ void Grounder::instantiate_operators(GroundTask& result, std::vector<char>& dele
   // The instances are not needed any more; free them before the task grows further.
   std::vector<Instance>().swap(instances_);
   std::vector<ObjectId>().swap(instance_arguments_);
+}
+
+void sort_unique_facts(FactList& list) {
+  if (list.size() < 2) return;
+  std::sort(list.begin(), list.end());
+  list.resize(static_cast<std::size_t>(std::unique(list.begin(), list.end()) - list.begin()));
+}
+
+// Pass 1 for conditional effects: each binding whose static literals hold and whose positive
+// fluent conditions were reached, in atom ids; conditions never reached are never true.
+void Grounder::ground_conditional_effects(const LiftedSchema& schema, const ObjectId* arguments,
+                                          GroundOperator& ground, std::vector<char>& deleted) {
+  const std::span<const ObjectId> action_arguments(arguments, schema.arity);
+  for (const auto& effect : schema.conditional_effects) {
+    effect_bindings_.for_each(effect, action_arguments, [&](const ObjectId* binding) {
+      GroundConditionalEffect result;
+      auto collect = [&](const std::vector<LiftedAtom>& atoms, FactList& out, bool fluent_only) {
+        for (const auto& atom : atoms) {
+          if (fluent_only && !fluent(atom.predicate)) continue;
+          const AtomId id = lookup(atom, binding);
+          if (id != kNoAtom) out.push_back(id);
+        }
+      };
+      collect(effect.condition.positive, result.conditions, true);
+      for (const auto& atom : effect.condition.positive) {
+        if (fluent(atom.predicate) && lookup(atom, binding) == kNoAtom) return;  // never true
+      }
+      collect(effect.condition.negative, result.negative_conditions, true);
+      collect(effect.add_effects, result.add_effects, false);
+      collect(effect.delete_effects, result.delete_effects, false);
+      if (result.add_effects.empty() && result.delete_effects.empty()) return;
+      for (FactList* list : {&result.conditions, &result.negative_conditions, &result.add_effects,
+                             &result.delete_effects}) {
+        sort_unique_facts(*list);
+      }
+      for (AtomId id : result.delete_effects) deleted[id] = 1;
+      ground.conditional_effects.push_back(std::move(result));
+    });
+  }
 }
 
 // "schema a b" in one allocation.
@@ -527,17 +643,68 @@ void Grounder::simplify_operators(GroundTask& result, const Numbering& numbering
     to_facts(ground.negative_preconditions);
     to_facts(ground.add_effects);
     to_facts(ground.delete_effects);
+    if (!ground.conditional_effects.empty()) simplify_conditional_effects(ground, numbering);
     const bool contradictory =
         std::find_first_of(ground.preconditions.begin(), ground.preconditions.end(),
                            ground.negative_preconditions.begin(),
                            ground.negative_preconditions.end()) != ground.preconditions.end();
-    const bool no_effect = ground.add_effects.empty() && ground.delete_effects.empty();
+    const bool no_effect = ground.add_effects.empty() && ground.delete_effects.empty() &&
+                           ground.conditional_effects.empty();
     if (contradictory || no_effect) continue;
     if (&ground != &result.operators[kept]) result.operators[kept] = std::move(ground);
     ++kept;
   }
   result.operators.erase(result.operators.begin() + static_cast<std::ptrdiff_t>(kept),
                          result.operators.end());
+}
+
+// Pass 2 for conditional effects: atom ids to fact ids; effects that need an always-true atom
+// false or p and (not p) are dropped, effects left without conditions join the operator's
+// own lists (add still wins over delete).
+void Grounder::simplify_conditional_effects(GroundOperator& ground, const Numbering& numbering) {
+  auto to_facts = [&](FactList& list) {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (!numbering.always_true[list[k]]) list[kept++] = numbering.fact_of[list[k]];
+    }
+    list.resize(kept);
+  };
+  bool merged = false;
+  std::size_t kept = 0;
+  for (auto& effect : ground.conditional_effects) {
+    if (std::any_of(effect.negative_conditions.begin(), effect.negative_conditions.end(),
+                    [&](AtomId id) { return numbering.always_true[id] != 0; })) {
+      continue;
+    }
+    for (FactList* list : {&effect.conditions, &effect.negative_conditions, &effect.add_effects,
+                           &effect.delete_effects}) {
+      to_facts(*list);
+    }
+    const bool contradictory =
+        std::find_first_of(effect.conditions.begin(), effect.conditions.end(),
+                           effect.negative_conditions.begin(),
+                           effect.negative_conditions.end()) != effect.conditions.end();
+    if (contradictory || (effect.add_effects.empty() && effect.delete_effects.empty())) continue;
+    if (effect.conditions.empty() && effect.negative_conditions.empty()) {
+      for (FactId f : effect.add_effects) ground.add_effects.push_back(f);
+      for (FactId f : effect.delete_effects) ground.delete_effects.push_back(f);
+      merged = true;
+      continue;
+    }
+    ground.conditional_effects[kept++] = std::move(effect);
+  }
+  ground.conditional_effects.resize(kept);
+  if (!merged) return;
+  sort_unique_facts(ground.add_effects);
+  sort_unique_facts(ground.delete_effects);
+  std::size_t deletes = 0;
+  for (std::size_t k = 0; k < ground.delete_effects.size(); ++k) {
+    const FactId f = ground.delete_effects[k];
+    if (!std::binary_search(ground.add_effects.begin(), ground.add_effects.end(), f)) {
+      ground.delete_effects[deletes++] = f;
+    }
+  }
+  ground.delete_effects.resize(deletes);
 }
 
 // The goal: atoms known true vanish, atoms that can never (not) hold make it unreachable.
@@ -576,6 +743,8 @@ bool Grounder::ground_goal(GroundTask& result, const Numbering& numbering) {
 // Mutex groups from the invariants, verified on the task; operators that need two facts of
 // one group are dropped; the disjoint groups pack states.
 void Grounder::attach_mutex_groups(GroundTask& result) {
+  // The invariant synthesis knows no conditional effects: no groups, states unpacked.
+  if (result.has_conditional_effects()) return;
   auto groups = verified_mutex_groups(task_, result, result.fact_atoms);
   remove_operators_needing_mutex_facts(result, groups);
   result.mutex_groups = disjoint_mutex_groups(groups, result.num_facts());

@@ -62,6 +62,24 @@ class Pipeline {
     result.unsolvable_by_grounding = !grounded.goal_relaxed_reachable;
     if (grounded.task) set_task(std::make_shared<const GroundTask>(std::move(*grounded.task)));
     end(SolvePhase::Ground);
+    if (result.task) refuse_unsupported(lifted, problem);
+  }
+
+  // The search configuration cannot handle the task: an Unsupported error located at the
+  // first action with conditional effects.
+  void refuse_unsupported(const LiftedTask& lifted, const PlanningProblem& problem) const {
+    const std::string reason = unsupported_configuration(*result.task, options_.search);
+    if (reason.empty()) return;
+    grammar::SourceLocation location;
+    for (const auto& schema : lifted.schemas) {
+      if (!schema.conditional_effects.empty()) {
+        location = schema.location;
+        break;
+      }
+    }
+    throw LoadError(grammar::ParseError(grammar::DiagnosticKind::Unsupported, location,
+                                        "not supported: " + reason),
+                    problem.sources);
   }
 
   void set_task(std::shared_ptr<const GroundTask> task) {

@@ -1,49 +1,89 @@
-// Conditions (preconditions and goals) into a conjunction of literals. Only what a
-// conjunction of literals can express is accepted; disjunctive and quantified conditions
-// are refused with their location.
+// Helpers for normalised conditions: quantified variables and their scope, the renumbering
+// of a disjunct's variables, and goals.
+
+#include <algorithm>
 
 #include "translate_context.hpp"
 
 namespace lookahead::planner::translation {
 
-void translate_condition(const ast::Condition& condition, bool negated, Context& context,
-                         LiftedCondition& out) {
-  using Kind = ast::Condition::Kind;
-  switch (condition.kind) {
-    case Kind::Empty:
-      if (negated) unsupported(condition.location, "negated empty condition");
-      return;
-    case Kind::And:
-      // (not (and ...)) is a disjunction.
-      if (negated) unsupported(condition.location, "negated conjunction (a disjunction)");
-      for (const auto& child : condition.children) translate_condition(child, false, context, out);
-      return;
-    case Kind::Not:
-      if (condition.children.size() != 1) fail(condition.location, "'not' takes one condition");
-      translate_condition(condition.children[0], !negated, context, out);
-      return;
-    case Kind::Atom: {
-      LiftedAtom atom = translate_atom(condition.atom, context);
-      (negated ? out.negative : out.positive).push_back(std::move(atom));
-      return;
+LiftedParameter typed_variable(const ast::TypedName& variable, Context& context) {
+  LiftedParameter parameter;
+  parameter.name = variable.name;
+  parameter.types = resolve_types(variable.types, variable.location, context);
+  parameter.objects = objects_of(parameter.types, context);
+  return parameter;
+}
+
+void ScopeBinding::bind(const std::string& name, LiftedTerm term) {
+  auto it = context_.scope.find(name);
+  hidden_.emplace_back(name, it == context_.scope.end() ? std::nullopt
+                                                         : std::optional<LiftedTerm>(it->second));
+  context_.scope[name] = term;
+}
+
+ScopeBinding::~ScopeBinding() {
+  for (auto it = hidden_.rbegin(); it != hidden_.rend(); ++it) {
+    if (it->second) {
+      context_.scope[it->first] = *it->second;
+    } else {
+      context_.scope.erase(it->first);
     }
-    case Kind::Equals: {
-      if (condition.atom.arguments.size() != 2) fail(condition.location, "'=' takes two terms");
-      auto pair = std::make_pair(translate_term(condition.atom.arguments[0], context),
-                                 translate_term(condition.atom.arguments[1], context));
-      (negated ? out.not_equal : out.equal).push_back(pair);
-      return;
-    }
-    case Kind::Or:
-      unsupported(condition.location, "or");
-    case Kind::Imply:
-      unsupported(condition.location, "imply");
-    case Kind::Forall:
-      unsupported(condition.location, "forall");
-    case Kind::Exists:
-      unsupported(condition.location, "exists");
   }
-  fail(condition.location, "unknown condition kind");
+}
+
+namespace {
+
+template <class Fn>
+void for_each_term(LiftedCondition& condition, std::vector<std::vector<LiftedAtom>*>& atoms,
+                   Fn&& fn) {
+  for (auto* list : {&condition.positive, &condition.negative}) {
+    for (auto& atom : *list) std::for_each(atom.arguments.begin(), atom.arguments.end(), fn);
+  }
+  for (auto* list : {&condition.equal, &condition.not_equal}) {
+    for (auto& [a, b] : *list) {
+      fn(a);
+      fn(b);
+    }
+  }
+  for (auto* list : atoms) {
+    for (auto& atom : *list) std::for_each(atom.arguments.begin(), atom.arguments.end(), fn);
+  }
+}
+
+}  // namespace
+
+std::vector<LiftedParameter> compact_variables(LiftedCondition& condition,
+                                               std::vector<std::vector<LiftedAtom>*> atoms,
+                                               std::uint32_t base,
+                                               const std::vector<LiftedParameter>& all) {
+  std::vector<std::uint32_t> renumbered(all.size(), UINT32_MAX);
+  std::vector<LiftedParameter> used;
+  for_each_term(condition, atoms, [&](LiftedTerm& term) {
+    if (term.kind != LiftedTerm::Kind::Variable || term.index < base) return;
+    std::uint32_t& index = renumbered[term.index - base];
+    if (index == UINT32_MAX) {
+      index = base + static_cast<std::uint32_t>(used.size());
+      used.push_back(all[term.index - base]);
+    }
+    term.index = index;
+  });
+  return used;
+}
+
+LiftedCondition translate_goal(const ast::Condition& goal, Context& context) {
+  context.variables = nullptr;
+  Dnf dnf = normalise(goal, false, context);
+  if (dnf.empty()) {
+    // Never true: kept as (not (= o o)), which grounding finds unreachable.
+    if (context.task.objects.empty()) unsupported(goal.location, "goal that can never hold");
+    const LiftedTerm object{LiftedTerm::Kind::Object, 0};
+    LiftedCondition never;
+    never.not_equal.emplace_back(object, object);
+    return never;
+  }
+  if (dnf.size() > 1) unsupported(goal.location, "disjunctive goal");
+  return std::move(dnf[0]);
 }
 
 }  // namespace lookahead::planner::translation

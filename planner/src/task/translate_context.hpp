@@ -3,6 +3,7 @@
 // and the variable scope of the schema being translated. Each translate_*.cpp handles one
 // area (types, predicates, conditions, effects, actions, problem).
 
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -21,9 +22,20 @@ struct Context {
   std::unordered_map<std::string, ObjectId> object_ids;
   std::unordered_map<std::string, PredicateId> predicate_ids;
   std::unordered_map<std::string, FunctionId> function_ids;
-  // Variables of the schema being translated (name -> parameter index); empty for goals.
-  std::unordered_map<std::string, std::uint32_t> scope;
+  // Variables in scope: a schema's parameters and quantified variables (name -> a Variable
+  // term, or the Object term a universal variable is expanded to). Empty for goals.
+  std::unordered_map<std::string, LiftedTerm> scope;
+  // Where existential variables become new variables: appended to `*variables`, numbered
+  // variable_base + position. Null (goals): existentials are expanded over their objects.
+  std::vector<LiftedParameter>* variables = nullptr;
+  std::uint32_t variable_base = 0;
 };
+
+// A condition in disjunctive normal form: true is one empty conjunction, false none.
+using Dnf = std::vector<LiftedCondition>;
+// At most this many disjuncts (operators of one action, effects of one `when`) are made by
+// splitting a disjunction; a larger one is refused as "disjunction too large".
+inline constexpr std::size_t kMaxDisjuncts = 64;
 
 // Throws a ParseError with one Semantic error at `location`.
 [[noreturn]] void fail(const grammar::SourceLocation& location, const std::string& message);
@@ -46,12 +58,40 @@ LiftedAtom translate_atom(const ast::Atom& atom, Context& context);
 GroundAtom translate_ground_atom(const ast::Atom& atom, Context& context);
 LiftedFunctionTerm translate_function_term(const ast::Atom& term, Context& context);
 
-// translate_conditions.cpp
-void translate_condition(const ast::Condition& condition, bool negated, Context& context,
-                         LiftedCondition& out);
+// translate_normalise.cpp: negation normal form, universals expanded, existentials made
+// variables (see Context::variables), implications as disjunctions, equalities between
+// objects decided, then DNF.
+Dnf normalise(const ast::Condition& condition, bool negated, Context& context);
+Dnf conjoin(const Dnf& a, const Dnf& b, const grammar::SourceLocation& location);
+// A quantified or action variable's types and objects.
+LiftedParameter typed_variable(const ast::TypedName& variable, Context& context);
+
+// Binds names in the scope for as long as it lives, then restores what they hid.
+class ScopeBinding {
+ public:
+  explicit ScopeBinding(Context& context) : context_(context) {}
+  ScopeBinding(const ScopeBinding&) = delete;
+  ScopeBinding& operator=(const ScopeBinding&) = delete;
+  ~ScopeBinding();
+  void bind(const std::string& name, LiftedTerm term);
+
+ private:
+  Context& context_;
+  std::vector<std::pair<std::string, std::optional<LiftedTerm>>> hidden_;
+};
+
+// translate_conditions.cpp: renumbers the variables at and above `base` that `condition`
+// (and `atoms`) use to base, base + 1, ...; returns their parameters, picked from `all`.
+std::vector<LiftedParameter> compact_variables(LiftedCondition& condition,
+                                               std::vector<std::vector<LiftedAtom>*> atoms,
+                                               std::uint32_t base,
+                                               const std::vector<LiftedParameter>& all);
+// A goal: one conjunction (a disjunctive goal is refused).
+LiftedCondition translate_goal(const ast::Condition& goal, Context& context);
 
 // translate_effects.cpp
-void translate_effect(const ast::Effect& effect, Context& context, LiftedSchema& schema);
+// The action's parameters must be in scope; plain and conditional effects, and the cost.
+void translate_effects(const ast::Effect& effect, Context& context, LiftedSchema& schema);
 
 // translate_actions.cpp
 void translate_actions(const ast::Domain& domain, Context& context);

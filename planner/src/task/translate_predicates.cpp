@@ -44,7 +44,7 @@ LiftedTerm translate_term(const ast::Term& term, Context& context) {
   if (term.kind == ast::Term::Kind::Variable) {
     auto it = context.scope.find(term.name);
     if (it == context.scope.end()) fail(term.location, "undefined variable '?" + term.name + "'");
-    return LiftedTerm{LiftedTerm::Kind::Variable, it->second};
+    return it->second;
   }
   auto it = context.object_ids.find(term.name);
   if (it == context.object_ids.end()) {

@@ -51,7 +51,7 @@ void translate_init_goal_metric(const ast::Problem& problem, Context& context) {
   std::sort(task.init.begin(), task.init.end());
   task.init.erase(std::unique(task.init.begin(), task.init.end()), task.init.end());
 
-  translate_condition(problem.goal, false, context, task.goal);
+  task.goal = translate_goal(problem.goal, context);
 
   if (problem.metric.size() > 1) unsupported(problem.metric[1].location, "several metrics");
   for (const auto& metric : problem.metric) {

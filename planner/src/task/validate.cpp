@@ -1,11 +1,13 @@
-// Plan validation on the lifted semantics, independent of the grounder: each step's schema
-// is instantiated with the step's objects, checked for arity and types, its precondition
-// evaluated on the current set of atoms (static ones included), then deletes and adds are
-// applied in that order.
+// Plan validation on the PDDL semantics, independent of normalisation and grounding: each
+// step's action is bound to the step's objects, checked for arity and types, its
+// precondition evaluated on the current set of atoms (static ones included, quantifiers over
+// the typed objects), its effects (`when` and `forall` included) collected in that state,
+// then the deletes and the adds applied in that order.
 
 #include <algorithm>
 #include <set>
 
+#include "formula_evaluator.hpp"
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
 
@@ -54,12 +56,41 @@ std::string first_false(const LiftedTask& task, const LiftedCondition& condition
   return {};
 }
 
+
+// The action named `name` in the domain, or null.
+const grammar::ast::Action* find_action(const grammar::ast::Domain& domain, const std::string& name) {
+  for (const auto& action : domain.actions) {
+    if (action.name == name) return &action;
+  }
+  return nullptr;
+}
+
+// Why the precondition is false: its first false literal when the action is one schema
+// without existential variables, else the whole precondition.
+std::string unmet_precondition(const LiftedTask& task, const std::string& name,
+                               const std::vector<ObjectId>& arguments,
+                               const std::set<GroundAtom>& state) {
+  std::size_t count = 0;
+  const LiftedSchema* only = nullptr;
+  for (const auto& schema : task.schemas) {
+    if (schema.name != name) continue;
+    ++count;
+    only = &schema;
+  }
+  if (count == 1 && only->parameters.size() == only->arity) {
+    const std::string unmet = first_false(task, only->precondition, arguments, state);
+    if (!unmet.empty()) return "precondition " + unmet + " is false";
+  }
+  return "precondition is false";
+}
+
 }  // namespace
 
 ValidationResult validate(const PlanningProblem& problem, const std::vector<PlanStep>& plan) {
   const LiftedTask task = translate(problem.domain, problem.problem);
   ValidationResult result;
   std::set<GroundAtom> state(task.init.begin(), task.init.end());
+  const validation::FormulaEvaluator evaluator(task, state);
   auto fail_step = [&](std::size_t index, const std::string& message) {
     result.valid = false;
     result.failed_step = index;
@@ -68,40 +99,39 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
   };
   for (std::size_t index = 0; index < plan.size(); ++index) {
     const PlanStep& step = plan[index];
-    const std::size_t schema_index = task.find_schema(step.name);
-    if (schema_index == task.schemas.size()) {
-      return fail_step(index, "unknown action '" + step.name + "'");
-    }
-    const LiftedSchema& schema = task.schemas[schema_index];
-    if (step.arguments.size() != schema.parameters.size()) {
-      return fail_step(index, "action '" + schema.name + "' takes " +
-                                  std::to_string(schema.parameters.size()) + " arguments, got " +
+    const grammar::ast::Action* action = find_action(problem.domain, step.name);
+    if (!action) return fail_step(index, "unknown action '" + step.name + "'");
+    if (step.arguments.size() != action->parameters.size()) {
+      return fail_step(index, "action '" + action->name + "' takes " +
+                                  std::to_string(action->parameters.size()) + " arguments, got " +
                                   std::to_string(step.arguments.size()));
     }
+    validation::Bindings bindings;
     std::vector<ObjectId> arguments;
     for (std::size_t k = 0; k < step.arguments.size(); ++k) {
+      const auto& parameter = action->parameters[k];
       const std::size_t object = task.find_object(step.arguments[k]);
       if (object == task.objects.size()) {
         return fail_step(index, "unknown object '" + step.arguments[k] + "'");
       }
-      const auto& allowed = schema.parameters[k].objects;
+      const auto allowed = evaluator.objects_of(parameter.types);
       if (!std::binary_search(allowed.begin(), allowed.end(), static_cast<ObjectId>(object))) {
         std::string types;
-        for (TypeId t : schema.parameters[k].types) {
-          types += (types.empty() ? "" : " or ") + task.types[t].name;
-        }
-        return fail_step(index, "argument '" + step.arguments[k] + "' of ?" +
-                                    schema.parameters[k].name + " is not of type " + types);
+        for (const auto& type : parameter.types) types += (types.empty() ? "" : " or ") + type;
+        return fail_step(index, "argument '" + step.arguments[k] + "' of ?" + parameter.name +
+                                    " is not of type " + types);
       }
       arguments.push_back(static_cast<ObjectId>(object));
+      bindings[parameter.name] = static_cast<ObjectId>(object);
     }
-    const std::string unmet = first_false(task, schema.precondition, arguments, state);
-    if (!unmet.empty()) return fail_step(index, "precondition " + unmet + " is false");
-    std::vector<GroundAtom> adds;
-    for (const auto& atom : schema.add_effects) adds.push_back(instantiate(atom, arguments));
-    for (const auto& atom : schema.delete_effects) state.erase(instantiate(atom, arguments));
+    if (!evaluator.holds(action->precondition, bindings)) {
+      return fail_step(index, unmet_precondition(task, action->name, arguments, state));
+    }
+    std::vector<GroundAtom> adds, deletes;
+    evaluator.collect(action->effect, bindings, adds, deletes);
+    for (const auto& atom : deletes) state.erase(atom);
     state.insert(adds.begin(), adds.end());
-    result.cost += instance_cost(task, schema, arguments);
+    result.cost += instance_cost(task, task.schemas[task.find_schema(action->name)], arguments);
   }
   const std::vector<ObjectId> none;
   for (const auto& atom : task.goal.positive) {
@@ -123,6 +153,10 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
       result.unmet_goals.push_back("(not (= " + task.objects[a.index].name + " " +
                                    task.objects[b.index].name + "))");
     }
+  }
+  validation::Bindings no_bindings;
+  if (result.unmet_goals.empty() && !evaluator.holds(problem.problem.goal, no_bindings)) {
+    result.unmet_goals.push_back("(the goal formula)");
   }
   if (!result.unmet_goals.empty()) {
     result.valid = false;

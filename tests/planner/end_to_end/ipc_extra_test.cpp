@@ -1,7 +1,8 @@
 // IPC domains that are not among benchmarks/ipc (pddl/ipc-extra): one problem of each is
 // solved by the default configuration (lazy GBF + FF + preferred operators) and the plan
-// validated on the lifted task. Then the edges of the supported fragment: ADL constructs
-// are rejected as "not supported" at their location, STRIPS details (equality, constants,
+// validated on the lifted task. Then the edges of the supported fragment: derived predicates
+// and numeric conditions are rejected as "not supported" at their location, ADL variants of
+// an action are solved, STRIPS details (equality, constants,
 // zero-parameter actions, costs from static functions) are handled.
 
 #include <gtest/gtest.h>
@@ -179,37 +180,47 @@ TEST(IpcExtraErrors, TheStripsVariantSolves) {
   EXPECT_TRUE(validate(problem, result.plan.steps).valid);
 }
 
-TEST(IpcExtraErrors, AdlConstructsAreNotSupportedAtTheirLocation) {
-  struct Adl {
+TEST(IpcExtraErrors, ConstructsOutsideTheFragmentAreRefusedAtTheirLocation) {
+  struct Unsupported {
     std::string name, precondition, effect, extra, message;
     std::uint32_t line, column;
   };
-  const std::vector<Adl> table = {
-      {"forall", "(and (at ?a ?c) (forall (?q - person) (not (in ?q ?a))))", kBoardEff, "",
-       "not supported: forall", 5, 98},
-      {"exists", "(and (at ?a ?c) (exists (?q - person) (at ?q ?c)))", kBoardEff, "",
-       "not supported: exists", 5, 98},
-      {"or", "(or (at ?p ?c) (at ?a ?c))", kBoardEff, "", "not supported: or", 5, 82},
-      {"imply", "(imply (at ?p ?c) (at ?a ?c))", kBoardEff, "", "not supported: imply", 5, 82},
-      {"negated and", "(and (at ?p ?c) (not (and (at ?a ?c) (in ?p ?a))))", kBoardEff, "",
-       "not supported: negated conjunction", 5, 103},
-      {"when", kBoardPre, "(and (in ?p ?a) (when (at ?a ?c) (not (at ?p ?c))))", "",
-       "not supported: when", 6, 29},
-      {"forall effect", kBoardPre, "(and (in ?p ?a) (forall (?q - person) (not (at ?q ?c))))", "",
-       "not supported: forall effect", 6, 29},
+  const std::vector<Unsupported> table = {
       {"derived predicate", kBoardPre, kBoardEff,
        "\n  (:derived (at ?p - person ?c - city) (in ?p ?c))", "not supported: derived predicates",
        12, 4},
       {"numeric comparison", "(and (at ?p ?c) (> (fuel-level ?a ?c) 0))", kBoardEff, "",
        "not supported: numeric comparison '>'", 5, 99},
   };
-  for (const Adl& adl : table) {
-    SCOPED_TRACE(adl.name);
-    const std::string domain = zeno_with(":adl", adl.precondition, adl.effect, adl.extra);
+  for (const Unsupported& entry : table) {
+    SCOPED_TRACE(entry.name);
+    const std::string domain = zeno_with(":adl", entry.precondition, entry.effect, entry.extra);
     const grammar::Diagnostic d = first_error(domain);
-    EXPECT_EQ(d.message.rfind(adl.message, 0), 0u) << d.message;
-    EXPECT_EQ(d.location.line, adl.line) << grammar::render(d, domain);
-    EXPECT_EQ(d.location.column, adl.column) << grammar::render(d, domain);
+    EXPECT_EQ(d.message.rfind(entry.message, 0), 0u) << d.message;
+    EXPECT_EQ(d.location.line, entry.line) << grammar::render(d, domain);
+    EXPECT_EQ(d.location.column, entry.column) << grammar::render(d, domain);
+  }
+}
+
+// The ADL variants of board: each is translated, solved, and its plan valid.
+TEST(IpcExtraErrors, AdlVariantsSolveWithValidPlans) {
+  const std::vector<std::pair<std::string, std::string>> variants = {
+      {"(and (at ?p ?c) (at ?a ?c) (forall (?q - person) (not (in ?q ?a))))", kBoardEff},
+      {"(and (at ?a ?c) (exists (?q - person) (at ?q ?c)) (at ?p ?c))", kBoardEff},
+      {"(and (at ?p ?c) (or (at ?a ?c) (in ?p ?a)))", kBoardEff},
+      {"(and (at ?p ?c) (imply (at ?p ?c) (at ?a ?c)))", kBoardEff},
+      {"(and (at ?p ?c) (not (and (in ?p ?a) (at ?p ?c))) (at ?a ?c))", kBoardEff},
+      {kBoardPre, "(and (in ?p ?a) (when (at ?a ?c) (not (at ?p ?c))))"},
+      {kBoardPre, "(and (in ?p ?a) (forall (?q - person) (when (= ?q ?p) (not (at ?q ?c)))))"},
+  };
+  for (const auto& [precondition, effect] : variants) {
+    SCOPED_TRACE(precondition + " / " + effect);
+    const PlanningProblem problem =
+        load_strings(zeno_with(":adl", precondition, effect), kZenoProblem);
+    const SolveResult result = solve(problem);
+    ASSERT_EQ(result.status, SearchStatus::Solved);
+    EXPECT_EQ(result.plan.steps.size(), 3u);
+    EXPECT_TRUE(validate(problem, result.plan.steps).valid);
   }
 }
 

@@ -105,16 +105,17 @@ TEST_F(Cli, InputErrorsAreRenderedWithFastDownwardExitCodes) {
   EXPECT_NE(run.err.find("^"), std::string::npos) << run.err;  // the caret line
 
   const auto adl = write("adl.pddl",
-                         "(define (domain d)\n  (:requirements :strips :disjunctive-preconditions)\n"
-                         "  (:predicates (p ?x) (q ?x))\n  (:action a\n    :parameters (?x)\n"
-                         "    :precondition (or (p ?x) (q ?x))\n    :effect (p ?x)))\n");
+                         "(define (domain d)\n  (:requirements :adl)\n"
+                         "  (:constants c1 c2 c3 c4 c5 c6 c7) (:predicates (p ?x) (q ?x))\n"
+                         "  (:action a\n    :parameters (?x)\n"
+                         "    :precondition (forall (?y) (or (p ?y) (q ?y)))\n    :effect (p ?x)))\n");
   const auto adl_problem = write("adl-problem.pddl",
                                  "(define (problem p) (:domain d) (:objects o)\n"
                                  "  (:init (q o)) (:goal (p o)))\n");
   run = planner("solve " + adl.string() + " " + adl_problem.string() + " --stats-json stats.json");
   EXPECT_EQ(run.code, 34) << run.err;
   EXPECT_NE(run.err.find(adl.string() + ":6:"), std::string::npos) << run.err;
-  EXPECT_NE(run.err.find("not supported: or"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("not supported: disjunction too large"), std::string::npos) << run.err;
   EXPECT_EQ(stats()["exit_code"], 34);
   EXPECT_EQ(stats()["error_kind"], "unsupported");
 
@@ -502,8 +503,9 @@ TEST_F(Cli, ALoneProblemFindsItsDomainByFastDownwardsRules) {
 TEST_F(Cli, CheckRefusesWhatSolveRefusesWithTheSameError) {
   const auto domain = write("forall.pddl",
                             "(define (domain d)\n  (:requirements :adl)\n"
-                            "  (:predicates (p ?x) (q ?x))\n  (:action a\n    :parameters ()\n"
-                            "    :effect (forall (?x) (p ?x))))\n");
+                            "  (:constants c1 c2 c3 c4 c5 c6 c7) (:predicates (p ?x) (q ?x))\n"
+                            "  (:action a\n    :parameters ()\n"
+                            "    :precondition (forall (?x) (or (p ?x) (q ?x))) :effect (p c1)))\n");
   const auto problem = write("problem.pddl",
                              "(define (problem p) (:domain d) (:objects o)\n"
                              "  (:init (q o)) (:goal (p o)))\n");

@@ -40,10 +40,12 @@ TEST(DiagnosticKinds, AreSetWhereTheErrorIsRaised) {
   EXPECT_EQ(kind_of("(define (domain d) (:predicates (p ?x))"), DiagnosticKind::Syntax);
   EXPECT_EQ(kind_of(domain_with("(:action a :parameters (?x) :precondition (r ?x) :effect (p ?x))")),
             DiagnosticKind::Semantic);
-  // Unsupported in the grammar (no rule for :derived) and in the translation (or).
+  // Unsupported in the grammar (no rule for :derived) and in the translation (a disjunctive
+  // goal).
   EXPECT_EQ(kind_of(domain_with("(:derived (p ?x) (q ?x))")), DiagnosticKind::Unsupported);
-  EXPECT_EQ(kind_of(domain_with("(:action a :parameters (?x) :precondition (or (p ?x) (q ?x))"
-                                " :effect (p ?x))")),
+  EXPECT_EQ(kind_of(domain_with("(:action a :parameters (?x) :precondition (q ?x) :effect (p ?x))"),
+                    "(define (problem p) (:domain d) (:objects o) (:init (q o))"
+                    " (:goal (or (p o) (q o))))"),
             DiagnosticKind::Unsupported);
   std::string deep = "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition ";
   for (int i = 0; i < 600; ++i) deep += "(not ";
@@ -67,8 +69,10 @@ TEST(DiagnosticKinds, UnreadableFilesAreUnreadableNotSyntax) {
 }
 
 TEST(DiagnosticKinds, LoadErrorsAndTranslationErrorsRenderWithTheSourceLine) {
-  const std::string domain = domain_with(
-      "(:action a :parameters (?x)\n    :precondition (or (p ?x) (q ?x)) :effect (p ?x))");
+  const std::string domain =
+      "(define (domain d)\n  (:requirements :adl)\n"
+      "  (:constants c1 c2 c3 c4 c5 c6 c7) (:predicates (p ?x) (q ?x))\n"
+      "  (:action a :parameters (?x)\n    :precondition (forall (?y) (or (p ?y) (q ?y))) :effect (p ?x)))\n";
   const PlanningProblem loaded = load_strings(domain, kProblem, {}, "d.pddl", "p.pddl");
   try {
     translate(loaded.domain, loaded.problem);
@@ -76,7 +80,7 @@ TEST(DiagnosticKinds, LoadErrorsAndTranslationErrorsRenderWithTheSourceLine) {
   } catch (const grammar::ParseError& error) {
     const std::string text = loaded.sources.render(error.diagnostics());
     EXPECT_EQ(text.rfind("d.pddl:5:", 0), 0u) << text;
-    EXPECT_NE(text.find("    :precondition (or (p ?x) (q ?x))"), std::string::npos) << text;
+    EXPECT_NE(text.find("    :precondition (forall (?y) (or (p ?y) (q ?y)))"), std::string::npos) << text;
     EXPECT_NE(text.find("^"), std::string::npos) << text;
   }
   try {

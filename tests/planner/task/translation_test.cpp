@@ -165,41 +165,40 @@ void expect_unsupported(const ast::Domain& domain, const ast::Problem& problem,
 }
 
 TEST(Translation, UnsupportedConditionsAreLocated) {
-  const auto problem = robot_problem({"l1", "l2"}, {{"l1", "l2"}}, "l1", "l2");
-  const std::vector<std::pair<ast::Condition::Kind, std::string>> kinds = {
-      {ast::Condition::Kind::Or, "or"},
-      {ast::Condition::Kind::Imply, "imply"},
-      {ast::Condition::Kind::Forall, "forall"},
-      {ast::Condition::Kind::Exists, "exists"}};
-  std::uint32_t line = 10;
-  for (const auto& [kind, name] : kinds) {
-    auto domain = robot_domain();
-    domain.actions[0].precondition.children.push_back(
-        c_kind(kind, {c_atom("at", {var("r"), var("to")})}, at(line, 7)));
-    expect_unsupported(domain, problem, name, line, 7);
-    ++line;
-  }
-  // In the goal too.
-  auto goal_problem = problem;
-  goal_problem.goal = c_kind(ast::Condition::Kind::Or, {}, at(3, 4));
-  expect_unsupported(robot_domain(), goal_problem, "or", 3, 4);
+  // A disjunction under a universal over 7 locations is 2^7 disjuncts: beyond kMaxDisjuncts,
+  // refused at the universal.
+  std::vector<std::string> locations;
+  for (int i = 0; i < 7; ++i) locations.push_back("l" + std::to_string(i));
+  const auto problem = robot_problem(locations, {{"l0", "l1"}}, "l0", "l1");
+  auto domain = robot_domain();
+  auto wide = c_kind(ast::Condition::Kind::Forall,
+                     {c_kind(ast::Condition::Kind::Or,
+                             {c_atom("adjacent", {var("from"), var("y")}),
+                              c_atom("adjacent", {var("y"), var("from")})},
+                             at(10, 9))},
+                     at(10, 7));
+  wide.variables = {typed("y", {"location"})};
+  domain.actions[0].precondition.children.push_back(wide);
+  expect_unsupported(domain, problem, "disjunction too large (more than 64 disjuncts after normalisation)",
+                     10, 7);
+  // A disjunctive goal.
+  auto goal_problem = robot_problem({"l1", "l2"}, {{"l1", "l2"}}, "l1", "l2");
+  goal_problem.goal = c_kind(ast::Condition::Kind::Or,
+                             {c_atom("at", {obj("r"), obj("l1")}), c_atom("at", {obj("r"), obj("l2")})},
+                             at(3, 4));
+  expect_unsupported(robot_domain(), goal_problem, "disjunctive goal", 3, 4);
 }
 
 TEST(Translation, UnsupportedEffectsAndMetricsAreLocated) {
   const auto problem = robot_problem({"l1", "l2"}, {{"l1", "l2"}}, "l1", "l2");
-  auto forall = robot_domain();
-  ast::Effect quantified;
-  quantified.kind = ast::Effect::Kind::Forall;
-  quantified.location = at(20, 5);
-  forall.actions[0].effect.children.push_back(quantified);
-  expect_unsupported(forall, problem, "forall effect", 20, 5);
-
-  auto when = robot_domain();
+  auto conditional_cost = robot_domain();
   ast::Effect conditional;
   conditional.kind = ast::Effect::Kind::When;
-  conditional.location = at(21, 6);
-  when.actions[0].effect.children.push_back(conditional);
-  expect_unsupported(when, problem, "when (conditional effect)", 21, 6);
+  conditional.condition = {c_atom("at", {var("r"), var("to")})};
+  conditional.children = {e_cost(2)};
+  conditional.children[0].location = at(21, 6);
+  conditional_cost.actions[0].effect.children.push_back(conditional);
+  expect_unsupported(conditional_cost, problem, "conditional action cost", 21, 6);
 
   auto numeric = robot_domain();
   ast::Effect fuel;
@@ -216,11 +215,6 @@ TEST(Translation, UnsupportedEffectsAndMetricsAreLocated) {
   maximize.metric.push_back(metric);
   expect_unsupported(robot_domain(), maximize, "maximize", 9, 3);
 
-  auto disjunction = robot_domain();
-  auto negated_and = c_not(c_and({c_atom("at", {var("r"), var("to")})}));
-  negated_and.children[0].location = at(30, 12);
-  disjunction.actions[0].precondition.children.push_back(negated_and);
-  expect_unsupported(disjunction, problem, "negated conjunction (a disjunction)", 30, 12);
 }
 
 }  // namespace

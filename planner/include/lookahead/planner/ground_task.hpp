@@ -1,5 +1,5 @@
 #pragma once
-// The grounded STRIPS task: what search and heuristics work on.
+// The grounded task (STRIPS plus conditional effects): what search and heuristics work on.
 //
 // Facts are dense ids 0..num_facts-1 and are exactly the bit positions of a packed state.
 // Only fluent facts appear: static facts were evaluated away during grounding, facts that
@@ -43,6 +43,17 @@ struct SymbolTable {
   std::vector<std::string> schemas;     // by SchemaId
 };
 
+// Adds and deletes that happen when the conditions hold in the state the operator is
+// applied in (never both empty: an unconditional effect is in the operator's own lists).
+struct GroundConditionalEffect {
+  FactList conditions;           // must be true, sorted
+  FactList negative_conditions;  // must be false, sorted
+  FactList add_effects;
+  FactList delete_effects;
+};
+
+// Applying an operator: every effect whose conditions hold in the old state fires; all
+// deletes happen first, then all adds (an atom both added and deleted ends up true).
 struct GroundOperator {
   std::string name;                         // "pick-up b1 l1", rendered for output
   SchemaId schema = 0;                      // with the task's symbols: what this operator is
@@ -51,6 +62,7 @@ struct GroundOperator {
   FactList negative_preconditions;          // must be false
   FactList add_effects;
   FactList delete_effects;                  // never overlaps add_effects (add wins)
+  std::vector<GroundConditionalEffect> conditional_effects;  // empty for STRIPS operators
   Cost cost = 1;
 };
 
@@ -68,6 +80,7 @@ struct GroundTask {
   std::vector<std::vector<FactId>> mutex_groups;
 
   std::size_t num_facts() const { return fact_names.size(); }
+  bool has_conditional_effects() const;  // some operator has conditional effects
 };
 
 }  // namespace lookahead::planner

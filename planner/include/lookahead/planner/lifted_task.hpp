@@ -4,10 +4,13 @@
 // Types, objects, predicates, functions and action schemas get dense ids; names stay only
 // for output. Conditions are conjunctions of literals (positive and negative atoms,
 // equalities and inequalities), effects are add and delete lists plus a cost made of a
-// constant and function terms looked up in the numeric init. This is the supported
-// fragment: STRIPS with typing (including `either`), negative preconditions, equality,
-// constants in actions and action costs. Anything else is refused by translate() with a
-// grammar::ParseError "not supported: <construct>" located at the offending node.
+// constant and function terms looked up in the numeric init, plus conditional effects.
+// Supported: STRIPS with typing (including `either`), negative preconditions, equality,
+// constants in actions, action costs, and ADL normalised at translation
+// (translate_normalise.cpp): universal conditions expanded over their objects, existential
+// ones made extra schema parameters, disjunctions split into several schemas of the same
+// name, `when` and `forall` effects kept as conditional effects. Anything else is refused by
+// translate() with a grammar::ParseError "not supported: <construct>" located at the node.
 //
 //   LiftedTask task = translate(domain_ast, problem_ast);
 //   GroundingResult grounded = ground(task);        // relaxed-reachability grounding
@@ -103,12 +106,27 @@ struct LiftedParameter {
   std::vector<ObjectId> objects;  // sorted union of the objects of `types`
 };
 
+// A conditional effect: for every binding of `variables` under which `condition` holds in
+// the state the action is applied in, the adds and deletes. Its terms use a binding space of
+// its own: indices below the schema's arity are the action's parameters, index arity + k is
+// variables[k] (from `forall` effects and existentials of the condition).
+struct LiftedConditionalEffect {
+  std::vector<LiftedParameter> variables;
+  LiftedCondition condition;
+  std::vector<LiftedAtom> add_effects;
+  std::vector<LiftedAtom> delete_effects;
+};
+
+// Several schemas may share a name (one per disjunct of a split precondition); plans name
+// the action and its first `arity` parameters, the rest are existential variables.
 struct LiftedSchema {
   std::string name;
   std::vector<LiftedParameter> parameters;
+  std::size_t arity = 0;  // the action's own parameters: parameters[0, arity)
   LiftedCondition precondition;
   std::vector<LiftedAtom> add_effects;
   std::vector<LiftedAtom> delete_effects;
+  std::vector<LiftedConditionalEffect> conditional_effects;
   Cost constant_cost = 0;                       // sum of the numeric increases
   std::vector<LiftedFunctionTerm> cost_terms;   // summed with constant_cost
   grammar::SourceLocation location;

@@ -111,6 +111,10 @@ struct SearchResult {
 
 SearchResult search(const GroundTask& task, const SearchOptions& options);
 
+// Why the options cannot search the task (LM-cut and LAMA's landmarks know no conditional
+// effects), or empty when they can; search() throws std::invalid_argument with the reason.
+std::string unsupported_configuration(const GroundTask& task, const SearchOptions& options);
+
 // Names for options and statuses, as used on the command line ("astar", "lmcut", ...).
 struct AlgorithmInfo {
   SearchAlgorithm algorithm;

@@ -55,11 +55,17 @@ class SuccessorGenerator {
   std::int32_t root_ = -1;
 };
 
-// Applies an operator to a fact bitset in place: deletes first, then adds.
+// Applies an operator to a fact bitset in place: deletes first, then adds. Conditional
+// effects (conditional_effects.cpp) are tested on the old state and their deletes and adds
+// join the operator's; a task without them never leaves the STRIPS loop below.
 class OperatorEffects {
  public:
   explicit OperatorEffects(const GroundTask& task);
   void apply(OperatorId op, std::uint64_t* fact_bits) const {
+    if (!conditional_.empty()) [[unlikely]] {
+      apply_conditional(op, fact_bits);
+      return;
+    }
     for (std::uint32_t i = del_begin_[op], e = del_begin_[op + 1]; i < e; ++i) {
       const FactId f = del_[i];
       fact_bits[f >> 6] &= ~(std::uint64_t{1} << (f & 63));
@@ -77,6 +83,19 @@ class OperatorEffects {
   std::vector<std::uint32_t> del_begin_, add_begin_, pre_begin_, neg_begin_;
   std::vector<FactId> del_, add_, pre_, neg_;
   std::vector<Cost> costs_;
+
+  // Conditional effects, flat: operator o's are effects [cond_op_begin_[o], cond_op_begin_[o+1])
+  // and effect e's facts are cond_facts_[cond_[e].begin ...] in the order conditions, negative
+  // conditions, adds, deletes. All empty when no operator has conditional effects.
+  struct ConditionalEffect {
+    std::uint32_t begin, conditions, negative_conditions, adds, deletes;
+  };
+  void add_conditional_effects(const GroundTask& task);
+  void apply_conditional(OperatorId op, std::uint64_t* fact_bits) const;
+  std::vector<std::uint32_t> cond_op_begin_;
+  std::vector<ConditionalEffect> conditional_;
+  std::vector<FactId> cond_facts_;
+  mutable std::vector<std::uint32_t> fired_;  // scratch of apply_conditional
 };
 
 }  // namespace lookahead::planner

@@ -1,0 +1,12 @@
+; Four passengers, five floors; two share an origin, two a destination.
+(define (problem miconic-p02)
+  (:domain miconic)
+  (:objects p0 p1 p2 p3 - passenger f0 f1 f2 f3 f4 - floor)
+  (:init (above f0 f1) (above f0 f2) (above f0 f3) (above f0 f4) (above f1 f2) (above f1 f3)
+         (above f1 f4) (above f2 f3) (above f2 f4) (above f3 f4)
+         (origin p0 f4) (destin p0 f1)
+         (origin p1 f4) (destin p1 f0)
+         (origin p2 f2) (destin p2 f1)
+         (origin p3 f0) (destin p3 f3)
+         (lift-at f2))
+  (:goal (forall (?p - passenger) (served ?p))))
