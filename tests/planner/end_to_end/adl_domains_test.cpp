@@ -1,0 +1,92 @@
+// The ADL domains of pddl/adl (briefcase, miconic, keys-doors): every problem solved by the
+// default configuration and by A* with hmax, every plan valid, optimal lengths checked
+// against breadth-first search and the known values; LM-cut refused as unsupported.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "lookahead/planner/planner.hpp"
+
+namespace lookahead::planner {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kAdl = fs::path(LOOKAHEAD_SOURCE_DIR) / "pddl" / "adl";
+
+struct Problem {
+  std::string domain, problem;
+  std::size_t optimal_length;  // found by hand and by breadth-first search
+};
+
+const Problem kProblems[] = {
+    {"briefcase", "p01", 8}, {"briefcase", "p02", 9}, {"miconic", "p01", 8},
+    {"miconic", "p02", 9},   {"keys-doors", "p01", 8},
+};
+
+PlanningProblem load(const Problem& p) {
+  return load_files((kAdl / p.domain / "domain.pddl").string(),
+                    (kAdl / p.domain / (p.problem + ".pddl")).string());
+}
+
+SolveResult solve_with(const PlanningProblem& problem, SearchAlgorithm algorithm,
+                       HeuristicKind heuristic, bool preferred) {
+  SolveOptions options;
+  options.search.algorithm = algorithm;
+  options.search.heuristic = heuristic;
+  options.search.preferred_operators = preferred;
+  return solve(problem, options);
+}
+
+TEST(AdlDomains, EveryConfigurationSolvesWithValidPlans) {
+  for (const Problem& p : kProblems) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    const PlanningProblem problem = load(p);
+    for (auto [algorithm, heuristic, preferred] :
+         {std::tuple{SearchAlgorithm::LazyGreedy, HeuristicKind::FF, true},
+          std::tuple{SearchAlgorithm::EagerGreedy, HeuristicKind::HAdd, false},
+          std::tuple{SearchAlgorithm::EnforcedHillClimbing, HeuristicKind::FF, false},
+          std::tuple{SearchAlgorithm::LazyGreedy, HeuristicKind::GoalCount, false}}) {
+      const SolveResult result = solve_with(problem, algorithm, heuristic, preferred);
+      ASSERT_EQ(result.status, SearchStatus::Solved) << to_string(algorithm);
+      const ValidationResult valid = validate(problem, result.plan.steps);
+      EXPECT_TRUE(valid.valid) << valid.message;
+      EXPECT_GE(result.plan.steps.size(), p.optimal_length);
+    }
+  }
+}
+
+TEST(AdlDomains, OptimalSearchesAgreeOnTheKnownLengths) {
+  for (const Problem& p : kProblems) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    const PlanningProblem problem = load(p);
+    for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::BreadthFirst, HeuristicKind::Blind},
+                                        std::pair{SearchAlgorithm::AStar, HeuristicKind::HMax},
+                                        std::pair{SearchAlgorithm::AStar, HeuristicKind::Blind}}) {
+      const SolveResult result = solve_with(problem, algorithm, heuristic, false);
+      ASSERT_EQ(result.status, SearchStatus::Solved);
+      EXPECT_EQ(result.plan.steps.size(), p.optimal_length) << to_string(algorithm);
+      EXPECT_TRUE(validate(problem, result.plan.steps).valid);
+    }
+  }
+}
+
+TEST(AdlDomains, LandmarkHeuristicsAreRefusedAsUnsupported) {
+  const PlanningProblem problem = load(kProblems[2]);  // miconic: conditional effects
+  for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::AStar, HeuristicKind::LmCut},
+                                      std::pair{SearchAlgorithm::LamaFirst, HeuristicKind::FF}}) {
+    try {
+      solve_with(problem, algorithm, heuristic, false);
+      FAIL() << "no error";
+    } catch (const LoadError& error) {
+      EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Unsupported);
+      EXPECT_NE(error.first().message.find("conditional effects"), std::string::npos);
+      EXPECT_EQ(error.first().location.line, 13u);  // the stop action
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lookahead::planner
