@@ -146,7 +146,8 @@ class Grounder {
       for (auto v : bound) binding_[v] = kUnbound;
     }
   }
-  void reach_conditional_effects(const LiftedSchema& schema);
+  // Conditional effects stay out of line: the STRIPS loops keep their inlining.
+  [[gnu::noinline]] void reach_conditional_effects(const LiftedSchema& schema);
   bool fluent_conditions_reached(const LiftedConditionalEffect& effect, const ObjectId* binding);
   void reach_adds(const std::vector<LiftedAtom>& adds, const ObjectId* binding) {
     for (const auto& atom : adds) {
@@ -157,17 +158,21 @@ class Grounder {
   }
   bool fire_pending_effects();
   void instantiate_operators(GroundTask& result, std::vector<char>& deleted);
-  void ground_conditional_effects(const LiftedSchema& schema, const ObjectId* arguments,
-                                  GroundOperator& ground, std::vector<char>& deleted);
+  [[gnu::noinline]] void ground_conditional_effects(const LiftedSchema& schema,
+                                                    const ObjectId* arguments,
+                                                    GroundOperator& ground,
+                                                    std::vector<char>& deleted);
   std::string operator_name(const LiftedSchema& schema, std::span<const ObjectId> arguments) const;
   Numbering number_facts(GroundTask& result, const std::vector<char>& deleted);
   void simplify_operators(GroundTask& result, const Numbering& numbering);
-  static void simplify_conditional_effects(GroundOperator& ground, const Numbering& numbering);
+  [[gnu::noinline]] static void simplify_conditional_effects(GroundOperator& ground,
+                                                             const Numbering& numbering);
   bool ground_goal(GroundTask& result, const Numbering& numbering);
   void attach_mutex_groups(GroundTask& result);
   bool fluent(PredicateId p) const { return task_.predicates[p].fluent; }
-  // The atom id of `atom` with its variables bound to `arguments`, or kNoAtom.
-  AtomId lookup(const LiftedAtom& atom, const ObjectId* arguments) {
+  // The atom id of `atom` with its variables bound to `arguments`, or kNoAtom. Inlined into
+  // the operator loop, as it was before it had other callers.
+  [[gnu::always_inline]] AtomId lookup(const LiftedAtom& atom, const ObjectId* arguments) {
     scratch_.clear();
     for (const auto& term : atom.arguments) {
       scratch_.push_back(term.kind == LiftedTerm::Kind::Object ? term.index : arguments[term.index]);
