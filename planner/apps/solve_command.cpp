@@ -235,6 +235,7 @@ int run_solve(const std::vector<std::string>& arguments, RunStatistics& statisti
   const bool quiet = vm.count("quiet") > 0;
   planner::SolveOptions options;
   options.search = search_options(vm);
+  options.implied_heuristic = vm.count("heuristic") == 0;
   std::optional<Watchdog> watchdog;
   Reporter reporter(quiet, statistics);
   reporter.attach(options);
@@ -264,6 +265,9 @@ int run_solve(const std::vector<std::string>& arguments, RunStatistics& statisti
     if (!internal || !reporter.searching()) throw;
     std::cerr << "planner: internal error during the search: " << error.what() << '\n';
     return statistics.finish("internal-error", kSearchCriticalError, "internal");
+  }
+  if (!quiet && !result.configuration_note.empty()) {
+    std::cerr << "search: " << result.configuration_note << '\n';
   }
   return report_outcome(result, vm["plan-file"].as<std::string>(), quiet, statistics);
 }

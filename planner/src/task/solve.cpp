@@ -18,7 +18,7 @@ using Seconds = std::chrono::duration<double>;
 class Pipeline {
  public:
   Pipeline(const SolveOptions& options, double parse_seconds)
-      : options_(options), start_(Clock::now()) {
+      : options_(options), search_(options.search), start_(Clock::now()) {
     result.parse_seconds = parse_seconds;
   }
 
@@ -65,11 +65,19 @@ class Pipeline {
     if (result.task) refuse_unsupported(lifted, problem);
   }
 
-  // The search configuration cannot handle the task: an Unsupported error located at the
-  // first action with conditional effects.
-  void refuse_unsupported(const LiftedTask& lifted, const PlanningProblem& problem) const {
-    const std::string reason = unsupported_configuration(*result.task, options_.search);
+  // The search configuration cannot handle the task: an implied LM-cut becomes hmax, else an
+  // Unsupported error located at the first action with conditional effects.
+  void refuse_unsupported(const LiftedTask& lifted, const PlanningProblem& problem) {
+    const std::string reason = unsupported_configuration(*result.task, search_);
     if (reason.empty()) return;
+    SearchOptions replaced = search_;
+    replaced.heuristic = HeuristicKind::HMax;
+    if (options_.implied_heuristic && search_.heuristic == HeuristicKind::LmCut &&
+        unsupported_configuration(*result.task, replaced).empty()) {
+      search_ = replaced;
+      result.configuration_note = "hmax instead of lmcut, which does not support conditional effects";
+      return;
+    }
     grammar::SourceLocation location;
     for (const auto& schema : lifted.schemas) {
       if (!schema.conditional_effects.empty()) {
@@ -91,7 +99,7 @@ class Pipeline {
   }
 
   void search_and_render() {
-    SearchOptions search_options = options_.search;
+    SearchOptions search_options = search_;
     if (search_options.time_limit) search_options.time_limit = remaining();
     start(SolvePhase::Search);
     try {
@@ -116,6 +124,7 @@ class Pipeline {
 
  private:
   const SolveOptions& options_;
+  SearchOptions search_;  // options_.search, or what replaced it for this task
   Clock::time_point start_;
 };
 

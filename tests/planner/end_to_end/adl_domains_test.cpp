@@ -1,6 +1,7 @@
 // The ADL domains of pddl/adl (briefcase, miconic, keys-doors): every problem solved by the
 // default configuration and by A* with hmax, every plan valid, optimal lengths checked
-// against breadth-first search and the known values; LM-cut refused as unsupported.
+// against breadth-first search and the known values; LM-cut refused as unsupported unless
+// it was only implied (then hmax replaces it).
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,22 @@ TEST(AdlDomains, LandmarkHeuristicsAreRefusedAsUnsupported) {
       EXPECT_NE(error.first().message.find("conditional effects"), std::string::npos);
       EXPECT_EQ(error.first().location.line, 13u);  // the stop action
     }
+  }
+}
+
+TEST(AdlDomains, AnImpliedLmCutBecomesHmax) {
+  for (const Problem& p : kProblems) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    SolveOptions options;
+    options.search.algorithm = SearchAlgorithm::AStar;
+    options.search.heuristic = HeuristicKind::LmCut;
+    options.implied_heuristic = true;  // as `planner solve --optimal` without --heuristic
+    const PlanningProblem problem = load(p);
+    const SolveResult result = solve(problem, options);
+    ASSERT_EQ(result.status, SearchStatus::Solved);
+    EXPECT_EQ(result.plan.steps.size(), p.optimal_length);
+    // keys-doors has no conditional effects: LM-cut stays.
+    EXPECT_EQ(result.configuration_note.empty(), p.domain == "keys-doors") << result.configuration_note;
   }
 }
 

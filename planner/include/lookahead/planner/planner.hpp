@@ -142,6 +142,9 @@ struct SolveObserver {
 struct SolveOptions {
   SearchOptions search;
   const SolveObserver* observer = nullptr;
+  // The heuristic is a default, not asked for: when it cannot handle the task (LM-cut and
+  // conditional effects) hmax, also admissible, replaces it (SolveResult::configuration_note).
+  bool implied_heuristic = false;
 };
 
 struct SolveResult {
@@ -157,6 +160,7 @@ struct SolveResult {
   std::size_t mutex_groups = 0;
   double parse_seconds = 0.0;
   double total_seconds = 0.0;  // parse included
+  std::string configuration_note;  // how and why the search configuration was changed, or empty
 };
 
 // The one pipeline: translate, ground, search, render. Throws LoadError (with the problem's
