@@ -27,6 +27,7 @@
 #endif
 
 #include "atom_table.hpp"
+#include "duplicate_operators.hpp"
 #include "effect_bindings.hpp"
 #include "invariants.hpp"
 #include "lookahead/planner/lifted_task.hpp"
@@ -766,6 +767,7 @@ GroundingResult Grounder::build() {
   instantiate_operators(result, deleted);
   const Numbering numbering = number_facts(result, deleted);
   simplify_operators(result, numbering);
+  if (grounding::may_have_duplicate_operators(task_)) grounding::remove_duplicate_operators(result);
   grounded.goal_relaxed_reachable = ground_goal(result, numbering);
   auto& statistics = grounded.statistics;
   statistics.lifted_actions = task_.schemas.size();

@@ -160,6 +160,29 @@ TEST(AdlGrounding, SolvesAndTheValidatorReadsConditionalEffects) {
   EXPECT_EQ(unswept.unmet_goals, (std::vector<std::string>{"(not (marked b1))"}));
 }
 
+TEST(AdlGrounding, ExistentialsOverStaticFactsGroundEachActionOnce) {
+  const char* domain = R"(
+(define (domain hub)
+  (:requirements :adl)
+  (:predicates (link ?a ?b) (here ?a) (seen ?a))
+  (:action look :parameters (?a)
+    :precondition (and (here ?a) (or (exists (?b) (link ?a ?b)) (exists (?b) (link ?b ?a))))
+    :effect (seen ?a)))
+)";
+  const char* problem = R"(
+(define (problem hub-1) (:domain hub) (:objects c x y z)
+  (:init (here c) (link c x) (link c y) (link z c) (link x y))
+  (:goal (seen c)))
+)";
+  const PlanningProblem loaded = load_strings(domain, problem);
+  const LiftedTask lifted = translate(loaded.domain, loaded.problem);
+  ASSERT_EQ(lifted.schemas.size(), 2u);
+  // Three bindings of ?b over two schemas, one operator.
+  const GroundTask task = ground(lifted).task.value();
+  ASSERT_EQ(task.operators.size(), 1u);
+  EXPECT_EQ(task.operators[0].name, "look c");
+}
+
 TEST(AdlTranslation, TooLargeDisjunctionsAndDisjunctiveGoalsAreRefusedAtTheirLocation) {
   std::string objects;
   for (int i = 0; i < 7; ++i) objects += " r" + std::to_string(i + 3);
