@@ -74,6 +74,23 @@ TEST(AdlDomains, OptimalSearchesAgreeOnTheKnownLengths) {
   }
 }
 
+// Larger problems: the default configuration's plans are valid; miconic p03's optimum is
+// from A* with hmax (admissible), beyond what blind search does in a test.
+TEST(AdlDomains, LargerProblemsSolveWithValidPlans) {
+  for (const Problem& p : {Problem{"briefcase", "p03", 0}, Problem{"miconic", "p03", 22}}) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    const PlanningProblem problem = load(p);
+    const SolveResult result = solve_with(problem, SearchAlgorithm::LazyGreedy, HeuristicKind::FF, true);
+    ASSERT_EQ(result.status, SearchStatus::Solved);
+    EXPECT_TRUE(validate(problem, result.plan.steps).valid);
+    if (p.optimal_length == 0) continue;
+    const SolveResult optimal = solve_with(problem, SearchAlgorithm::AStar, HeuristicKind::HMax, false);
+    ASSERT_EQ(optimal.status, SearchStatus::Solved);
+    EXPECT_EQ(optimal.plan.steps.size(), p.optimal_length);
+    EXPECT_TRUE(validate(problem, optimal.plan.steps).valid);
+  }
+}
+
 TEST(AdlDomains, LandmarkHeuristicsAreRefusedAsUnsupported) {
   const PlanningProblem problem = load(kProblems[2]);  // miconic: conditional effects
   for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::AStar, HeuristicKind::LmCut},

@@ -1,0 +1,16 @@
+; Six locations, eight portables, each to a random other location (seed 3).
+(define (problem briefcase-p03)
+  (:domain briefcase)
+  (:objects l0 l1 l2 l3 l4 l5 - location
+            o0 o1 o2 o3 o4 o5 o6 o7 - portable)
+  (:init (briefcase-at l0)
+         (at o0 l3)
+         (at o1 l5)
+         (at o2 l1)
+         (at o3 l0)
+         (at o4 l0)
+         (at o5 l3)
+         (at o6 l5)
+         (at o7 l5))
+  (:goal (and (at o0 l0) (at o1 l0) (at o2 l4) (at o3 l2) (at o4 l2) (at o5 l4) (at o6 l3) (at o7 l3)
+              (forall (?p - portable) (not (in ?p))))))
