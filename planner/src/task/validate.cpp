@@ -84,6 +84,27 @@ std::string unmet_precondition(const LiftedTask& task, const std::string& name,
   return "precondition is false";
 }
 
+// Binds the action's parameters to the step's objects; why they do not fit, or empty.
+std::string bind_arguments(const LiftedTask& task, const validation::FormulaEvaluator& evaluator,
+                           const grammar::ast::Action& action, const PlanStep& step,
+                           validation::Bindings& bindings, std::vector<ObjectId>& arguments) {
+  for (std::size_t k = 0; k < step.arguments.size(); ++k) {
+    const auto& parameter = action.parameters[k];
+    const std::size_t object = task.find_object(step.arguments[k]);
+    if (object == task.objects.size()) return "unknown object '" + step.arguments[k] + "'";
+    const auto allowed = evaluator.objects_of(parameter.types);
+    if (!std::binary_search(allowed.begin(), allowed.end(), static_cast<ObjectId>(object))) {
+      std::string types;
+      for (const auto& type : parameter.types) types += (types.empty() ? "" : " or ") + type;
+      return "argument '" + step.arguments[k] + "' of ?" + parameter.name + " is not of type " +
+             types;
+    }
+    arguments.push_back(static_cast<ObjectId>(object));
+    bindings[parameter.name] = static_cast<ObjectId>(object);
+  }
+  return {};
+}
+
 }  // namespace
 
 ValidationResult validate(const PlanningProblem& problem, const std::vector<PlanStep>& plan) {
@@ -108,30 +129,19 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
     }
     validation::Bindings bindings;
     std::vector<ObjectId> arguments;
-    for (std::size_t k = 0; k < step.arguments.size(); ++k) {
-      const auto& parameter = action->parameters[k];
-      const std::size_t object = task.find_object(step.arguments[k]);
-      if (object == task.objects.size()) {
-        return fail_step(index, "unknown object '" + step.arguments[k] + "'");
-      }
-      const auto allowed = evaluator.objects_of(parameter.types);
-      if (!std::binary_search(allowed.begin(), allowed.end(), static_cast<ObjectId>(object))) {
-        std::string types;
-        for (const auto& type : parameter.types) types += (types.empty() ? "" : " or ") + type;
-        return fail_step(index, "argument '" + step.arguments[k] + "' of ?" + parameter.name +
-                                    " is not of type " + types);
-      }
-      arguments.push_back(static_cast<ObjectId>(object));
-      bindings[parameter.name] = static_cast<ObjectId>(object);
-    }
+    const std::string wrong = bind_arguments(task, evaluator, *action, step, bindings, arguments);
+    if (!wrong.empty()) return fail_step(index, wrong);
     if (!evaluator.holds(action->precondition, bindings)) {
       return fail_step(index, unmet_precondition(task, action->name, arguments, state));
     }
+    // No schema: the precondition normalised to false, whatever the evaluation said.
+    const std::size_t schema = task.find_schema(action->name);
+    if (schema == task.schemas.size()) return fail_step(index, "precondition is false");
     std::vector<GroundAtom> adds, deletes;
     evaluator.collect(action->effect, bindings, adds, deletes);
     for (const auto& atom : deletes) state.erase(atom);
     state.insert(adds.begin(), adds.end());
-    result.cost += instance_cost(task, task.schemas[task.find_schema(action->name)], arguments);
+    result.cost += instance_cost(task, task.schemas[schema], arguments);
   }
   const std::vector<ObjectId> none;
   for (const auto& atom : task.goal.positive) {
