@@ -545,6 +545,7 @@ void Grounder::instantiate_operators(GroundTask& result, std::vector<char>& dele
     for (ObjectId o : argument_list) ground.arguments.push_back(o);
     ground.name = operator_name(schema, argument_list);
     ground.cost = instance_cost(task_, schema, argument_list);
+    ground.reaches_goal = schema.goal_schema;
   }
   // The instances are not needed any more; free them before the task grows further.
   std::vector<Instance>().swap(instances_);

@@ -114,6 +114,9 @@ class Pipeline {
     end(SolvePhase::Search);
     if (result.status != SearchStatus::Solved) return;
     start(SolvePhase::Render);
+    // Operators that only reach a disjunctive goal are not steps of the plan.
+    std::erase_if(result.plan_operators,
+                  [&](OperatorId id) { return result.task->operators[id].reaches_goal; });
     for (OperatorId id : result.plan_operators) {
       result.plan.steps.push_back(plan_step(*result.task, id));
     }

@@ -71,6 +71,31 @@ std::vector<LiftedParameter> compact_variables(LiftedCondition& condition,
   return used;
 }
 
+namespace {
+
+// A disjunctive goal becomes the atom (__goal) and one zero-cost schema per disjunct that
+// adds it (Helmert 2009: a goal axiom; here an action, left out of plans).
+LiftedCondition compile_goal(Dnf dnf, const grammar::SourceLocation& location, Context& context) {
+  auto& task = context.task;
+  const auto predicate = static_cast<PredicateId>(task.predicates.size());
+  task.predicates.push_back(LiftedPredicate{"__goal", 0, true});
+  const LiftedAtom reached{predicate, {}, location};
+  for (auto& disjunct : dnf) {
+    LiftedSchema schema;
+    schema.name = "__goal";
+    schema.location = location;
+    schema.precondition = std::move(disjunct);
+    schema.add_effects.push_back(reached);
+    schema.goal_schema = true;
+    task.schemas.push_back(std::move(schema));
+  }
+  LiftedCondition goal;
+  goal.positive.push_back(reached);
+  return goal;
+}
+
+}  // namespace
+
 LiftedCondition translate_goal(const ast::Condition& goal, Context& context) {
   context.variables = nullptr;
   Dnf dnf = normalise(goal, false, context);
@@ -82,7 +107,7 @@ LiftedCondition translate_goal(const ast::Condition& goal, Context& context) {
     never.not_equal.emplace_back(object, object);
     return never;
   }
-  if (dnf.size() > 1) unsupported(goal.location, "disjunctive goal");
+  if (dnf.size() > 1) return compile_goal(std::move(dnf), goal.location, context);
   return std::move(dnf[0]);
 }
 

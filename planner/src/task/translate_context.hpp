@@ -86,7 +86,7 @@ std::vector<LiftedParameter> compact_variables(LiftedCondition& condition,
                                                std::vector<std::vector<LiftedAtom>*> atoms,
                                                std::uint32_t base,
                                                const std::vector<LiftedParameter>& all);
-// A goal: one conjunction (a disjunctive goal is refused).
+// A goal: one conjunction; a disjunctive one is compiled into an atom and goal schemas.
 LiftedCondition translate_goal(const ast::Condition& goal, Context& context);
 
 // translate_effects.cpp

@@ -118,6 +118,7 @@ std::string atom_name(const LiftedTask& task, const GroundAtom& atom) {
 
 Cost instance_cost(const LiftedTask& task, const LiftedSchema& schema,
                    std::span<const ObjectId> arguments) {
+  if (schema.goal_schema) return 0;
   if (!task.has_action_costs) return 1;
   Cost cost = schema.constant_cost;
   std::vector<ObjectId> key;

@@ -164,10 +164,13 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
                                    task.objects[b.index].name + "))");
     }
   }
+  // A disjunctive goal compiled into (__goal): the goal formula decides alone.
+  const bool compiled = std::any_of(task.schemas.begin(), task.schemas.end(),
+                                    [](const LiftedSchema& s) { return s.goal_schema; });
   validation::Bindings no_bindings;
-  if (result.unmet_goals.empty() && !evaluator.holds(problem.problem.goal, no_bindings)) {
-    result.unmet_goals.push_back("(the goal formula)");
-  }
+  const bool holds = evaluator.holds(problem.problem.goal, no_bindings);
+  if (compiled) result.unmet_goals.clear();
+  if (result.unmet_goals.empty() && !holds) result.unmet_goals.push_back("(the goal formula)");
   if (!result.unmet_goals.empty()) {
     result.valid = false;
     result.message = "goal not satisfied:";

@@ -1,4 +1,5 @@
-// The ADL domains of pddl/adl (briefcase, miconic, keys-doors): every problem solved by the
+// The ADL domains of pddl/adl (briefcase, miconic, keys-doors; keys-doors p02 has a
+// disjunctive goal): every problem solved by the
 // default configuration and by A* with hmax, every plan valid, optimal lengths checked
 // against breadth-first search and the known values; LM-cut refused as unsupported unless
 // it was only implied (then hmax replaces it).
@@ -24,7 +25,7 @@ struct Problem {
 
 const Problem kProblems[] = {
     {"briefcase", "p01", 8}, {"briefcase", "p02", 9}, {"miconic", "p01", 8},
-    {"miconic", "p02", 9},   {"keys-doors", "p01", 8},
+    {"miconic", "p02", 9},   {"keys-doors", "p01", 8}, {"keys-doors", "p02", 5},
 };
 
 PlanningProblem load(const Problem& p) {

@@ -183,7 +183,7 @@ TEST(AdlGrounding, ExistentialsOverStaticFactsGroundEachActionOnce) {
   EXPECT_EQ(task.operators[0].name, "look c");
 }
 
-TEST(AdlTranslation, TooLargeDisjunctionsAndDisjunctiveGoalsAreRefusedAtTheirLocation) {
+TEST(AdlTranslation, TooLargeDisjunctionsAreRefusedAtTheirLocation) {
   std::string objects;
   for (int i = 0; i < 7; ++i) objects += " r" + std::to_string(i + 3);
   const std::string problem_text = std::string(kProblem).replace(
@@ -200,16 +200,30 @@ TEST(AdlTranslation, TooLargeDisjunctionsAndDisjunctiveGoalsAreRefusedAtTheirLoc
     EXPECT_EQ(error.first().message.rfind("not supported: disjunction too large", 0), 0u);
     EXPECT_EQ(error.first().location.line, 19u);
   }
+}
+
+TEST(AdlTranslation, DisjunctiveGoalsBecomeGoalSchemasLeftOutOfPlans) {
   const std::string either = std::string(kProblem).replace(
       std::string(kProblem).find("(:goal (and"), 11, "(:goal (or");
-  try {
-    const PlanningProblem problem = load_strings(kDomain, either);
-    translate(problem.domain, problem.problem);
-    FAIL() << "no error";
-  } catch (const grammar::ParseError& error) {
-    EXPECT_EQ(error.first().message, "not supported: disjunctive goal");
-    EXPECT_EQ(error.first().location.line, 5u);
-  }
+  const PlanningProblem problem = load_strings(kDomain, either);
+  const LiftedTask task = translate(problem.domain, problem.problem);
+  // (or (robot r1) (forall (?b - box) (not (marked ?b)))): two disjuncts.
+  EXPECT_EQ(count(task, "__goal"), 2u);
+  ASSERT_EQ(task.goal.positive.size(), 1u);
+  EXPECT_EQ(task.predicates[task.goal.positive[0].predicate].name, "__goal");
+  EXPECT_EQ(instance_cost(task, *schema(task, "__goal"), {}), 0);
+  SolveOptions options;
+  options.search.algorithm = SearchAlgorithm::BreadthFirst;
+  const SolveResult result = solve(problem, options);
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  // Either disjunct takes one step (walk hall r1, or sweep hall); the goal operator is no step.
+  ASSERT_EQ(result.plan.steps.size(), 1u);
+  EXPECT_EQ(result.plan.cost, 1);
+  EXPECT_EQ(result.plan_operators.size(), 1u);
+  EXPECT_TRUE(validate(problem, result.plan.steps).valid);
+  const ValidationResult empty = validate(problem, {});
+  EXPECT_FALSE(empty.valid);
+  EXPECT_EQ(empty.unmet_goals, (std::vector<std::string>{"(the goal formula)"}));
 }
 
 }  // namespace

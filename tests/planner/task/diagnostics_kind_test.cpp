@@ -40,12 +40,13 @@ TEST(DiagnosticKinds, AreSetWhereTheErrorIsRaised) {
   EXPECT_EQ(kind_of("(define (domain d) (:predicates (p ?x))"), DiagnosticKind::Syntax);
   EXPECT_EQ(kind_of(domain_with("(:action a :parameters (?x) :precondition (r ?x) :effect (p ?x))")),
             DiagnosticKind::Semantic);
-  // Unsupported in the grammar (no rule for :derived) and in the translation (a disjunctive
-  // goal).
+  // Unsupported in the grammar (no rule for :derived) and in the translation (a numeric
+  // effect).
   EXPECT_EQ(kind_of(domain_with("(:derived (p ?x) (q ?x))")), DiagnosticKind::Unsupported);
-  EXPECT_EQ(kind_of(domain_with("(:action a :parameters (?x) :precondition (q ?x) :effect (p ?x))"),
-                    "(define (problem p) (:domain d) (:objects o) (:init (q o))"
-                    " (:goal (or (p o) (q o))))"),
+  EXPECT_EQ(kind_of("(define (domain d) (:requirements :adl :numeric-fluents)"
+                    " (:predicates (p ?x) (q ?x)) (:functions (fuel))"
+                    " (:action a :parameters (?x) :precondition (q ?x)"
+                    " :effect (and (p ?x) (increase (fuel) 1))))"),
             DiagnosticKind::Unsupported);
   std::string deep = "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition ";
   for (int i = 0; i < 600; ++i) deep += "(not ";

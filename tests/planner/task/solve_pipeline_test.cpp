@@ -114,10 +114,10 @@ TEST(SolvePipeline, TheTimeLimitCoversParsingToo) {
 
 TEST(SolvePipeline, TranslationErrorsKeepTheSourceTexts) {
   const PlanningProblem problem = load_strings(
-      "(define (domain d) (:requirements :adl) (:predicates (p ?x) (q ?x))\n"
-      "  (:action a :parameters (?x) :precondition (q ?x) :effect (p ?x)))",
-      "(define (problem p) (:domain d) (:objects o) (:init (q o))\n"
-      "  (:goal (or (p o) (q o))))", {}, "d.pddl",
+      "(define (domain d) (:requirements :adl) (:constants c1 c2 c3 c4 c5 c6 c7)\n"
+      "  (:predicates (p ?x) (q ?x))\n"
+      "  (:action a :parameters (?x) :precondition (forall (?y) (or (p ?y) (q ?y))) :effect (p ?x)))",
+      "(define (problem p) (:domain d) (:objects o) (:init (q o)) (:goal (p o)))", {}, "d.pddl",
       "p.pddl");
   try {
     solve(problem);
@@ -125,7 +125,7 @@ TEST(SolvePipeline, TranslationErrorsKeepTheSourceTexts) {
   } catch (const LoadError& error) {
     EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Unsupported);
     const std::string text = error.sources().render(error.diagnostics());
-    EXPECT_NE(text.find("p.pddl:2:"), std::string::npos) << text;
+    EXPECT_NE(text.find("d.pddl:3:"), std::string::npos) << text;
     EXPECT_NE(text.find("^"), std::string::npos) << text;
   }
 }

@@ -181,12 +181,13 @@ TEST(Translation, UnsupportedConditionsAreLocated) {
   domain.actions[0].precondition.children.push_back(wide);
   expect_unsupported(domain, problem, "disjunction too large (more than 64 disjuncts after normalisation)",
                      10, 7);
-  // A disjunctive goal.
-  auto goal_problem = robot_problem({"l1", "l2"}, {{"l1", "l2"}}, "l1", "l2");
-  goal_problem.goal = c_kind(ast::Condition::Kind::Or,
-                             {c_atom("at", {obj("r"), obj("l1")}), c_atom("at", {obj("r"), obj("l2")})},
-                             at(3, 4));
-  expect_unsupported(robot_domain(), goal_problem, "disjunctive goal", 3, 4);
+  // A goal that is too wide: 2^7 disjuncts.
+  auto goal_problem = problem;
+  goal_problem.goal = wide;
+  goal_problem.goal.children[0].children = {c_atom("adjacent", {obj("l0"), var("y")}),
+                                            c_atom("adjacent", {var("y"), obj("l0")})};
+  expect_unsupported(robot_domain(), goal_problem,
+                     "disjunction too large (more than 64 disjuncts after normalisation)", 10, 7);
 }
 
 TEST(Translation, UnsupportedEffectsAndMetricsAreLocated) {

@@ -64,6 +64,7 @@ struct GroundOperator {
   FactList delete_effects;                  // never overlaps add_effects (add wins)
   std::vector<GroundConditionalEffect> conditional_effects;  // empty for STRIPS operators
   Cost cost = 1;
+  bool reaches_goal = false;  // achieves a disjunctive goal: cost 0, not a step of plans
 };
 
 struct GroundTask {

@@ -127,6 +127,9 @@ struct LiftedSchema {
   std::vector<LiftedAtom> add_effects;
   std::vector<LiftedAtom> delete_effects;
   std::vector<LiftedConditionalEffect> conditional_effects;
+  // Made for one disjunct of a disjunctive goal (named "__goal", arity 0): adds the goal
+  // atom (__goal) that replaces the goal, costs 0 and is left out of plans.
+  bool goal_schema = false;
   Cost constant_cost = 0;                       // sum of the numeric increases
   std::vector<LiftedFunctionTerm> cost_terms;   // summed with constant_cost
   grammar::SourceLocation location;
