@@ -274,6 +274,7 @@ int run_solve(const std::vector<std::string>& arguments, RunStatistics& statisti
   const std::string plan_file = vm["plan-file"].as<std::string>();
   std::optional<NumberedPlanFiles> numbered;
   if (options.search.anytime && plan_file != "-") numbered.emplace(plan_file);
+  options.implied_heuristic = vm.count("heuristic") == 0;
   std::optional<Watchdog> watchdog;
   Reporter reporter(quiet, statistics, numbered ? &*numbered : nullptr);
   reporter.attach(options);
@@ -303,6 +304,9 @@ int run_solve(const std::vector<std::string>& arguments, RunStatistics& statisti
     if (!internal || !reporter.searching()) throw;
     std::cerr << "planner: internal error during the search: " << error.what() << '\n';
     return statistics.finish("internal-error", kSearchCriticalError, "internal");
+  }
+  if (!quiet && !result.configuration_note.empty()) {
+    std::cerr << "search: " << result.configuration_note << '\n';
   }
   return report_outcome(result, plan_file, numbered ? &*numbered : nullptr, quiet, statistics);
 }

@@ -18,7 +18,7 @@ using Seconds = std::chrono::duration<double>;
 class Pipeline {
  public:
   Pipeline(const SolveOptions& options, double parse_seconds)
-      : options_(options), start_(Clock::now()) {
+      : options_(options), search_(options.search), start_(Clock::now()) {
     result.parse_seconds = parse_seconds;
   }
 
@@ -62,6 +62,32 @@ class Pipeline {
     result.unsolvable_by_grounding = !grounded.goal_relaxed_reachable;
     if (grounded.task) set_task(std::make_shared<const GroundTask>(std::move(*grounded.task)));
     end(SolvePhase::Ground);
+    if (result.task) refuse_unsupported(lifted, problem);
+  }
+
+  // The search configuration cannot handle the task: an implied LM-cut becomes hmax, else an
+  // Unsupported error located at the first action with conditional effects.
+  void refuse_unsupported(const LiftedTask& lifted, const PlanningProblem& problem) {
+    const std::string reason = unsupported_configuration(*result.task, search_);
+    if (reason.empty()) return;
+    SearchOptions replaced = search_;
+    replaced.heuristic = HeuristicKind::HMax;
+    if (options_.implied_heuristic && search_.heuristic == HeuristicKind::LmCut &&
+        unsupported_configuration(*result.task, replaced).empty()) {
+      search_ = replaced;
+      result.configuration_note = "hmax instead of lmcut, which does not support conditional effects";
+      return;
+    }
+    grammar::SourceLocation location;
+    for (const auto& schema : lifted.schemas) {
+      if (!schema.conditional_effects.empty()) {
+        location = schema.location;
+        break;
+      }
+    }
+    throw LoadError(grammar::ParseError(grammar::DiagnosticKind::Unsupported, location,
+                                        "not supported: " + reason),
+                    problem.sources);
   }
 
   void set_task(std::shared_ptr<const GroundTask> task) {
@@ -73,7 +99,7 @@ class Pipeline {
   }
 
   void search_and_render() {
-    SearchOptions search_options = options_.search;
+    SearchOptions search_options = search_;
     if (search_options.time_limit) search_options.time_limit = remaining();
     start(SolvePhase::Search);
     try {
@@ -88,6 +114,9 @@ class Pipeline {
     end(SolvePhase::Search);
     if (result.status != SearchStatus::Solved) return;
     start(SolvePhase::Render);
+    // Operators that only reach a disjunctive goal are not steps of the plan.
+    std::erase_if(result.plan_operators,
+                  [&](OperatorId id) { return result.task->operators[id].reaches_goal; });
     for (OperatorId id : result.plan_operators) {
       result.plan.steps.push_back(plan_step(*result.task, id));
     }
@@ -98,6 +127,7 @@ class Pipeline {
 
  private:
   const SolveOptions& options_;
+  SearchOptions search_;  // options_.search, or what replaced it for this task
   Clock::time_point start_;
 };
 

@@ -51,7 +51,7 @@ void translate_init_goal_metric(const ast::Problem& problem, Context& context) {
   std::sort(task.init.begin(), task.init.end());
   task.init.erase(std::unique(task.init.begin(), task.init.end()), task.init.end());
 
-  translate_condition(problem.goal, false, context, task.goal);
+  task.goal = translate_goal(problem.goal, context);
 
   if (problem.metric.size() > 1) unsupported(problem.metric[1].location, "several metrics");
   for (const auto& metric : problem.metric) {
@@ -118,6 +118,7 @@ std::string atom_name(const LiftedTask& task, const GroundAtom& atom) {
 
 Cost instance_cost(const LiftedTask& task, const LiftedSchema& schema,
                    std::span<const ObjectId> arguments) {
+  if (schema.goal_schema) return 0;
   if (!task.has_action_costs) return 1;
   Cost cost = schema.constant_cost;
   std::vector<ObjectId> key;

@@ -1,0 +1,127 @@
+// The ADL domains of pddl/adl (briefcase, miconic, keys-doors; keys-doors p02 has a
+// disjunctive goal): every problem solved by the
+// default configuration and by A* with hmax, every plan valid, optimal lengths checked
+// against breadth-first search and the known values; LM-cut refused as unsupported unless
+// it was only implied (then hmax replaces it).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "lookahead/planner/planner.hpp"
+
+namespace lookahead::planner {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kAdl = fs::path(LOOKAHEAD_SOURCE_DIR) / "pddl" / "adl";
+
+struct Problem {
+  std::string domain, problem;
+  std::size_t optimal_length;  // found by hand and by breadth-first search
+};
+
+const Problem kProblems[] = {
+    {"briefcase", "p01", 8}, {"briefcase", "p02", 9}, {"miconic", "p01", 8},
+    {"miconic", "p02", 9},   {"keys-doors", "p01", 8}, {"keys-doors", "p02", 5},
+};
+
+PlanningProblem load(const Problem& p) {
+  return load_files((kAdl / p.domain / "domain.pddl").string(),
+                    (kAdl / p.domain / (p.problem + ".pddl")).string());
+}
+
+SolveResult solve_with(const PlanningProblem& problem, SearchAlgorithm algorithm,
+                       HeuristicKind heuristic, bool preferred) {
+  SolveOptions options;
+  options.search.algorithm = algorithm;
+  options.search.heuristic = heuristic;
+  options.search.preferred_operators = preferred;
+  return solve(problem, options);
+}
+
+TEST(AdlDomains, EveryConfigurationSolvesWithValidPlans) {
+  for (const Problem& p : kProblems) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    const PlanningProblem problem = load(p);
+    for (auto [algorithm, heuristic, preferred] :
+         {std::tuple{SearchAlgorithm::LazyGreedy, HeuristicKind::FF, true},
+          std::tuple{SearchAlgorithm::EagerGreedy, HeuristicKind::HAdd, false},
+          std::tuple{SearchAlgorithm::EnforcedHillClimbing, HeuristicKind::FF, false},
+          std::tuple{SearchAlgorithm::LazyGreedy, HeuristicKind::GoalCount, false}}) {
+      const SolveResult result = solve_with(problem, algorithm, heuristic, preferred);
+      ASSERT_EQ(result.status, SearchStatus::Solved) << to_string(algorithm);
+      const ValidationResult valid = validate(problem, result.plan.steps);
+      EXPECT_TRUE(valid.valid) << valid.message;
+      EXPECT_GE(result.plan.steps.size(), p.optimal_length);
+    }
+  }
+}
+
+TEST(AdlDomains, OptimalSearchesAgreeOnTheKnownLengths) {
+  for (const Problem& p : kProblems) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    const PlanningProblem problem = load(p);
+    for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::BreadthFirst, HeuristicKind::Blind},
+                                        std::pair{SearchAlgorithm::AStar, HeuristicKind::HMax},
+                                        std::pair{SearchAlgorithm::AStar, HeuristicKind::Blind}}) {
+      const SolveResult result = solve_with(problem, algorithm, heuristic, false);
+      ASSERT_EQ(result.status, SearchStatus::Solved);
+      EXPECT_EQ(result.plan.steps.size(), p.optimal_length) << to_string(algorithm);
+      EXPECT_TRUE(validate(problem, result.plan.steps).valid);
+    }
+  }
+}
+
+// Larger problems: the default configuration's plans are valid; miconic p03's optimum is
+// from A* with hmax (admissible), beyond what blind search does in a test.
+TEST(AdlDomains, LargerProblemsSolveWithValidPlans) {
+  for (const Problem& p : {Problem{"briefcase", "p03", 0}, Problem{"miconic", "p03", 22}}) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    const PlanningProblem problem = load(p);
+    const SolveResult result = solve_with(problem, SearchAlgorithm::LazyGreedy, HeuristicKind::FF, true);
+    ASSERT_EQ(result.status, SearchStatus::Solved);
+    EXPECT_TRUE(validate(problem, result.plan.steps).valid);
+    if (p.optimal_length == 0) continue;
+    const SolveResult optimal = solve_with(problem, SearchAlgorithm::AStar, HeuristicKind::HMax, false);
+    ASSERT_EQ(optimal.status, SearchStatus::Solved);
+    EXPECT_EQ(optimal.plan.steps.size(), p.optimal_length);
+    EXPECT_TRUE(validate(problem, optimal.plan.steps).valid);
+  }
+}
+
+TEST(AdlDomains, LandmarkHeuristicsAreRefusedAsUnsupported) {
+  const PlanningProblem problem = load(kProblems[2]);  // miconic: conditional effects
+  for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::AStar, HeuristicKind::LmCut},
+                                      std::pair{SearchAlgorithm::LamaFirst, HeuristicKind::FF}}) {
+    try {
+      solve_with(problem, algorithm, heuristic, false);
+      FAIL() << "no error";
+    } catch (const LoadError& error) {
+      EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Unsupported);
+      EXPECT_NE(error.first().message.find("conditional effects"), std::string::npos);
+      EXPECT_EQ(error.first().location.line, 13u);  // the stop action
+    }
+  }
+}
+
+TEST(AdlDomains, AnImpliedLmCutBecomesHmax) {
+  for (const Problem& p : kProblems) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    SolveOptions options;
+    options.search.algorithm = SearchAlgorithm::AStar;
+    options.search.heuristic = HeuristicKind::LmCut;
+    options.implied_heuristic = true;  // as `planner solve --optimal` without --heuristic
+    const PlanningProblem problem = load(p);
+    const SolveResult result = solve(problem, options);
+    ASSERT_EQ(result.status, SearchStatus::Solved);
+    EXPECT_EQ(result.plan.steps.size(), p.optimal_length);
+    // keys-doors has no conditional effects: LM-cut stays.
+    EXPECT_EQ(result.configuration_note.empty(), p.domain == "keys-doors") << result.configuration_note;
+  }
+}
+
+}  // namespace
+}  // namespace lookahead::planner
