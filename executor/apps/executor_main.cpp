@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@
 #include <boost/program_options.hpp>
 
 #include "lookahead/executor/binding.hpp"
+#include "lookahead/executor/layout.hpp"
 #include "lookahead/executor/planner_adapter.hpp"
 #include "lookahead/executor/table_stack_binding.hpp"
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
@@ -75,8 +77,9 @@ void print_usage(std::ostream& out) {
          "       executor scenarios\n"
          "       executor run --scenario NAME [--seed N] [--search S] [--heuristic H]\n"
          "                    [--trace FILE] [--world sim|fake] [--max-steps N] [--quiet]\n"
-         "                    [--binding FILE [--domain FILE]]\n"
+         "                    [--layout L] [--binding FILE [--domain FILE]]\n"
          "       executor sweep [--scenarios all|A,B] [--seeds 1-50] [--world sim|fake] [--jobs N]\n"
+         "                      [--layout L]\n"
          "       executor manual (--frames DIR | --kinect) [--camera FILE] [--no-wait]\n"
          "                    [--search S] [--heuristic H] [--trace FILE]\n"
          "                    [--binding FILE [--domain FILE]]\n"
@@ -93,6 +96,7 @@ void print_usage(std::ostream& out) {
          "executor/bindings/basket-packing.json, whose domain path is read relative to the\n"
          "data directory ($LOOKAHEAD_DATA_DIR, else ../share/lookahead beside the program)\n"
          "unless --domain names the domain file.\n"
+         << describe_layouts() <<
          "Exit codes: 0 goal reached; 10 no plan, 11 objects out of reach, 12 action kept\n"
          "failing, 13 planner gave up; 20 step limit; 30 usage, 31 data files, 32 output\n"
          "not written, 40 world.\n";
@@ -110,6 +114,20 @@ bool write_trace(const std::string& path, const std::ostringstream& trace, const
     std::cerr << program << ": cannot write the trace: " << error.what() << "\n";
     return false;
   }
+}
+
+// Returns false after printing the usage error.
+bool check_layout(const std::string& text, const char* command, std::optional<Layout>& layout) {
+  if (text.empty()) return true;
+  try {
+    layout = parse_layout(text);
+  } catch (const std::invalid_argument& error) {
+    std::string names;
+    for (const std::string& name : layout_names()) names += (names.empty() ? "" : ", ") + name;
+    std::cerr << command << ": " << error.what() << " (one of: " << names << ")\n";
+    return false;
+  }
+  return true;
 }
 
 int list_scenarios() {
@@ -135,7 +153,7 @@ bool check_run_numbers(const std::string& seed_text, int max_steps, std::uint32_
 
 int run(const std::vector<std::string>& arguments) {
   po::options_description description("executor run");
-  std::string scenario, search, heuristic, trace_path, seed_text = "1",
+  std::string scenario, search, heuristic, trace_path, layout_text, seed_text = "1",
       world = simulation_available() ? "sim" : "fake";
   std::uint32_t seed = 1;
   int max_steps = 200;
@@ -148,6 +166,7 @@ int run(const std::vector<std::string>& arguments) {
       "heuristic", po::value(&heuristic), "blind|goalcount|hmax|hadd|ff|lmcut (default ff)")(
       "trace", po::value(&trace_path), "write the JSON-lines trace to FILE")(
       "world", po::value(&world), "sim or fake")(
+      "layout", po::value(&layout_text), "fruit layout (default: the seed's; see above)")(
       "max-steps", po::value(&max_steps), "give up after N actions (default 200)")("quiet,q",
                                                                                    "no step log");
   po::variables_map vm;
@@ -165,6 +184,7 @@ int run(const std::vector<std::string>& arguments) {
   }
   if (!check_run_numbers(seed_text, max_steps, seed)) return kUsageError;
   ScenarioRunOptions options;
+  if (!check_layout(layout_text, "executor run", options.layout)) return kUsageError;
   options.scenario = scenario;
   options.seed = seed;
   options.run.max_steps = max_steps;
@@ -217,6 +237,8 @@ int run(const std::vector<std::string>& arguments) {
   }
   if (trace) trace->write_result(result.run);
   if (!write_trace(trace_path, trace_text, "executor run")) return kOutputError;
+  std::cout << "layout: " << to_string(result.scenario.layout) << ", "
+            << (result.scenario.wooden_table ? "wooden" : "plain") << " table top\n";
   for (const auto& note : result.notes) std::cout << note << "\n";
   for (const auto& event : result.events) std::cout << "disturbance: " << event << "\n";
   std::cout << "\n" << final_table(result.run, scenario + ", seed " + std::to_string(seed)) << "\n";

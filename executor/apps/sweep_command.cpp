@@ -10,14 +10,15 @@ namespace po = boost::program_options;
 using namespace lookahead::executor;
 
 int sweep_command(const std::vector<std::string>& arguments) {
-  std::string scenarios, seeds, world;
+  std::string scenarios, seeds, world, layout;
   int jobs = 2;
   po::options_description options("executor sweep");
   options.add_options()("help,h", "this help")(
       "scenarios", po::value(&scenarios)->default_value("all"), "all, or names separated by commas")(
       "seeds", po::value(&seeds)->default_value("1-10"), "e.g. 1-50 or 3,8,12-14")(
       "world", po::value(&world)->default_value("sim"), "sim | fake")(
-      "jobs", po::value(&jobs)->default_value(2), "runs at once (simulated servos mostly wait)");
+      "jobs", po::value(&jobs)->default_value(2), "runs at once (simulated servos mostly wait)")(
+      "layout", po::value(&layout), "one fruit layout for every run (default: each seed's)");
   po::variables_map vm;
   try {
     po::store(po::command_line_parser(arguments).options(options).run(), vm);
@@ -27,7 +28,7 @@ int sweep_command(const std::vector<std::string>& arguments) {
     return 30;
   }
   if (vm.count("help")) {
-    std::cout << options;
+    std::cout << options << "\n" << describe_layouts();
     return 0;
   }
   SweepOptions sweep;
@@ -61,6 +62,14 @@ int sweep_command(const std::vector<std::string>& arguments) {
   }
   sweep.world = world == "fake" ? WorldKind::fake : WorldKind::simulation;
   sweep.jobs = jobs;
+  if (!layout.empty()) {
+    try {
+      sweep.layout = parse_layout(layout);
+    } catch (const std::invalid_argument& error) {
+      std::cerr << "executor sweep: " << error.what() << "\n";
+      return 30;
+    }
+  }
   sweep.on_run = [](const SweepRun& run) { std::cout << format_sweep_line(run) << std::endl; };
   const std::vector<SweepRun> runs = run_sweep(sweep);
   std::cout << "\n" << format_sweep_table(runs);

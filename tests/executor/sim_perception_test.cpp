@@ -89,7 +89,7 @@ TEST(SimPerception, EveryScenarioStartFoundOnManySeeds) {
   int fruit = 0, strict = 0, graspable = 0, false_fruit = 0, baskets = 0, frames = 0;
   for (const auto& name : scenario_names()) {
     for (std::uint32_t seed = 1; seed <= 10; ++seed) {
-      const Scenario scenario = make_scenario(name, seed);
+      const Scenario scenario = make_scenario(name, seed, Layout::spread);
       const TableWorld world = build_world(scenario);
       const FrameScore s = score_frame(world, scenario.wooden_table, seed * 1000u + 1u);
       ++frames;
@@ -107,6 +107,33 @@ TEST(SimPerception, EveryScenarioStartFoundOnManySeeds) {
             << " within 2 cm across / 3 cm along, " << false_fruit << " false\n";
   EXPECT_EQ(baskets, frames);
   EXPECT_GE(strict, 0.95 * fruit);
+}
+
+// The pair layouts on the starting table of every scenario (plain and wooden tops): what the
+// detector finds is printed per layout (benchmarks/RESULTS.md); a pair never hides the basket.
+TEST(SimPerception, PairLayoutsSurvey) {
+  for (const std::string& layout_name : layout_names()) {
+    const Layout layout = parse_layout(layout_name);
+    if (layout == Layout::spread) continue;
+    int fruit = 0, strict = 0, graspable = 0, false_fruit = 0, frames = 0, complete = 0;
+    for (const auto& name : scenario_names()) {
+      for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+        const Scenario scenario = make_scenario(name, seed, layout);
+        const TableWorld world = build_world(scenario);
+        const FrameScore s = score_frame(world, scenario.wooden_table, seed * 1000u + 1u);
+        ++frames;
+        fruit += s.fruit;
+        strict += s.strict;
+        graspable += s.graspable;
+        false_fruit += s.false_fruit;
+        complete += s.graspable == s.fruit && s.false_fruit == 0;
+        EXPECT_TRUE(s.basket) << layout_name << " " << name << " seed " << seed;
+        if (!s.report.empty()) std::cout << layout_name << " " << name << " seed " << seed << ":" << s.report << "\n";
+      }
+    }
+    std::cout << layout_name << ": " << frames << " frames (" << complete << " complete), " << fruit << " fruit: " << graspable << " within 4 cm, " << strict
+              << " strict, " << false_fruit << " false\n";
+  }
 }
 #endif
 

@@ -1,6 +1,7 @@
 #include "lookahead/executor/scenario.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -33,14 +34,36 @@ std::string random_class(std::mt19937& rng) {
   return std::uniform_int_distribution<int>(0, 1)(rng) == 0 ? "apple" : "banana";
 }
 
-// Fruit at free, well separated spots of the workspace.
-void place_fruit(Scenario& scenario, TableWorld& layout, const std::vector<std::string>& classes) {
+// The layout's pair (see layout.hpp) on `world`, recorded in the scenario; `classes` gets the
+// pair's classes. Only called for a layout other than spread and at least two fruit.
+void place_layout_pair(Scenario& scenario, TableWorld& world, std::vector<std::string>& classes,
+                       bool classes_fixed) {
+  const std::array<std::string, 2> classes_of_pair =
+      pair_classes(scenario.layout, {classes[0], classes[1]}, classes_fixed);
+  classes[0] = classes_of_pair[0];
+  classes[1] = classes_of_pair[1];
+  const Point3 eye{Workspace::camera_x, Workspace::camera_y, Workspace::camera_z};
+  for (const PlacedFruit& fruit : place_pair(scenario.layout, classes_of_pair, world, eye)) {
+    world.add_fruit(fruit.object_class, fruit.position, fruit.yaw);
+    scenario.fruit.push_back(ScenarioFruit{fruit.object_class, fruit.position, fruit.yaw});
+  }
+}
+
+// Fruit at free, well separated spots of the workspace, after the layout's pair if it has one.
+void place_fruit(Scenario& scenario, TableWorld& world, std::vector<std::string> classes,
+                 bool classes_fixed, bool draw_yaw) {
+  std::size_t first_spread = 0;
+  if (classes.size() < 2) scenario.layout = Layout::spread;  // no pair to place: say so
+  if (scenario.layout != Layout::spread) {
+    place_layout_pair(scenario, world, classes, classes_fixed);
+    first_spread = 2;
+  }
   std::uniform_real_distribution<double> yaw(-1.5, 1.5);
-  for (const auto& object_class : classes) {
-    const Point3 p = layout.free_spot();
-    layout.add_fruit(object_class, p);
-    scenario.fruit.push_back(
-        ScenarioFruit{object_class, layout.table().back().position, yaw(layout.rng())});
+  for (std::size_t i = first_spread; i < classes.size(); ++i) {
+    const Point3 p = world.free_spot();
+    world.add_fruit(classes[i], p);
+    const double fruit_yaw = draw_yaw ? yaw(world.rng()) : 0.0;
+    scenario.fruit.push_back(ScenarioFruit{classes[i], world.table().back().position, fruit_yaw});
   }
 }
 
@@ -59,11 +82,12 @@ std::string scenario_description(const std::string& name) {
   throw std::invalid_argument("unknown scenario '" + name + "'");
 }
 
-Scenario make_scenario(const std::string& name, std::uint32_t seed) {
+Scenario make_scenario(const std::string& name, std::uint32_t seed, std::optional<Layout> chosen_layout) {
   Scenario scenario;
   scenario.name = name;
   scenario.description = scenario_description(name);
   scenario.seed = seed;
+  scenario.layout = chosen_layout ? *chosen_layout : layout_for_seed(seed);
   // Every other seed has a wooden top (a parity, not a draw: the layouts stay as they were).
   scenario.wooden_table = seed % 2 == 0;
   // The layout generator draws places with the same rules the world uses for disturbances.
@@ -100,18 +124,17 @@ Scenario make_scenario(const std::string& name, std::uint32_t seed) {
     scenario.fruit.push_back(ScenarioFruit{classes[1], front, 0.0});
     TableWorld rest(Point3{Workspace::basket_x, Workspace::basket_y, 0.0}, seed + 1);
     for (const auto& fruit : scenario.fruit) rest.add_fruit(fruit.object_class, fruit.position);
-    std::vector<std::string> others(classes.begin() + 2, classes.end());
-    for (const auto& object_class : others) {
-      const Point3 p = rest.free_spot();
-      rest.add_fruit(object_class, p);
-      scenario.fruit.push_back(ScenarioFruit{object_class, rest.table().back().position, 0.0});
-    }
+    // The other fruit (if two) take the layout's pair.
+    place_fruit(scenario, rest, {classes.begin() + 2, classes.end()}, false, false);
     scenario.occlusions.emplace_back(0, 1);
     scenario.expected.replans = 1;
     return scenario;
   }
 
-  place_fruit(scenario, layout, classes);
+  // The impossible goal names banana1 and apple1, and banana-after-apples starts with apples
+  // only: their classes stay as drawn.
+  place_fruit(scenario, layout, classes, name == "impossible" || name == "banana-after-apples",
+              true);
   if (name == "basic") {
     scenario.expected.replans = 0;
   } else if (name == "moved") {

@@ -153,12 +153,17 @@ Point3 TableWorld::free_spot(double clearance) {
       const double r = std::sqrt(r2(rng_));
       const double a = angle(rng_);
       const Point3 p{r * std::cos(a), r * std::sin(a), 0.0};
-      bool free = planar_distance(p, basket_centre_) > FruitGeometry::basket_radius + c;
-      for (const auto& fruit : table_) free = free && planar_distance(p, fruit.position) > c;
-      if (free) return p;
+      if (is_free(p, c)) return p;
     }
   }
   throw WorldError("no free spot on the table");
+}
+
+bool TableWorld::is_free(const Point3& p, double clearance) const {
+  if (planar_distance(p, basket_centre_) <= FruitGeometry::basket_radius + clearance) return false;
+  return std::all_of(table_.begin(), table_.end(), [&](const WorldFruit& fruit) {
+    return planar_distance(p, fruit.position) > clearance;
+  });
 }
 
 }  // namespace lookahead::executor

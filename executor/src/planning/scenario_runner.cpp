@@ -22,7 +22,7 @@ bool simulation_available() {
 
 ScenarioRunResult run_scenario(const ScenarioRunOptions& options) {
   ScenarioRunResult out;
-  out.scenario = make_scenario(options.scenario, options.seed);
+  out.scenario = make_scenario(options.scenario, options.seed, options.layout);
   TableWorld world = build_world(out.scenario);
 
   const std::string binding_path =

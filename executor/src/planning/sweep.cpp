@@ -14,6 +14,7 @@ SweepRun judge_run(const ScenarioRunResult& r, double wall_seconds) {
   SweepRun run;
   run.scenario = r.scenario.name;
   run.seed = r.scenario.seed;
+  run.layout = r.scenario.layout;
   run.status = r.run.status;
   run.steps = static_cast<int>(r.run.steps.size());
   run.replans = r.run.replans;
@@ -55,6 +56,7 @@ std::vector<SweepRun> run_sweep(const SweepOptions& options) {
     ScenarioRunOptions run;
     run.scenario = name;
     run.seed = seed;
+    run.layout = options.layout;
     run.world = options.world;
     run.data_dir = options.data_dir;
     const auto start = std::chrono::steady_clock::now();
@@ -65,6 +67,7 @@ std::vector<SweepRun> run_sweep(const SweepOptions& options) {
       SweepRun failed;
       failed.scenario = name;
       failed.seed = seed;
+      failed.layout = options.layout ? *options.layout : layout_for_seed(seed);
       failed.why = std::string("could not run: ") + error.what();
       return failed;
     }
@@ -86,7 +89,8 @@ std::vector<SweepRun> run_sweep(const SweepOptions& options) {
 
 std::string format_sweep_line(const SweepRun& run) {
   std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << run.scenario << " seed " << run.seed << ": "
+  out << std::fixed << std::setprecision(1) << run.scenario << " seed " << run.seed << " ("
+      << to_string(run.layout) << "): "
       << (run.right ? "right" : "WRONG") << " (" << to_string(run.status) << ", " << run.replans
       << " replans, " << run.failed_actions << " failed actions, " << run.steps << " steps, "
       << run.wall_seconds << " s)";
@@ -131,6 +135,17 @@ std::string format_sweep_table(const std::vector<SweepRun>& runs) {
   };
   for (const auto& name : order) line(name, rows[name]);
   line("all", all);
+  out << "\nright per layout:";
+  for (const std::string& name : layout_names()) {
+    int right = 0, total = 0;
+    for (const SweepRun& run : runs) {
+      if (name != to_string(run.layout)) continue;
+      right += run.right;
+      ++total;
+    }
+    if (total > 0) out << " " << name << " " << right << "/" << total << ";";
+  }
+  out << "\n";
   return out.str();
 }
 

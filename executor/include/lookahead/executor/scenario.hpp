@@ -13,6 +13,10 @@
 //   unreachable           one fruit lies out of the arm's reach
 //   impossible            the goal also asks for a banana on an apple (never well placed)
 //
+// Each scenario's fruit lie in a layout (layout.hpp): spread, or with one pair of touching
+// fruit. Unless one is asked for, the seed chooses it (layout_for_seed). In `occluded` the
+// pair is made of the fruit other than the hidden and the front one, when there are two.
+//
 // Exceptions: make_scenario and scenario_description throw std::invalid_argument for an unknown
 //  name.
 
@@ -21,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "lookahead/executor/layout.hpp"
 #include "lookahead/executor/run_lookahead.hpp"
 #include "lookahead/executor/symbolic.hpp"
 #include "lookahead/executor/table_world.hpp"
@@ -49,13 +54,15 @@ struct Scenario {
   std::vector<std::pair<int, int>> occlusions;  // (hidden, front) indices into `fruit`
   std::vector<Atom> extra_goal;                 // given to the binding (impossible)
   bool wooden_table = false;                    // the simulation draws a wooden top
+  Layout layout = Layout::spread;
   ScenarioExpectation expected;
 };
 
 std::vector<std::string> scenario_names();
 std::string scenario_description(const std::string& name);
-// Throws std::invalid_argument for an unknown name.
-Scenario make_scenario(const std::string& name, std::uint32_t seed);
+// Throws std::invalid_argument for an unknown name. Without `layout`, the seed's layout.
+Scenario make_scenario(const std::string& name, std::uint32_t seed,
+                       std::optional<Layout> layout = std::nullopt);
 // The ground truth of the scenario's table, disturbances and occlusions installed.
 TableWorld build_world(const Scenario& scenario);
 

@@ -7,6 +7,7 @@
 // Exceptions: run_scenario throws as it says below.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ bool simulation_available();  // false in builds without the robot libraries
 struct ScenarioRunOptions {
   std::string scenario = "basic";
   std::uint32_t seed = 1;
+  std::optional<Layout> layout;  // unset: the seed's layout
   planner::SearchOptions search;
   WorldKind world = WorldKind::fake;
   std::string data_dir = default_data_dir();

@@ -13,7 +13,7 @@
 namespace lookahead::executor {
 
 struct SimCamera {
-  Point3 eye{0.80, 0.05, 0.60};  // robot frame, m
+  Point3 eye{Workspace::camera_x, Workspace::camera_y, Workspace::camera_z};  // robot frame, m
   Point3 target{0.22, 0.05, 0.0};
 };
 

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ namespace lookahead::executor {
 struct SweepRun {
   std::string scenario;
   std::uint32_t seed = 0;
+  Layout layout = Layout::spread;
   bool right = false;
   RunStatus status = RunStatus::world_error;
   std::string why;  // when not right: what was wrong
@@ -31,6 +33,7 @@ struct SweepRun {
 struct SweepOptions {
   std::vector<std::string> scenarios;  // empty: all
   std::vector<std::uint32_t> seeds{1};
+  std::optional<Layout> layout;  // unset: each seed's layout
   WorldKind world = WorldKind::simulation;
   std::string data_dir = default_data_dir();
   int jobs = 1;                                     // runs at once
@@ -42,10 +45,10 @@ SweepRun judge_run(const ScenarioRunResult& result, double wall_seconds);
 
 std::vector<SweepRun> run_sweep(const SweepOptions& options);
 
-// "basic seed 4: right (goal reached, 0 replans, 3 steps, 12.1 s)" or "... WRONG: why".
+// "basic seed 4 (touching): right (goal reached, 0 replans, ...)" or "... WRONG: why".
 std::string format_sweep_line(const SweepRun& run);
 // Per scenario: right/total, replans, mean ms per step of detection, localisation,
-// estimation, planning, and motion seconds; then the totals.
+// estimation, planning, and motion seconds; then the totals, then right/total per layout.
 std::string format_sweep_table(const std::vector<SweepRun>& runs);
 
 // "1-50", "3,8,12-14" to seeds. Throws std::invalid_argument.

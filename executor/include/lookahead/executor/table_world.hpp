@@ -42,6 +42,8 @@ struct Workspace {
   static constexpr double basket_x = 0.175, basket_y = -0.18;
   static constexpr double out_of_reach_radius = 0.55;
   static constexpr double fruit_clearance = 0.13;  // centre distance between fruit on the table
+  // Where the simulated Kinect looks from (robot/config/camera_kinect_v1.json's translation).
+  static constexpr double camera_x = 0.80, camera_y = 0.05, camera_z = 0.60;
 };
 
 struct WorldFruit {
@@ -94,6 +96,8 @@ class TableWorld {
   // A point of the workspace at least `clearance` from every fruit and the basket's rim,
   // drawn from the world's seeded generator (uniform over the annulus sector).
   Point3 free_spot(double clearance = Workspace::fruit_clearance);
+  // Whether `p` is at least `clearance` from every fruit on the table and the basket's rim.
+  bool is_free(const Point3& p, double clearance) const;
 
   std::mt19937& rng() { return rng_; }
 
