@@ -152,25 +152,30 @@ TEST(FruitBinding, LowConfidenceAndBasketContentsAreIgnored) {
   EXPECT_EQ(e.objects.size(), 1u);  // just the basket
 }
 
-TEST(FruitBinding, UnreachableObjectLeavesTheProblem) {
+// The loop decides when an object is out of reach (ExecutionMonitor); the binding only leaves
+// out what it can: an object on the table, not one in the basket that the stack names.
+TEST(FruitBinding, UnreachableObjectLeavesTheProblemOnlyFromTheTable) {
   TableStackBinding binding(fruit_config());
-  binding.estimate(
-      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
+  const auto table = [] {
+    return scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}});
+  };
+  binding.estimate(table());
   const GroundAction a{"insert-bottom", {"apple1", "basket1"}};
   SkillOutcome outcome;
   outcome.status = SkillStatus::unreachable;
   outcome.message = "no IK solution at (0.80, 0.10, 0.04)";
   binding.record_outcome(a, binding.skill_for(a), outcome);
-  // Once may be a failed motion search: the object stays, and is tried again after a look.
-  const Estimate first = binding.estimate(
-      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
-  EXPECT_TRUE(first.excluded.empty());
   binding.record_outcome(a, binding.skill_for(a), outcome);
-  const Estimate e = binding.estimate(
-      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
+  EXPECT_TRUE(binding.estimate(table()).excluded.empty());  // reports alone leave nothing out
+  const GroundAction b{"insert-bottom", {"banana1", "basket1"}};
+  binding.record_outcome(b, binding.skill_for(b), SkillOutcome{});  // banana1 now in the basket
+  EXPECT_FALSE(binding.exclude("banana1", "out of reach: test"));
+  EXPECT_FALSE(binding.exclude("pear7", "out of reach: test"));
+  ASSERT_TRUE(binding.exclude("apple1", "out of reach: no IK solution"));
+  const Estimate e = binding.estimate(scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}}));
   ASSERT_EQ(e.excluded.size(), 1u);
   EXPECT_EQ(e.excluded[0].name, "apple1");
-  EXPECT_NE(e.excluded[0].reason.find("out of reach"), std::string::npos);
+  EXPECT_EQ(e.excluded[0].reason, "out of reach: no IK solution");
   EXPECT_TRUE(e.appeared.empty());
   EXPECT_EQ(e.goal, (std::vector<Atom>{parse_atom("(well-placed banana1)")}));
 }

@@ -119,5 +119,64 @@ TEST(Recovery, RetriesMoveThePoseThenTheObjectIsLeftOutNamed) {
   }
 }
 
+// An arm that finds no motion for any take-out from the basket (as when the IK search of the
+// safe-zone motion runs out on a slow machine).
+class NoTakeOutArm : public SkillExecutor {
+ public:
+  explicit NoTakeOutArm(SkillExecutor& inner) : inner_(inner) {}
+  SkillOutcome execute(const SkillCall& call) override {
+    if (call.from_container.empty()) return inner_.execute(call);
+    taken_out.push_back(call.object);
+    SkillOutcome outcome;
+    outcome.status = SkillStatus::unreachable;
+    outcome.message = "no safe-zone motion reaches the basket";
+    return outcome;
+  }
+  std::vector<std::string> taken_out;
+
+ private:
+  SkillExecutor& inner_;
+};
+
+// Every name the estimate's state and goal use is a declared object.
+void expect_declared(const Estimate& estimate, int step) {
+  std::set<std::string> declared;
+  for (const auto& object : estimate.objects) declared.insert(object.name);
+  for (const auto* atoms : {&estimate.goal}) {
+    for (const Atom& atom : *atoms) {
+      for (const auto& argument : atom.arguments) EXPECT_TRUE(declared.count(argument)) << argument << " step " << step;
+    }
+  }
+  for (const Atom& atom : estimate.state) {
+    for (const auto& argument : atom.arguments) EXPECT_TRUE(declared.count(argument)) << argument << " step " << step;
+  }
+}
+
+// Regression: an apple in the basket that could not be taken out was left out of the problem
+// while the basket's stack still named it, so the replanned problem used an undeclared object
+// (exit 40, "undefined object or constant 'apple2'"). It cannot leave the problem: the run
+// ends naming it as out of reach.
+TEST(Recovery, UnreachableObjectInTheBasketIsNamedNotLeftOut) {
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE(seed);
+    const Scenario scenario = make_scenario("banana-after-apples", seed);
+    TableWorld world = build_world(scenario);
+    FakeWorld fake(world, FakeWorldOptions{});
+    NoTakeOutArm arm(fake);
+    TableStackBinding binding = fruit_binding();
+    LibraryPlanner planner(binding.domain_path());
+    const RunResult r = run_lookahead(binding, planner, fake, arm);
+    for (const StepRecord& step : r.steps) expect_declared(step.estimate, step.step);
+    ASSERT_FALSE(arm.taken_out.empty());
+    EXPECT_EQ(r.status, RunStatus::objects_unreachable) << r.reason;
+    EXPECT_EQ(exit_code(r.status), 11);
+    EXPECT_EQ(arm.taken_out.size(), 2u);  // looked again once, then gave up
+    EXPECT_EQ(arm.taken_out[0], arm.taken_out[1]);
+    EXPECT_NE(r.reason.find(arm.taken_out.back() + ": out of reach"), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("not on the table"), std::string::npos) << r.reason;
+    EXPECT_TRUE(r.excluded.empty());
+  }
+}
+
 }  // namespace
 }  // namespace lookahead::executor

@@ -47,13 +47,11 @@ void ExecutionMonitor::record_action(const std::string& object, const SkillOutco
   last_failed_ = !outcome.ok();
   if (last_failed_) {
     last_failure_ = std::string(to_string(outcome.status)) + ": " + outcome.message;
-    // An unreachable object leaves the problem (the binding excludes it): no retry count.
-    if (outcome.status != SkillStatus::unreachable) {
-      Failures& f = failures_[object];
-      f.object = object;
-      ++f.count;
-      f.last_message = last_failure_;
-    }
+    Failures& f = failures_[object];
+    f.object = object;
+    const bool unreachable = outcome.status == SkillStatus::unreachable;
+    ++(unreachable ? f.unreachable : f.count);
+    f.last_message = unreachable ? outcome.message : last_failure_;
   } else {
     failures_.erase(object);
   }
@@ -64,7 +62,7 @@ void ExecutionMonitor::record_action(const std::string& object, const SkillOutco
 
 std::optional<ExecutionMonitor::Failures> ExecutionMonitor::exhausted(int limit) const {
   for (const auto& [object, f] : failures_) {
-    if (f.count >= limit) return f;
+    if (f.count >= limit || f.out_of_reach()) return f;
   }
   return std::nullopt;
 }

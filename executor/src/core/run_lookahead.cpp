@@ -122,16 +122,22 @@ class Run {
     return std::nullopt;
   }
 
-  // An object whose grasps kept failing leaves the problem (when the binding allows), and the
-  // state is estimated again without it; else the run ends naming it.
+  // An object whose grasps kept failing, or that no motion reached, leaves the problem when
+  // the binding allows (an object in a container does not: the stack above it names it), and
+  // the state is estimated again without it; else the run ends naming it.
   std::optional<RunStatus> give_up_exhausted(StepRecord& record) {
     const auto exhausted = monitor_.exhausted(options_.max_attempts_per_action);
     if (!exhausted) return std::nullopt;
-    const std::string why = "grasp failed " + std::to_string(exhausted->count) +
-                            " times, each after looking again (" + exhausted->last_message + ")";
+    const bool out_of_reach = exhausted->out_of_reach();
+    const std::string why =
+        out_of_reach ? "out of reach: " + exhausted->last_message + " (" +
+                           std::to_string(exhausted->unreachable) + " times, each after looking again)"
+                     : "grasp failed " + std::to_string(exhausted->count) +
+                           " times, each after looking again (" + exhausted->last_message + ")";
     monitor_.forget(exhausted->object);
     if (!binding_.exclude(exhausted->object, why)) {
-      return fail(RunStatus::action_failed, exhausted->object + ": " + why);
+      return fail(out_of_reach ? RunStatus::objects_unreachable : RunStatus::action_failed,
+                  exhausted->object + ": " + why + "; it cannot be left out (not on the table)");
     }
     record.excluded_now = exhausted->object + ": " + why;
     record.estimate = binding_.estimate(record.observation);

@@ -396,15 +396,8 @@ void TableStackBinding::record_outcome(const GroundAction& action, const SkillCa
                                        const SkillOutcome& outcome) {
   Tracked* object = find(call.object);
   if (object == nullptr) return;
-  if (outcome.status == SkillStatus::unreachable) {
-    // Out of reach twice, each time after looking again (a motion search can fail on a busy
-    // machine, or on a badly placed estimate): out of the problem.
-    if (++object->unreachable_reports >= 2) {
-      object->excluded = true;
-      object->exclusion_reason = "out of reach: " + outcome.message;
-    }
-    return;
-  }
+  // Out of reach: the loop counts it and leaves the object out through exclude(), which only
+  // takes objects on the table (one in a container is named by the stack's atoms).
   if (outcome.status == SkillStatus::grasp_failed && call.from_container.empty()) {
     object->failed_grasps.push_back(call.from);
   }

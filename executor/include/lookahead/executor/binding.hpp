@@ -6,8 +6,8 @@
 //    including a belief for what cannot be seen, e.g. a basket's contents);
 //  - turn a planned action into a skill call (with the continuous positions it keeps outside
 //    the planning state);
-//  - learn from the outcome of a skill (belief update on success; an unreachable object is
-//    taken out of the problem and reported).
+//  - learn from the outcome of a skill (belief update on success);
+//  - take an object out of the problem when the loop gives up on it (exclude), if it can.
 // A new task is a new binding (often just a new data file for TableStackBinding); the loop
 // does not change.
 //
@@ -59,11 +59,12 @@ class DomainBinding {
   // The skill that carries out `action`; throws BindingError when the action has no skill.
   virtual SkillCall skill_for(const GroundAction& action) const = 0;
   // Called after the skill ran. On success the binding updates its belief (e.g. pushes the
-  // object onto the container's stack); on unreachable it excludes the object.
+  // object onto the container's stack).
   virtual void record_outcome(const GroundAction& action, const SkillCall& call,
                               const SkillOutcome& outcome) = 0;
-  // Takes an object out of the problem for good (its grasps kept failing), with the reason;
-  // the loop then goes on with the others. False when the binding cannot (the loop stops).
+  // Takes an object out of the problem for good (its grasps kept failing, or no motion
+  // reached it), with the reason; the loop then goes on with the others. False when the
+  // binding cannot, e.g. for an object other objects stand on (the loop stops, naming it).
   virtual bool exclude(const std::string& object, const std::string& reason) {
     (void)object;
     (void)reason;

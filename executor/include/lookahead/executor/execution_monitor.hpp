@@ -5,7 +5,10 @@
 // after an observation; `record_action` advances it after a skill ran.
 //
 // Failures are counted per object, not per action: after a failed grasp the loop looks again
-// and replans, so the retry may be a different ground action on the same object.
+// and replans, so the retry may be a different ground action on the same object. Grasp
+// failures and "no motion reaches it" reports are counted apart: the first give up after
+// RunOptions::max_attempts_per_action, the second after kUnreachableReports (a motion search
+// can fail once on a busy machine or a badly placed estimate).
 //
 // Exceptions: none but std::bad_alloc.
 
@@ -35,12 +38,16 @@ class ExecutionMonitor {
   // After the skill of next_action() ran with `outcome` on `object`.
   void record_action(const std::string& object, const SkillOutcome& outcome);
 
+  static constexpr int kUnreachableReports = 2;
   struct Failures {
     std::string object;
-    int count = 0;
+    int count = 0;        // grasps that failed
+    int unreachable = 0;  // skills that found no motion to it
     std::string last_message;
+    bool out_of_reach() const { return unreachable >= kUnreachableReports; }
   };
-  // An object whose grasps failed `limit` times in a row, if any.
+  // An object whose grasps failed `limit` times, or that was out of reach
+  // kUnreachableReports times, since its last success; if any.
   std::optional<Failures> exhausted(int limit) const;
   void forget(const std::string& object) { failures_.erase(object); }
   bool last_failed() const { return last_failed_; }

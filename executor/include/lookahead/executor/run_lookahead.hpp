@@ -11,9 +11,11 @@
 // other difference (an object appeared or vanished, a skill failed, the goal changed) replans
 // from the observed state. A failed grasp is always followed by a new observation and
 // estimate before the retry, and the binding never repeats a failed grasp pose unchanged.
-// An object whose grasps fail `max_attempts_per_action` times in a row leaves the problem
-// with that reason (DomainBinding::exclude) and the loop goes on with the others; the run then
-// ends with exit 12 naming it (or 10 when no plan remains without it). `max_steps` actions
+// An object whose grasps fail `max_attempts_per_action` times in a row, or that no motion
+// reaches twice, leaves the problem with that reason (DomainBinding::exclude) and the loop
+// goes on with the others; the run then ends with exit 12 (grasps) or 11 (reach) naming it,
+// or 10 when no plan remains without it. When the binding cannot leave it out (an object in
+// the basket), the run ends at once with that exit code, naming it. `max_steps` actions
 // without reaching the goal end the run too. The loop's memory between steps is an
 // ExecutionMonitor (execution_monitor.hpp).
 //

@@ -81,7 +81,6 @@ class TableStackBinding : public DomainBinding {
     Point3 position;
     Point3 axis;                       // long axis as last seen (zero: round)
     std::vector<Point3> failed_grasps;  // poses where its grasp failed since last seen moving
-    int unreachable_reports = 0;        // skills that found no motion to it
     bool on_table = true;
     std::string container;  // when in a container
     bool excluded = false;
