@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -178,6 +179,33 @@ TEST(FruitBinding, UnreachableObjectLeavesTheProblemOnlyFromTheTable) {
   EXPECT_EQ(e.excluded[0].reason, "out of reach: no IK solution");
   EXPECT_TRUE(e.appeared.empty());
   EXPECT_EQ(e.goal, (std::vector<Atom>{parse_atom("(well-placed banana1)")}));
+}
+
+// The binding file goes through the guarded reader: what is not a regular file within the
+// input cap is refused with the file named, before the JSON parser reads anything.
+TEST(FruitBinding, BindingFilesThatAreNotRegularOrTooLargeAreRefusedNamed) {
+  const std::string source = LOOKAHEAD_SOURCE_DIR;
+  auto message_of = [&](const std::string& path) {
+    try {
+      load_table_stack_config(path, source);
+    } catch (const BindingError& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  const std::string directory = message_of(source + "/executor/bindings");
+  EXPECT_EQ(directory.rfind(source + "/executor/bindings: not a regular file", 0), 0u) << directory;
+  const std::string device = message_of("/dev/zero");
+  EXPECT_EQ(device.rfind("/dev/zero: not a regular file", 0), 0u) << device;
+  const std::string missing = message_of("/nonexistent/task.json");
+  EXPECT_EQ(missing.rfind("/nonexistent/task.json: ", 0), 0u) << missing;
+  const std::string file = source + "/executor/bindings/fruit-stacking.json";
+  ASSERT_EQ(setenv("LOOKAHEAD_MAX_INPUT_BYTES", "1K", 1), 0);
+  const std::string large = message_of(file);
+  unsetenv("LOOKAHEAD_MAX_INPUT_BYTES");
+  EXPECT_EQ(large.rfind(file + ": ", 0), 0u) << large;
+  EXPECT_NE(large.find("1024"), std::string::npos) << large;  // the cap it is over
+  EXPECT_EQ(message_of(file), "no error");
 }
 
 TEST(FruitBinding, ActionsWithoutSkillAreErrors) {

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 
 #include <nlohmann/json.hpp>
+
+#include "lookahead/support/input_file.hpp"
 
 namespace lookahead::executor {
 
@@ -20,17 +21,26 @@ std::string resolve(const std::string& path, const std::string& data_dir) {
   return (std::filesystem::path(data_dir) / p).string();
 }
 
-}  // namespace
-
-TableStackConfig load_table_stack_config(const std::string& path, const std::string& data_dir) {
-  std::ifstream in(path);
-  if (!in) throw BindingError(path + ": cannot read the binding file");
-  json j;
+// The binding file through the guarded reader: a directory, a device or a file over the input
+// cap is refused, naming the file, before the JSON parser sees anything.
+json read_binding_json(const std::string& path) {
+  std::string text;
   try {
-    j = json::parse(in);
+    text = support::read_input_file(path);
+  } catch (const support::InputFileError& error) {
+    throw BindingError(std::string(error.what()) + " (the binding file)");
+  }
+  try {
+    return json::parse(text);
   } catch (const json::parse_error& error) {
     throw BindingError(path + ": not valid JSON: " + error.what());
   }
+}
+
+}  // namespace
+
+TableStackConfig load_table_stack_config(const std::string& path, const std::string& data_dir) {
+  const json j = read_binding_json(path);
   std::string field;
   try {
     TableStackConfig c;
