@@ -1,6 +1,6 @@
 // A CI-sized sweep in the simulation: every scenario on several seeds (plain and wooden tops,
-// the seeds whose touching bananas used to merge), each run judged against its scenario's
-// expectation; a failure names the scenario and the seed.
+// pair layouts and a spread table), each run judged against its scenario's expectation; a
+// failure names the scenario and the seed.
 
 #include <gtest/gtest.h>
 
@@ -13,13 +13,13 @@ namespace {
 
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
 TEST(SimSweep, EveryScenarioOnSeveralSeeds) {
-  // Motion planning has wall-clock IK budgets; under the sanitizers' slow-down reachable
-  // points run out of budget and are reported out of reach. The Release stage runs this sweep.
-  if (std::getenv("LOOKAHEAD_SANITIZED") != nullptr) {
-    GTEST_SKIP() << "wall-clock IK budgets do not hold under the sanitizers";
-  }
+  // The IK searches are bounded by restarts, not by time (SimWorldOptions::ik_restarts), so a
+  // run ends the same way under the sanitizers' slow-down; there the sweep takes two of the
+  // seeds, for time, with every check. Seeds: 4 touching fruit on a wooden top, 5 bananas side
+  // by side, 9 a fruit partly behind another, 12 spread on a wooden top.
+  const bool sanitized = std::getenv("LOOKAHEAD_SANITIZED") != nullptr;
   SweepOptions options;
-  options.seeds = {4, 8, 13};
+  options.seeds = sanitized ? std::vector<std::uint32_t>{4, 9} : std::vector<std::uint32_t>{4, 5, 9, 12};
   options.world = WorldKind::simulation;
   options.data_dir = LOOKAHEAD_SOURCE_DIR;
   options.jobs = 9;  // the simulated servos mostly wait; the frames are rendered one at a time each

@@ -96,6 +96,35 @@ TEST(SimWorld, EveryScenarioEndToEnd) {
   }
 }
 
+// The IK searches are bounded by restarts, not by the clock: the same scenario and seed give
+// the same run step by step (the same actions, grasp points, outcomes and their messages, IK
+// residuals included), even with two runs competing for the processor; and the out-of-reach
+// fruit is found out of reach by the search, not by a budget running out.
+TEST(SimWorld, RunsDoNotDependOnMachineSpeed) {
+  auto one = [] {
+    ScenarioRunOptions options;
+    options.scenario = "unreachable";
+    options.seed = 5;
+    options.world = WorldKind::simulation;
+    options.data_dir = LOOKAHEAD_SOURCE_DIR;
+    return run_scenario(options);
+  };
+  auto first = std::async(std::launch::async, one), second = std::async(std::launch::async, one);
+  const ScenarioRunResult a = first.get(), b = second.get();
+  EXPECT_EQ(a.run.status, RunStatus::objects_unreachable) << a.run.reason;
+  ASSERT_EQ(a.run.steps.size(), b.run.steps.size());
+  for (std::size_t i = 0; i < a.run.steps.size(); ++i) {
+    const StepRecord &x = a.run.steps[i], &y = b.run.steps[i];
+    SCOPED_TRACE(i);
+    EXPECT_EQ(to_string(x.action), to_string(y.action));
+    EXPECT_EQ(x.skill.from.x, y.skill.from.x);
+    EXPECT_EQ(x.skill.from.y, y.skill.from.y);
+    EXPECT_EQ(x.outcome.status, y.outcome.status);
+    EXPECT_EQ(x.outcome.message, y.outcome.message);
+  }
+  EXPECT_EQ(a.run.reason, b.run.reason);
+}
+
 #else
 
 TEST(SimWorld, NotInThisBuild) {

@@ -59,6 +59,14 @@ double finger_block_angle(const std::string& object_class) {
   return (object_class == "banana" ? 5.0 : 15.0) * 3.14159265358979323846 / 180.0;
 }
 
+// Bounds an IK search by restarts only (see SimWorldOptions::ik_restarts): the wall-clock
+// budget is then a guard against a hang that no search comes near.
+void bound_ik(kin::IkOptions& ik, int restarts) {
+  if (restarts <= 0) return;
+  ik.max_attempts = restarts;
+  ik.time_budget = std::chrono::minutes(10);
+}
+
 }  // namespace
 
 struct SimWorld::Impl {
@@ -169,6 +177,7 @@ SimWorld::SimWorld(TableWorld& world, SimWorldOptions options)
     s.motion.tool_axis = Eigen::Vector3d::UnitX();
     s.motion.velocity_scale = 1.0;
     s.motion.ik.random_seed = options.seed;
+    bound_ik(s.motion.ik, options.ik_restarts);
     for (const auto& joint : s.model->joints()) s.chain_joints.push_back(joint.name);
 
     s.arm_config = dxl::load_arm_config((root / "robot/config/thesis_arm.json").string());
@@ -189,9 +198,10 @@ SimWorld::SimWorld(TableWorld& world, SimWorldOptions options)
     s.simulator = std::make_unique<dxl::PtySimulator>(dxl::SimulatorConfig::from_arm(s.arm_config));
     s.arm_config.port = s.simulator->slave_path();
     // The servos are a thread of this process behind a pty, not a USB adapter: a reply is late
-    // only when the machine is loaded and the thread is not scheduled (seen at load 15 with all
-    // scenarios in parallel). Wait longer before calling it a timeout; nothing else changes.
-    s.arm_config.bus.latency = std::max(s.arm_config.bus.latency, std::chrono::microseconds(150000));
+    // only when the machine is loaded and the thread is not scheduled (seen with many
+    // scenarios in parallel, and under the sanitizers). Wait up to a second before calling it a
+    // timeout; a reply on time costs nothing more, so nothing else changes.
+    s.arm_config.bus.latency = std::max(s.arm_config.bus.latency, std::chrono::microseconds(1000000));
     if (s.arm_config.gripper) {
       for (const auto& name : s.arm_config.gripper->joints) {
         s.finger_joints.push_back(*s.arm_config.joint_index(name));
@@ -215,6 +225,7 @@ SimWorld::SimWorld(TableWorld& world, SimWorldOptions options)
     ik.tool_axis = Eigen::Vector3d::UnitX();
     ik.axis_direction = -Eigen::Vector3d::UnitZ();
     ik.time_budget = std::chrono::milliseconds(50);
+    bound_ik(ik, options.ik_restarts);
     Eigen::Isometry3d ready = Eigen::Isometry3d::Identity();
     ready.translation() = Eigen::Vector3d(0.22, 0.0, options.safe_height);
     // The first solution inside the driver's joint limits (the waist is continuous in the

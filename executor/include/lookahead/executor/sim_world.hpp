@@ -38,6 +38,10 @@ struct SimWorldOptions {
   Point3 camera_eye{0.80, 0.05, 0.60};  // robot frame, m
   Point3 camera_target{0.22, 0.05, 0.0};
   bool wooden_table = false;            // a wooden top (grain) instead of plain laminate
+  // How every IK search (the ready pose, each waypoint of a safe-zone motion) is bounded:
+  // > 0, at most this many solver restarts, so that a motion is found or not the same way on
+  // any machine, loaded or under the sanitizers; 0, the solver's wall-clock budget instead.
+  int ik_restarts = 64;
 };
 
 // The last frame seen, with the renderer's ground truth, for tests and tools.
