@@ -67,6 +67,26 @@ void place_fruit(Scenario& scenario, TableWorld& world, std::vector<std::string>
   }
 }
 
+// The camera looks at the table from its far side (large x): "behind" is towards the robot.
+// The hidden fruit lies at the inner edge of the workspace, the front one 9 cm further out on
+// the same ray from the base; the other fruit (a layout's pair, if two) elsewhere.
+void place_occluded(Scenario& scenario, const std::vector<std::string>& classes, std::mt19937& rng) {
+  std::uniform_real_distribution<double> angle(0.3, 1.3);
+  const double a = angle(rng);
+  const double r = Workspace::radius_min + 0.01;
+  Point3 hidden{r * std::cos(a), r * std::sin(a), FruitGeometry::height(classes[0]) / 2.0};
+  scenario.fruit.push_back(ScenarioFruit{classes[0], hidden, 0.0});
+  Point3 front{(r + 0.09) * std::cos(a), (r + 0.09) * std::sin(a), 0.0};
+  front.z = FruitGeometry::height(classes[1]) / 2.0;
+  scenario.fruit.push_back(ScenarioFruit{classes[1], front, 0.0});
+  TableWorld rest(Point3{Workspace::basket_x, Workspace::basket_y, 0.0}, scenario.seed + 1);
+  for (const auto& fruit : scenario.fruit) rest.add_fruit(fruit.object_class, fruit.position);
+  // The other fruit (if two) take the layout's pair.
+  place_fruit(scenario, rest, {classes.begin() + 2, classes.end()}, false, false);
+  scenario.occlusions.emplace_back(0, 1);
+  scenario.expected.replans = 1;
+}
+
 }  // namespace
 
 std::vector<std::string> scenario_names() {
@@ -111,23 +131,7 @@ Scenario make_scenario(const std::string& name, std::uint32_t seed, std::optiona
   const int count = static_cast<int>(classes.size());
 
   if (name == "occluded") {
-    // The camera looks at the table from its far side (large x): "behind" is towards the
-    // robot. The hidden fruit lies at the inner edge of the workspace, the front one 9 cm
-    // further out on the same ray from the base.
-    std::uniform_real_distribution<double> angle(0.3, 1.3);
-    const double a = angle(rng);
-    const double r = Workspace::radius_min + 0.01;
-    Point3 hidden{r * std::cos(a), r * std::sin(a), FruitGeometry::height(classes[0]) / 2.0};
-    scenario.fruit.push_back(ScenarioFruit{classes[0], hidden, 0.0});
-    Point3 front{(r + 0.09) * std::cos(a), (r + 0.09) * std::sin(a), 0.0};
-    front.z = FruitGeometry::height(classes[1]) / 2.0;
-    scenario.fruit.push_back(ScenarioFruit{classes[1], front, 0.0});
-    TableWorld rest(Point3{Workspace::basket_x, Workspace::basket_y, 0.0}, seed + 1);
-    for (const auto& fruit : scenario.fruit) rest.add_fruit(fruit.object_class, fruit.position);
-    // The other fruit (if two) take the layout's pair.
-    place_fruit(scenario, rest, {classes.begin() + 2, classes.end()}, false, false);
-    scenario.occlusions.emplace_back(0, 1);
-    scenario.expected.replans = 1;
+    place_occluded(scenario, classes, rng);
     return scenario;
   }
 
