@@ -173,7 +173,7 @@ TEST(Recovery, UnreachableObjectInTheBasketIsNamedNotLeftOut) {
     EXPECT_EQ(arm.taken_out.size(), 2u);  // looked again once, then gave up
     EXPECT_EQ(arm.taken_out[0], arm.taken_out[1]);
     EXPECT_NE(r.reason.find(arm.taken_out.back() + ": out of reach"), std::string::npos) << r.reason;
-    EXPECT_NE(r.reason.find("not on the table"), std::string::npos) << r.reason;
+    EXPECT_NE(r.reason.find("the binding cannot leave it out"), std::string::npos) << r.reason;
     EXPECT_TRUE(r.excluded.empty());
   }
 }

@@ -137,7 +137,7 @@ class Run {
     monitor_.forget(exhausted->object);
     if (!binding_.exclude(exhausted->object, why)) {
       return fail(out_of_reach ? RunStatus::objects_unreachable : RunStatus::action_failed,
-                  exhausted->object + ": " + why + "; it cannot be left out (not on the table)");
+                  exhausted->object + ": " + why + "; the binding cannot leave it out of the problem");
     }
     record.excluded_now = exhausted->object + ": " + why;
     record.estimate = binding_.estimate(record.observation);
