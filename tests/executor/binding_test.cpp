@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -152,27 +153,59 @@ TEST(FruitBinding, LowConfidenceAndBasketContentsAreIgnored) {
   EXPECT_EQ(e.objects.size(), 1u);  // just the basket
 }
 
-TEST(FruitBinding, UnreachableObjectLeavesTheProblem) {
+// The loop decides when an object is out of reach (ExecutionMonitor); the binding only leaves
+// out what it can: an object on the table, not one in the basket that the stack names.
+TEST(FruitBinding, UnreachableObjectLeavesTheProblemOnlyFromTheTable) {
   TableStackBinding binding(fruit_config());
-  binding.estimate(
-      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
+  const auto table = [] {
+    return scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}});
+  };
+  binding.estimate(table());
   const GroundAction a{"insert-bottom", {"apple1", "basket1"}};
   SkillOutcome outcome;
   outcome.status = SkillStatus::unreachable;
   outcome.message = "no IK solution at (0.80, 0.10, 0.04)";
   binding.record_outcome(a, binding.skill_for(a), outcome);
-  // Once may be a failed motion search: the object stays, and is tried again after a look.
-  const Estimate first = binding.estimate(
-      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
-  EXPECT_TRUE(first.excluded.empty());
   binding.record_outcome(a, binding.skill_for(a), outcome);
-  const Estimate e = binding.estimate(
-      scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}, {"banana", 0.9, {0.35, 0.20, 0.02}, 50, {}}}));
+  EXPECT_TRUE(binding.estimate(table()).excluded.empty());  // reports alone leave nothing out
+  const GroundAction b{"insert-bottom", {"banana1", "basket1"}};
+  binding.record_outcome(b, binding.skill_for(b), SkillOutcome{});  // banana1 now in the basket
+  EXPECT_FALSE(binding.exclude("banana1", "out of reach: test"));
+  EXPECT_FALSE(binding.exclude("pear7", "out of reach: test"));
+  ASSERT_TRUE(binding.exclude("apple1", "out of reach: no IK solution"));
+  const Estimate e = binding.estimate(scene({{"apple", 0.9, {0.80, 0.10, 0.04}, 50, {}}}));
   ASSERT_EQ(e.excluded.size(), 1u);
   EXPECT_EQ(e.excluded[0].name, "apple1");
-  EXPECT_NE(e.excluded[0].reason.find("out of reach"), std::string::npos);
+  EXPECT_EQ(e.excluded[0].reason, "out of reach: no IK solution");
   EXPECT_TRUE(e.appeared.empty());
   EXPECT_EQ(e.goal, (std::vector<Atom>{parse_atom("(well-placed banana1)")}));
+}
+
+// The binding file goes through the guarded reader: what is not a regular file within the
+// input cap is refused with the file named, before the JSON parser reads anything.
+TEST(FruitBinding, BindingFilesThatAreNotRegularOrTooLargeAreRefusedNamed) {
+  const std::string source = LOOKAHEAD_SOURCE_DIR;
+  auto message_of = [&](const std::string& path) {
+    try {
+      load_table_stack_config(path, source);
+    } catch (const BindingError& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  const std::string directory = message_of(source + "/executor/bindings");
+  EXPECT_EQ(directory.rfind(source + "/executor/bindings: not a regular file", 0), 0u) << directory;
+  const std::string device = message_of("/dev/zero");
+  EXPECT_EQ(device.rfind("/dev/zero: not a regular file", 0), 0u) << device;
+  const std::string missing = message_of("/nonexistent/task.json");
+  EXPECT_EQ(missing.rfind("/nonexistent/task.json: ", 0), 0u) << missing;
+  const std::string file = source + "/executor/bindings/fruit-stacking.json";
+  ASSERT_EQ(setenv("LOOKAHEAD_MAX_INPUT_BYTES", "1K", 1), 0);
+  const std::string large = message_of(file);
+  unsetenv("LOOKAHEAD_MAX_INPUT_BYTES");
+  EXPECT_EQ(large.rfind(file + ": ", 0), 0u) << large;
+  EXPECT_NE(large.find("1024"), std::string::npos) << large;  // the cap it is over
+  EXPECT_EQ(message_of(file), "no error");
 }
 
 TEST(FruitBinding, ActionsWithoutSkillAreErrors) {
