@@ -130,6 +130,76 @@ JointConfig parse_joint(const Reader& r, const json& j, const std::string& where
   return joint;
 }
 
+// The gripper joints must be joints of the arm, their angles within those joints' limits.
+GripperConfig parse_gripper(const Reader& r, const json& g, const ArmConfig& config) {
+  GripperConfig gripper;
+  const json& list = r.field(g, "gripper", "joints");
+  if (!list.is_array() || list.empty()) r.fail("gripper.joints", "expected a non-empty array");
+  for (const json& name : list) {
+    if (!name.is_string() || !config.joint_index(name.get<std::string>())) {
+      r.fail("gripper.joints", "unknown joint " + name.dump());
+    }
+    gripper.joints.push_back(name.get<std::string>());
+  }
+  for (const char* key : {"open_deg", "closed_deg"}) {
+    const json& values = r.field(g, "gripper", key);
+    if (!values.is_array() || values.size() != gripper.joints.size()) {
+      r.fail(std::string("gripper.") + key, "expected one angle per gripper joint");
+    }
+    auto& out = std::string(key) == "open_deg" ? gripper.open_position : gripper.closed_position;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (!values[k].is_number()) r.fail(std::string("gripper.") + key, "expected numbers");
+      const double q = values[k].get<double>() * kDegree;
+      const JointConfig& joint = config.joints[*config.joint_index(gripper.joints[k])];
+      if (q < joint.min_position - 1e-9 || q > joint.max_position + 1e-9) {
+        r.fail(std::string("gripper.") + key, gripper.joints[k] + " angle outside its limits");
+      }
+      out.push_back(q);
+    }
+  }
+  gripper.grasp_load = r.number_or(g, "gripper", "grasp_load", gripper.grasp_load);
+  if (!(gripper.grasp_load > 0 && gripper.grasp_load <= 1))
+    r.fail("gripper.grasp_load", "must be in (0, 1]");
+  return gripper;
+}
+
+SimulationConfig parse_simulation(const Reader& r, const json& s, const ArmConfig& config) {
+  SimulationConfig sim = config.simulation;
+  if (s.contains("objects")) {
+    for (const json& o : s.at("objects")) {
+      SimulatedObject object{r.text(o, "simulation.objects", "joint"),
+                             r.number(o, "simulation.objects", "blocked_at_deg") * kDegree};
+      if (!config.joint_index(object.joint))
+        r.fail("simulation.objects", "unknown joint " + object.joint);
+      sim.objects.push_back(object);
+    }
+  }
+  if (s.contains("initial_deg")) {
+    for (const auto& [name, value] : s.at("initial_deg").items()) {
+      if (!config.joint_index(name)) r.fail("simulation.initial_deg", "unknown joint " + name);
+      if (!value.is_number()) r.fail("simulation.initial_deg." + name, "expected a number");
+      sim.initial_positions.emplace_back(name, value.get<double>() * kDegree);
+    }
+  }
+  sim.voltage = r.number_or(s, "simulation", "voltage", sim.voltage);
+  sim.ambient_temperature = r.number_or(s, "simulation", "ambient_c", sim.ambient_temperature);
+  sim.heating_per_second =
+      r.number_or(s, "simulation", "heating_c_per_s", sim.heating_per_second);
+  sim.cooling_time_constant =
+      r.number_or(s, "simulation", "cooling_time_constant_s", sim.cooling_time_constant);
+  if (s.contains("return_delay_time")) {
+    sim.return_delay_time =
+        static_cast<std::uint8_t>(r.integer(s, "simulation", "return_delay_time", 0, 254));
+  }
+  if (s.contains("check_baud")) {
+    if (!s.at("check_baud").is_boolean())
+      r.fail("simulation.check_baud", "expected true or false");
+    sim.check_baud = s.at("check_baud").get<bool>();
+  }
+  sim.seed = static_cast<std::uint32_t>(r.integer_or(s, "simulation", "seed", 0, 4294967295L, 1));
+  return sim;
+}
+
 }  // namespace
 
 double joint_to_servo_radians(const JointConfig& joint, double q) {
@@ -182,73 +252,9 @@ ArmConfig parse_arm_config(const std::string& json_text, const std::string& orig
       r.fail(where + ".name", "'" + joint.name + "' used twice");
     config.joints.push_back(std::move(joint));
   }
-  if (root.contains("gripper")) {
-    const json& g = root.at("gripper");
-    GripperConfig gripper;
-    const json& list = r.field(g, "gripper", "joints");
-    if (!list.is_array() || list.empty()) r.fail("gripper.joints", "expected a non-empty array");
-    for (const json& name : list) {
-      if (!name.is_string() || !config.joint_index(name.get<std::string>())) {
-        r.fail("gripper.joints", "unknown joint " + name.dump());
-      }
-      gripper.joints.push_back(name.get<std::string>());
-    }
-    for (const char* key : {"open_deg", "closed_deg"}) {
-      const json& values = r.field(g, "gripper", key);
-      if (!values.is_array() || values.size() != gripper.joints.size()) {
-        r.fail(std::string("gripper.") + key, "expected one angle per gripper joint");
-      }
-      auto& out = std::string(key) == "open_deg" ? gripper.open_position : gripper.closed_position;
-      for (std::size_t k = 0; k < values.size(); ++k) {
-        if (!values[k].is_number()) r.fail(std::string("gripper.") + key, "expected numbers");
-        const double q = values[k].get<double>() * kDegree;
-        const JointConfig& joint = config.joints[*config.joint_index(gripper.joints[k])];
-        if (q < joint.min_position - 1e-9 || q > joint.max_position + 1e-9) {
-          r.fail(std::string("gripper.") + key, gripper.joints[k] + " angle outside its limits");
-        }
-        out.push_back(q);
-      }
-    }
-    gripper.grasp_load = r.number_or(g, "gripper", "grasp_load", gripper.grasp_load);
-    if (!(gripper.grasp_load > 0 && gripper.grasp_load <= 1))
-      r.fail("gripper.grasp_load", "must be in (0, 1]");
-    config.gripper = std::move(gripper);
-  }
+  if (root.contains("gripper")) config.gripper = parse_gripper(r, root.at("gripper"), config);
   if (root.contains("simulation")) {
-    const json& s = root.at("simulation");
-    SimulationConfig& sim = config.simulation;
-    if (s.contains("objects")) {
-      for (const json& o : s.at("objects")) {
-        SimulatedObject object{r.text(o, "simulation.objects", "joint"),
-                               r.number(o, "simulation.objects", "blocked_at_deg") * kDegree};
-        if (!config.joint_index(object.joint))
-          r.fail("simulation.objects", "unknown joint " + object.joint);
-        sim.objects.push_back(object);
-      }
-    }
-    if (s.contains("initial_deg")) {
-      for (const auto& [name, value] : s.at("initial_deg").items()) {
-        if (!config.joint_index(name)) r.fail("simulation.initial_deg", "unknown joint " + name);
-        if (!value.is_number()) r.fail("simulation.initial_deg." + name, "expected a number");
-        sim.initial_positions.emplace_back(name, value.get<double>() * kDegree);
-      }
-    }
-    sim.voltage = r.number_or(s, "simulation", "voltage", sim.voltage);
-    sim.ambient_temperature = r.number_or(s, "simulation", "ambient_c", sim.ambient_temperature);
-    sim.heating_per_second =
-        r.number_or(s, "simulation", "heating_c_per_s", sim.heating_per_second);
-    sim.cooling_time_constant =
-        r.number_or(s, "simulation", "cooling_time_constant_s", sim.cooling_time_constant);
-    if (s.contains("return_delay_time")) {
-      sim.return_delay_time =
-          static_cast<std::uint8_t>(r.integer(s, "simulation", "return_delay_time", 0, 254));
-    }
-    if (s.contains("check_baud")) {
-      if (!s.at("check_baud").is_boolean())
-        r.fail("simulation.check_baud", "expected true or false");
-      sim.check_baud = s.at("check_baud").get<bool>();
-    }
-    sim.seed = static_cast<std::uint32_t>(r.integer_or(s, "simulation", "seed", 0, 4294967295L, 1));
+    config.simulation = parse_simulation(r, root.at("simulation"), config);
   }
   return config;
 }

@@ -400,120 +400,131 @@ struct SimulatedChain::Impl {
               std::vector<ScheduledReply>& out) {
     ++packets;
     const auto inst = static_cast<Instruction>(packet.code);
-    const bool broadcast = packet.id == kBroadcastId;
+    if (inst == Instruction::SyncWrite) return sync_write(packet, line_baud);
+    if (inst == Instruction::BulkRead) return bulk_read(packet, now, line_baud, out);
     bool dropped = false;
-    if (inst == Instruction::SyncWrite) {
-      if (!broadcast || packet.params.size() < 2) return;
-      const std::uint8_t address = packet.params[0];
-      const std::size_t length = packet.params[1];
-      if (length == 0 || (packet.params.size() - 2) % (length + 1) != 0) return;
-      for (std::size_t k = 2; k + length < packet.params.size(); k += length + 1) {
-        SimServo* s = find(packet.params[k]);
-        if (!s || !hears(*s, line_baud)) continue;
-        write(*s, address, std::span<const std::uint8_t>(packet.params).subspan(k + 1, length),
-              true);
-      }
+    for (SimServo* s : addressed(packet, line_baud)) execute(*s, packet, now, out, dropped);
+  }
+
+  void sync_write(const Packet& packet, double line_baud) {
+    if (packet.id != kBroadcastId || packet.params.size() < 2) return;
+    const std::uint8_t address = packet.params[0];
+    const std::size_t length = packet.params[1];
+    if (length == 0 || (packet.params.size() - 2) % (length + 1) != 0) return;
+    for (std::size_t k = 2; k + length < packet.params.size(); k += length + 1) {
+      SimServo* s = find(packet.params[k]);
+      if (!s || !hears(*s, line_baud)) continue;
+      write(*s, address, std::span<const std::uint8_t>(packet.params).subspan(k + 1, length), true);
+    }
+  }
+
+  void bulk_read(const Packet& packet, SimClock::time_point now, double line_baud,
+                 std::vector<ScheduledReply>& out) {
+    if (packet.id != kBroadcastId || packet.params.empty() || (packet.params.size() - 1) % 3 != 0) {
       return;
     }
-    if (inst == Instruction::BulkRead) {
-      if (!broadcast || packet.params.empty() || (packet.params.size() - 1) % 3 != 0) return;
-      SimClock::time_point earliest = now;
-      for (std::size_t k = 1; k + 2 < packet.params.size(); k += 3) {
-        const std::uint8_t length = packet.params[k];
-        SimServo* s = find(packet.params[k + 1]);
-        const std::uint8_t address = packet.params[k + 2];
-        // The chain stops where a servo does not answer: the next one waits for its status.
-        if (!s || !hears(*s, line_baud) || !s->info->has_bulk_read) return;
-        if (std::size_t(address) + length > s->info->table_size || length == 0) {
-          reply(out, *s, status_error(*s, bit(ServoErrorBit::Range)), {}, earliest, dropped);
-        } else {
-          Bytes data(s->memory.begin() + address, s->memory.begin() + address + length);
-          reply(out, *s, status_error(*s, 0), data, earliest, dropped);
-        }
-        if (dropped) return;
-        earliest = out.back().due;
+    bool dropped = false;
+    SimClock::time_point earliest = now;
+    for (std::size_t k = 1; k + 2 < packet.params.size(); k += 3) {
+      const std::uint8_t length = packet.params[k];
+      SimServo* s = find(packet.params[k + 1]);
+      const std::uint8_t address = packet.params[k + 2];
+      // The chain stops where a servo does not answer: the next one waits for its status.
+      if (!s || !hears(*s, line_baud) || !s->info->has_bulk_read) return;
+      if (std::size_t(address) + length > s->info->table_size || length == 0) {
+        reply(out, *s, status_error(*s, bit(ServoErrorBit::Range)), {}, earliest, dropped);
+      } else {
+        Bytes data(s->memory.begin() + address, s->memory.begin() + address + length);
+        reply(out, *s, status_error(*s, 0), data, earliest, dropped);
       }
-      return;
+      if (dropped) return;
+      earliest = out.back().due;
     }
+  }
+
+  // The servos a packet speaks to: all that hear the line for a broadcast, else every servo
+  // with that ID (on a real bus two equal IDs collide).
+  std::vector<SimServo*> addressed(const Packet& packet, double line_baud) {
     std::vector<SimServo*> targets;
-    if (broadcast) {
-      for (SimServo& s : servos) {
-        if (hears(s, line_baud)) targets.push_back(&s);
-      }
-    } else {
-      // Every servo with that ID answers (on a real bus two equal IDs collide).
-      for (SimServo& s : servos) {
-        if (s.id() == packet.id && hears(s, line_baud)) targets.push_back(&s);
+    for (SimServo& s : servos) {
+      if ((packet.id == kBroadcastId || s.id() == packet.id) && hears(s, line_baud)) {
+        targets.push_back(&s);
       }
     }
-    for (SimServo* s : targets) {
-      const int level = s->get(Register::StatusReturnLevel);
-      std::uint8_t refusal = 0;
-      Bytes data;
-      bool answer = !broadcast && level >= 2;
-      switch (inst) {
-        case Instruction::Ping:
-          answer = !broadcast;
-          break;
-        case Instruction::Read: {
-          answer = !broadcast && level >= 1;
-          if (packet.params.size() != 2) {
-            refusal = bit(ServoErrorBit::Instruction);
-          } else if (packet.params[1] == 0 ||
-                     std::size_t(packet.params[0]) + packet.params[1] > s->info->table_size) {
-            refusal = bit(ServoErrorBit::Range);
-          } else {
-            data.assign(s->memory.begin() + packet.params[0],
-                        s->memory.begin() + packet.params[0] + packet.params[1]);
-          }
-          break;
-        }
-        case Instruction::Write:
-          if (packet.params.size() < 2) {
-            refusal = bit(ServoErrorBit::Instruction);
-          } else {
-            refusal = write(*s, packet.params[0],
-                            std::span<const std::uint8_t>(packet.params).subspan(1), true);
-          }
-          break;
-        case Instruction::RegWrite:
-          if (packet.params.size() < 2) {
-            refusal = bit(ServoErrorBit::Instruction);
-          } else {
-            const auto bytes = std::span<const std::uint8_t>(packet.params).subspan(1);
-            refusal = write(*s, packet.params[0], bytes, false);
-            if (!refusal) {
-              s->registered = std::make_pair(packet.params[0], Bytes(bytes.begin(), bytes.end()));
-              s->set(Register::Registered, 1);
-            }
-          }
-          break;
-        case Instruction::Action:
-          if (!s->registered) {
-            refusal = bit(ServoErrorBit::Instruction);
-          } else {
-            refusal = write(*s, s->registered->first, s->registered->second, true);
-            s->registered.reset();
-            s->set(Register::Registered, 0);
-          }
-          break;
-        case Instruction::Reset: {
-          // Replies with the old ID, then returns to the factory defaults (ID 1, default baud).
-          const std::uint8_t error = status_error(*s, 0);
-          if (answer) reply(out, *s, error, {}, now, dropped);
-          answer = false;
-          power_on_defaults(*s, s->temperature);
-          s->set(Register::GoalPosition, static_cast<std::uint16_t>(std::round(s->position)));
-          s->registered.reset();
-          s->locked = false;
-          break;
-        }
-        default:
+    return targets;
+  }
+
+  // One servo carries out an instruction packet and answers as its status return level says.
+  void execute(SimServo& s, const Packet& packet, SimClock::time_point now,
+               std::vector<ScheduledReply>& out, bool& dropped) {
+    const auto inst = static_cast<Instruction>(packet.code);
+    const bool broadcast = packet.id == kBroadcastId;
+    const int level = s.get(Register::StatusReturnLevel);
+    std::uint8_t refusal = 0;
+    Bytes data;
+    bool answer = !broadcast && level >= 2;
+    switch (inst) {
+      case Instruction::Ping:
+        answer = !broadcast;
+        break;
+      case Instruction::Read: {
+        answer = !broadcast && level >= 1;
+        if (packet.params.size() != 2) {
           refusal = bit(ServoErrorBit::Instruction);
-          break;
+        } else if (packet.params[1] == 0 ||
+                   std::size_t(packet.params[0]) + packet.params[1] > s.info->table_size) {
+          refusal = bit(ServoErrorBit::Range);
+        } else {
+          data.assign(s.memory.begin() + packet.params[0],
+                      s.memory.begin() + packet.params[0] + packet.params[1]);
+        }
+        break;
       }
-      if (answer) reply(out, *s, status_error(*s, refusal), refusal ? Bytes{} : data, now, dropped);
+      case Instruction::Write:
+        if (packet.params.size() < 2) {
+          refusal = bit(ServoErrorBit::Instruction);
+        } else {
+          refusal = write(s, packet.params[0],
+                          std::span<const std::uint8_t>(packet.params).subspan(1), true);
+        }
+        break;
+      case Instruction::RegWrite:
+        if (packet.params.size() < 2) {
+          refusal = bit(ServoErrorBit::Instruction);
+        } else {
+          const auto bytes = std::span<const std::uint8_t>(packet.params).subspan(1);
+          refusal = write(s, packet.params[0], bytes, false);
+          if (!refusal) {
+            s.registered = std::make_pair(packet.params[0], Bytes(bytes.begin(), bytes.end()));
+            s.set(Register::Registered, 1);
+          }
+        }
+        break;
+      case Instruction::Action:
+        if (!s.registered) {
+          refusal = bit(ServoErrorBit::Instruction);
+        } else {
+          refusal = write(s, s.registered->first, s.registered->second, true);
+          s.registered.reset();
+          s.set(Register::Registered, 0);
+        }
+        break;
+      case Instruction::Reset: {
+        // Replies with the old ID, then returns to the factory defaults (ID 1, default baud).
+        const std::uint8_t error = status_error(s, 0);
+        if (answer) reply(out, s, error, {}, now, dropped);
+        answer = false;
+        power_on_defaults(s, s.temperature);
+        s.set(Register::GoalPosition, static_cast<std::uint16_t>(std::round(s.position)));
+        s.registered.reset();
+        s.locked = false;
+        break;
+      }
+      default:
+        refusal = bit(ServoErrorBit::Instruction);
+        break;
     }
+    if (answer) reply(out, s, status_error(s, refusal), refusal ? Bytes{} : data, now, dropped);
   }
 };
 

@@ -184,6 +184,90 @@ std::string validate(const ChainModel& model, const Eigen::VectorXd& current,
   return {};
 }
 
+int steps_for(double length, double max_step) {
+  return std::max(1, static_cast<int>(std::ceil(length / max_step - 1e-9)));
+}
+
+const Eigen::Vector3d kDown = -Eigen::Vector3d::UnitZ();
+const Eigen::Vector3d kNoAxis = Eigen::Vector3d::UnitZ();  // unused in position-only mode
+
+// Each phase appends its waypoints to `out` and returns false when one has no IK solution.
+
+// Rise (or sink) vertically to the safe height, orientation free.
+bool rise(Planner& planner, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+          const SafeMotionOptions& options, SafeMotionResult& out) {
+  if (std::abs(from.z() - to.z()) <= 1e-9) return true;
+  const int steps = steps_for(std::abs(to.z() - from.z()), options.max_cartesian_step);
+  for (int k = 1; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    if (!planner.add(from + t * (to - from), IkGoalMode::position_only, kNoAxis, MotionPhase::rise,
+                     out)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Travel at the safe height around the waist axis (cylindrical interpolation), orientation
+// free, seeded from the previous waypoint.
+bool travel(Planner& planner, const Eigen::Vector3d& start, const Eigen::Vector3d& end,
+            const SafeMotionOptions& options, SafeMotionResult& out) {
+  const CylindricalPoint from = cylindrical_from_cartesian(start);
+  const CylindricalPoint to = cylindrical_from_cartesian(end);
+  double delta_angle = to.angle - from.angle;
+  if (delta_angle > std::numbers::pi) delta_angle -= 2.0 * std::numbers::pi;
+  if (delta_angle < -std::numbers::pi) delta_angle += 2.0 * std::numbers::pi;
+  if (from.radius < 1e-9 || to.radius < 1e-9) delta_angle = 0.0;
+  const double arc =
+      std::hypot(to.radius - from.radius, 0.5 * (from.radius + to.radius) * delta_angle);
+  if (arc <= 1e-9) return true;
+  const int steps = std::max(steps_for(arc, options.max_cartesian_step),
+                             steps_for(std::abs(delta_angle), options.max_waist_step));
+  for (int k = 1; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    CylindricalPoint point;
+    point.angle = from.angle + t * delta_angle;
+    point.radius = from.radius + t * (to.radius - from.radius);
+    point.height = start.z();
+    const Eigen::Vector3d position = k == steps ? end : cartesian_from_cylindrical(point);
+    if (!planner.add(position, IkGoalMode::position_only, kNoAxis, MotionPhase::travel, out)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Still in the safe zone above the target: turn the tool axis down.
+bool turn_down(Planner& planner, const Eigen::Vector3d& above_target,
+               const SafeMotionOptions& options, SafeMotionResult& out) {
+  const Eigen::Vector3d axis_start = planner.current_axis(out.points.back().joints);
+  const double axis_turn = std::acos(std::clamp(axis_start.dot(kDown), -1.0, 1.0));
+  if (axis_turn <= options.ik.orientation_tolerance) return true;
+  const int steps = steps_for(axis_turn, options.max_waist_step);
+  for (int k = 1; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    if (!planner.add(above_target, IkGoalMode::position_and_axis,
+                     slerp_direction(axis_start, kDown, t), MotionPhase::travel, out)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Descend vertically, pointing down.
+bool descend(Planner& planner, const Eigen::Vector3d& above_target, const Eigen::Vector3d& target,
+             const SafeMotionOptions& options, SafeMotionResult& out) {
+  const int steps = steps_for(above_target.z() - target.z(), options.max_cartesian_step);
+  for (int k = 1; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    if (!planner.add(above_target + t * (target - above_target), IkGoalMode::position_and_axis,
+                     kDown, MotionPhase::descend, out)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 SafeMotionResult plan_safe_motion(const ChainModel& model, IkSolver& solver,
@@ -209,87 +293,17 @@ SafeMotionResult plan_safe_motion(const ChainModel& model, IkSolver& solver,
   SafeMotionResult out;
   out.status = MotionStatus::ok;
   KinematicsWorkspace workspace(model);
-  const Eigen::Isometry3d start_pose = forward_kinematics(model, current_joints, workspace);
   TrajectoryPoint start;
   start.joints = model.wrap_into_limits(current_joints);
-  start.tip_position = start_pose.translation();
+  start.tip_position = forward_kinematics(model, current_joints, workspace).translation();
   start.phase = MotionPhase::start;
   out.points.push_back(start);
-
-  const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d none = Eigen::Vector3d::UnitZ();  // unused in position-only mode
-  auto steps_for = [](double length, double max_step) {
-    return std::max(1, static_cast<int>(std::ceil(length / max_step - 1e-9)));
-  };
-
-  // Rise (or sink) vertically to the safe height, orientation free.
-  const Eigen::Vector3d p0 = start.tip_position;
-  const Eigen::Vector3d above_start(p0.x(), p0.y(), safe_z);
-  if (std::abs(p0.z() - safe_z) > 1e-9) {
-    const int steps = steps_for(std::abs(safe_z - p0.z()), options.max_cartesian_step);
-    for (int k = 1; k <= steps; ++k) {
-      const double t = static_cast<double>(k) / steps;
-      if (!planner.add(p0 + t * (above_start - p0), IkGoalMode::position_only, none,
-                       MotionPhase::rise, out)) {
-        out.points.clear();
-        return out;
-      }
-    }
-  }
-
-  // Travel at the safe height around the waist axis (cylindrical interpolation), orientation
-  // free, seeded from the previous waypoint.
-  const CylindricalPoint from = cylindrical_from_cartesian(above_start);
-  const CylindricalPoint to = cylindrical_from_cartesian(above_target);
-  double delta_angle = to.angle - from.angle;
-  if (delta_angle > std::numbers::pi) delta_angle -= 2.0 * std::numbers::pi;
-  if (delta_angle < -std::numbers::pi) delta_angle += 2.0 * std::numbers::pi;
-  if (from.radius < 1e-9 || to.radius < 1e-9) delta_angle = 0.0;
-  const double arc =
-      std::hypot(to.radius - from.radius, 0.5 * (from.radius + to.radius) * delta_angle);
-  if (arc > 1e-9) {
-    const int travel_steps = std::max(steps_for(arc, options.max_cartesian_step),
-                                      steps_for(std::abs(delta_angle), options.max_waist_step));
-    for (int k = 1; k <= travel_steps; ++k) {
-      const double t = static_cast<double>(k) / travel_steps;
-      CylindricalPoint point;
-      point.angle = from.angle + t * delta_angle;
-      point.radius = from.radius + t * (to.radius - from.radius);
-      point.height = safe_z;
-      const Eigen::Vector3d position =
-          k == travel_steps ? above_target : cartesian_from_cylindrical(point);
-      if (!planner.add(position, IkGoalMode::position_only, none, MotionPhase::travel, out)) {
-        out.points.clear();
-        return out;
-      }
-    }
-  }
-
-  // Still in the safe zone above the target: turn the tool axis down.
-  const Eigen::Vector3d axis_start = planner.current_axis(out.points.back().joints);
-  const double axis_turn = std::acos(std::clamp(axis_start.dot(down), -1.0, 1.0));
-  if (axis_turn > options.ik.orientation_tolerance) {
-    const int turn_steps = steps_for(axis_turn, options.max_waist_step);
-    for (int k = 1; k <= turn_steps; ++k) {
-      const double t = static_cast<double>(k) / turn_steps;
-      if (!planner.add(above_target, IkGoalMode::position_and_axis,
-                       slerp_direction(axis_start, down, t), MotionPhase::travel, out)) {
-        out.points.clear();
-        return out;
-      }
-    }
-  }
-
-  // Descend vertically, pointing down.
-  const int descend_steps = steps_for(safe_z - target.z(), options.max_cartesian_step);
-  for (int k = 1; k <= descend_steps; ++k) {
-    const double t = static_cast<double>(k) / descend_steps;
-    if (!planner.add(above_target + t * (target - above_target), IkGoalMode::position_and_axis,
-                     down, MotionPhase::descend, out)) {
-      out.points.clear();
-      return out;
-    }
-  }
+  const Eigen::Vector3d above_start(start.tip_position.x(), start.tip_position.y(), safe_z);
+  const bool planned = rise(planner, start.tip_position, above_start, options, out) &&
+                       travel(planner, above_start, above_target, options, out) &&
+                       turn_down(planner, above_target, options, out) &&
+                       descend(planner, above_target, target, options, out);
+  if (!planned) out.points.clear();
   return out;
 }
 

@@ -45,11 +45,9 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   return t;
 }
 
-}  // namespace
-
-ChainModel load_chain_from_string(const std::string& urdf_xml, const std::string& base_link,
-                                  const std::string& tip_link, const std::string& source_name) {
-  // tinyxml recurses once per nested element: measure before it parses.
+// tinyxml recurses once per nested element and trusts its input to be text, and urdfdom
+// leaks or loops on joint graphs that are not trees: refuse those before either sees them.
+void refuse_untrusted_text(const std::string& urdf_xml, const std::string& source_name) {
   const std::size_t depth = support::xml_element_depth(urdf_xml);
   if (depth > support::kMaxXmlDepth) {
     throw ModelError(ModelErrorCause::malformed_urdf,
@@ -65,6 +63,10 @@ ChainModel load_chain_from_string(const std::string& urdf_xml, const std::string
     throw ModelError(ModelErrorCause::malformed_urdf,
                      source_name + ": malformed URDF: " + *problem);
   }
+}
+
+urdf::ModelInterfaceSharedPtr parse_model(const std::string& urdf_xml,
+                                          const std::string& source_name) {
   urdf::ModelInterfaceSharedPtr model;
   std::string parser_messages;
   {
@@ -86,88 +88,107 @@ ChainModel load_chain_from_string(const std::string& urdf_xml, const std::string
                      source_name + ": malformed URDF" +
                          (parser_messages.empty() ? std::string() : ": " + parser_messages));
   }
+  return model;
+}
+
+// The joints from the base down to the tip.
+std::vector<urdf::JointConstSharedPtr> joints_down_to_tip(const urdf::ModelInterface& model,
+                                                          const std::string& base_link,
+                                                          const std::string& tip_link,
+                                                          const std::string& source_name) {
   const auto unknown = [&](const std::string& role, const std::string& name) {
     return ModelError(ModelErrorCause::unknown_link, source_name + ": " + role + " link '" + name +
-                                                         "' is not in robot '" + model->getName() +
+                                                         "' is not in robot '" + model.getName() +
                                                          "'");
   };
-  if (!model->getLink(base_link)) throw unknown("base", base_link);
-  if (!model->getLink(tip_link)) throw unknown("tip", tip_link);
-
-  // Walk from the tip to the base, collecting joints in reverse.
+  if (!model.getLink(base_link)) throw unknown("base", base_link);
+  if (!model.getLink(tip_link)) throw unknown("tip", tip_link);
   std::vector<urdf::JointConstSharedPtr> reversed;
-  urdf::LinkConstSharedPtr link = model->getLink(tip_link);
+  urdf::LinkConstSharedPtr link = model.getLink(tip_link);
   while (link && link->name != base_link) {
     if (!link->parent_joint) {
       throw ModelError(
           ModelErrorCause::broken_chain,
           source_name + ": tip link '" + tip_link + "' is not below base link '" + base_link + "'");
     }
-    if (reversed.size() > model->joints_.size()) {
+    if (reversed.size() > model.joints_.size()) {
       throw ModelError(ModelErrorCause::broken_chain,
                        source_name + ": the joints above tip link '" + tip_link + "' form a cycle");
     }
     reversed.push_back(link->parent_joint);
-    link = model->getLink(link->parent_joint->parent_link_name);
+    link = model.getLink(link->parent_joint->parent_link_name);
   }
   if (!link) {
     throw ModelError(ModelErrorCause::broken_chain, source_name + ": chain from '" + tip_link +
                                                         "' breaks before '" + base_link + "'");
   }
+  return {reversed.rbegin(), reversed.rend()};
+}
 
+JointType actuated_type(const urdf::Joint& joint, const std::string& source_name) {
+  switch (joint.type) {
+    case urdf::Joint::REVOLUTE:
+      return JointType::revolute;
+    case urdf::Joint::CONTINUOUS:
+      return JointType::continuous;
+    case urdf::Joint::PRISMATIC:
+      return JointType::prismatic;
+    default:
+      throw ModelError(ModelErrorCause::unsupported_joint,
+                       source_name + ": joint '" + joint.name +
+                           "' is floating or planar, which a serial chain cannot use");
+  }
+}
+
+// An actuated joint whose origin is `origin`, checked alone so that the message names the file.
+ChainJoint chain_joint(const urdf::Joint& joint, const Eigen::Isometry3d& origin,
+                       const std::string& source_name) {
+  ChainJoint out;
+  out.name = joint.name;
+  out.origin = origin;
+  out.type = actuated_type(joint, source_name);
+  out.axis = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
+  if (out.axis.norm() < 1e-12) {
+    throw ModelError(ModelErrorCause::invalid_limits,
+                     source_name + ": joint '" + joint.name + "' has a zero axis");
+  }
+  out.axis.normalize();
+  if (out.type == JointType::continuous) {
+    out.lower = -std::numeric_limits<double>::infinity();
+    out.upper = std::numeric_limits<double>::infinity();
+  } else {
+    if (!joint.limits) {
+      throw ModelError(ModelErrorCause::invalid_limits,
+                       source_name + ": joint '" + joint.name + "' has no <limit>");
+    }
+    out.lower = joint.limits->lower;
+    out.upper = joint.limits->upper;
+  }
+  out.max_velocity = joint.limits ? joint.limits->velocity : 0.0;
+  try {
+    ChainModel({}, {}, {out}, Eigen::Isometry3d::Identity());
+  } catch (const ModelError& error) {
+    throw ModelError(error.cause(), source_name + ": " + error.what());
+  }
+  return out;
+}
+
+}  // namespace
+
+ChainModel load_chain_from_string(const std::string& urdf_xml, const std::string& base_link,
+                                  const std::string& tip_link, const std::string& source_name) {
+  refuse_untrusted_text(urdf_xml, source_name);
+  const urdf::ModelInterfaceSharedPtr model = parse_model(urdf_xml, source_name);
   std::vector<ChainJoint> joints;
   Eigen::Isometry3d pending = Eigen::Isometry3d::Identity();  // fixed transforms not yet used
-  for (auto it = reversed.rbegin(); it != reversed.rend(); ++it) {
-    const urdf::Joint& joint = **it;
-    const Eigen::Isometry3d origin = to_isometry(joint.parent_to_joint_origin_transform);
-    if (joint.type == urdf::Joint::FIXED) {
+  for (const auto& joint : joints_down_to_tip(*model, base_link, tip_link, source_name)) {
+    const Eigen::Isometry3d origin = to_isometry(joint->parent_to_joint_origin_transform);
+    if (joint->type == urdf::Joint::FIXED) {
       pending = pending * origin;
       continue;
     }
-    ChainJoint out;
-    out.name = joint.name;
-    out.origin = pending * origin;
+    joints.push_back(chain_joint(*joint, pending * origin, source_name));
     pending = Eigen::Isometry3d::Identity();
-    switch (joint.type) {
-      case urdf::Joint::REVOLUTE:
-        out.type = JointType::revolute;
-        break;
-      case urdf::Joint::CONTINUOUS:
-        out.type = JointType::continuous;
-        break;
-      case urdf::Joint::PRISMATIC:
-        out.type = JointType::prismatic;
-        break;
-      default:
-        throw ModelError(ModelErrorCause::unsupported_joint,
-                         source_name + ": joint '" + joint.name +
-                             "' is floating or planar, which a serial chain cannot use");
-    }
-    out.axis = Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z);
-    if (out.axis.norm() < 1e-12) {
-      throw ModelError(ModelErrorCause::invalid_limits,
-                       source_name + ": joint '" + joint.name + "' has a zero axis");
-    }
-    out.axis.normalize();
-    if (out.type == JointType::continuous) {
-      out.lower = -std::numeric_limits<double>::infinity();
-      out.upper = std::numeric_limits<double>::infinity();
-    } else {
-      if (!joint.limits) {
-        throw ModelError(ModelErrorCause::invalid_limits,
-                         source_name + ": joint '" + joint.name + "' has no <limit>");
-      }
-      out.lower = joint.limits->lower;
-      out.upper = joint.limits->upper;
-    }
-    out.max_velocity = joint.limits ? joint.limits->velocity : 0.0;
-    try {
-      joints.push_back(out);
-      // Validate each joint as we go so that the message names the file.
-      ChainModel({}, {}, {out}, Eigen::Isometry3d::Identity());
-    } catch (const ModelError& error) {
-      throw ModelError(error.cause(), source_name + ": " + error.what());
-    }
   }
   if (joints.empty()) {
     throw ModelError(

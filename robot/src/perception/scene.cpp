@@ -116,6 +116,124 @@ Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& tar
   return pose;
 }
 
+namespace {
+
+void parse_table(const json& table, const std::string& origin, Table& out) {
+  if (table.contains("height")) out.height = detail::number(table, "height", origin, "table.");
+  if (table.contains("x")) {
+    const auto x = detail::numbers(table.at("x"), origin, "table.x");
+    if (x.size() != 2 || !(x[0] < x[1]))
+      throw PerceptionError(PerceptionErrorKind::bad_file, "\"table.x\" is [min, max]", origin);
+    out.x_min = x[0];
+    out.x_max = x[1];
+  }
+  if (table.contains("y")) {
+    const auto y = detail::numbers(table.at("y"), origin, "table.y");
+    if (y.size() != 2 || !(y[0] < y[1]))
+      throw PerceptionError(PerceptionErrorKind::bad_file, "\"table.y\" is [min, max]", origin);
+    out.y_min = y[0];
+    out.y_max = y[1];
+  }
+  if (table.contains("colour")) out.colour = parse_colour(table.at("colour"), origin, "table.colour");
+  if (table.contains("grain_colour"))
+    out.grain_colour = parse_colour(table.at("grain_colour"), origin, "table.grain_colour");
+  if (table.contains("texture")) {
+    const std::string texture = table.at("texture").is_string() ? table.at("texture").get<std::string>() : "";
+    if (texture == "wood") {
+      out.texture = TableTexture::wood;
+    } else if (texture != "plain") {
+      throw PerceptionError(PerceptionErrorKind::bad_file, "\"table.texture\" is \"plain\" or \"wood\"", origin);
+    }
+  }
+}
+
+Eigen::Isometry3d parse_camera_pose(const json& camera, const std::string& origin) {
+  if (camera.contains("camera_to_robot")) {
+    return detail::rigid_transform(camera.at("camera_to_robot"), origin, "camera.camera_to_robot");
+  }
+  if (!camera.contains("eye") || !camera.contains("target")) {
+    throw PerceptionError(PerceptionErrorKind::bad_file,
+                          "\"camera\" needs \"eye\" and \"target\", or \"camera_to_robot\"", origin);
+  }
+  const Eigen::Vector3d eye = parse_vector3(camera.at("eye"), origin, "camera.eye");
+  const Eigen::Vector3d target = parse_vector3(camera.at("target"), origin, "camera.target");
+  if ((target - eye).norm() < 1e-6) {
+    throw PerceptionError(PerceptionErrorKind::bad_file, "camera eye and target coincide", origin);
+  }
+  return look_at(eye, target);
+}
+
+SceneObject parse_object(const json& node, std::size_t i, const Scene& scene,
+                         const std::string& origin) {
+  const std::string where = "objects[" + std::to_string(i) + "].";
+  if (!node.is_object() || !node.contains("class") || !node.at("class").is_string()) {
+    throw PerceptionError(PerceptionErrorKind::bad_file, "missing \"" + where + "class\"", origin);
+  }
+  const auto object_class = object_class_from_string(node.at("class").get<std::string>());
+  if (!object_class) {
+    throw PerceptionError(PerceptionErrorKind::bad_file,
+                          "unknown class \"" + node.at("class").get<std::string>() +
+                              "\" (apple, banana, basket)",
+                          origin);
+  }
+  SceneObject object;
+  object.object_class = *object_class;
+  if (*object_class == ObjectClass::banana) {
+    object.radius = 0.018;
+    object.colour = {40, 215, 240};
+  } else if (*object_class == ObjectClass::basket) {
+    object.radius = 0.12;
+    object.colour = {170, 90, 30};
+  }
+  if (node.contains("radius")) object.radius = detail::number(node, "radius", origin, where);
+  if (node.contains("length")) object.length = detail::number(node, "length", origin, where);
+  if (node.contains("bend_radius"))
+    object.bend_radius = detail::number(node, "bend_radius", origin, where);
+  if (node.contains("height")) object.height = detail::number(node, "height", origin, where);
+  if (node.contains("yaw")) object.yaw = detail::number(node, "yaw", origin, where);
+  if (node.contains("colour")) object.colour = parse_colour(node.at("colour"), origin, where + "colour");
+  require_positive(object.radius, where + "radius", origin);
+  require_positive(object.length, where + "length", origin);
+  require_positive(object.bend_radius, where + "bend_radius", origin);
+  require_positive(object.height, where + "height", origin);
+  if (!node.contains("position")) {
+    throw PerceptionError(PerceptionErrorKind::bad_file, "missing \"" + where + "position\"", origin);
+  }
+  const auto position = detail::numbers(node.at("position"), origin, where + "position");
+  if (position.size() == 2) {
+    object.centre = {position[0], position[1], scene.table.height + resting_height(object)};
+  } else if (position.size() == 3) {
+    object.centre = {position[0], position[1], position[2]};
+  } else {
+    throw PerceptionError(PerceptionErrorKind::bad_file,
+                          "\"" + where + "position\" needs 2 or 3 numbers", origin);
+  }
+  object.name = node.contains("name") && node.at("name").is_string()
+                    ? node.at("name").get<std::string>()
+                    : next_name(scene, object.object_class);
+  return object;
+}
+
+Occluder parse_occluder(const json& node, std::size_t i, const std::string& origin) {
+  const std::string where = "occluders[" + std::to_string(i) + "].";
+  Occluder occluder;
+  if (!node.is_object() || !node.contains("centre") || !node.contains("size")) {
+    throw PerceptionError(PerceptionErrorKind::bad_file,
+                          "\"" + where + "\" needs \"centre\" and \"size\"", origin);
+  }
+  occluder.centre = parse_vector3(node.at("centre"), origin, where + "centre");
+  occluder.size = parse_vector3(node.at("size"), origin, where + "size");
+  if (!(occluder.size.minCoeff() > 0)) {
+    throw PerceptionError(PerceptionErrorKind::bad_file, "\"" + where + "size\" must be positive",
+                          origin);
+  }
+  if (node.contains("yaw")) occluder.yaw = detail::number(node, "yaw", origin, where);
+  if (node.contains("colour")) occluder.colour = parse_colour(node.at("colour"), origin, where + "colour");
+  return occluder;
+}
+
+}  // namespace
+
 Scene parse_scene(const std::string& json_text, const std::string& origin) {
   const json root = detail::parse_json(json_text, origin);
   if (!root.is_object()) {
@@ -123,107 +241,18 @@ Scene parse_scene(const std::string& json_text, const std::string& origin) {
   }
   Scene scene;
   if (root.contains("seed")) scene.seed = static_cast<unsigned>(detail::integer(root, "seed", origin, ""));
-  if (root.contains("table")) {
-    const json& table = root.at("table");
-    if (table.contains("height")) scene.table.height = detail::number(table, "height", origin, "table.");
-    if (table.contains("x")) {
-      const auto x = detail::numbers(table.at("x"), origin, "table.x");
-      if (x.size() != 2 || !(x[0] < x[1]))
-        throw PerceptionError(PerceptionErrorKind::bad_file, "\"table.x\" is [min, max]", origin);
-      scene.table.x_min = x[0];
-      scene.table.x_max = x[1];
-    }
-    if (table.contains("y")) {
-      const auto y = detail::numbers(table.at("y"), origin, "table.y");
-      if (y.size() != 2 || !(y[0] < y[1]))
-        throw PerceptionError(PerceptionErrorKind::bad_file, "\"table.y\" is [min, max]", origin);
-      scene.table.y_min = y[0];
-      scene.table.y_max = y[1];
-    }
-    if (table.contains("colour")) scene.table.colour = parse_colour(table.at("colour"), origin, "table.colour");
-    if (table.contains("grain_colour"))
-      scene.table.grain_colour = parse_colour(table.at("grain_colour"), origin, "table.grain_colour");
-    if (table.contains("texture")) {
-      const std::string texture = table.at("texture").is_string() ? table.at("texture").get<std::string>() : "";
-      if (texture == "wood") {
-        scene.table.texture = TableTexture::wood;
-      } else if (texture != "plain") {
-        throw PerceptionError(PerceptionErrorKind::bad_file, "\"table.texture\" is \"plain\" or \"wood\"", origin);
-      }
-    }
-  }
+  if (root.contains("table")) parse_table(root.at("table"), origin, scene.table);
   if (!root.contains("camera")) {
     throw PerceptionError(PerceptionErrorKind::bad_file, "missing \"camera\"", origin);
   }
-  const json& camera = root.at("camera");
-  if (camera.contains("camera_to_robot")) {
-    scene.camera_to_robot = detail::rigid_transform(camera.at("camera_to_robot"), origin,
-                                                    "camera.camera_to_robot");
-  } else if (camera.contains("eye") && camera.contains("target")) {
-    const Eigen::Vector3d eye = parse_vector3(camera.at("eye"), origin, "camera.eye");
-    const Eigen::Vector3d target = parse_vector3(camera.at("target"), origin, "camera.target");
-    if ((target - eye).norm() < 1e-6) {
-      throw PerceptionError(PerceptionErrorKind::bad_file, "camera eye and target coincide", origin);
-    }
-    scene.camera_to_robot = look_at(eye, target);
-  } else {
-    throw PerceptionError(PerceptionErrorKind::bad_file,
-                          "\"camera\" needs \"eye\" and \"target\", or \"camera_to_robot\"", origin);
-  }
+  scene.camera_to_robot = parse_camera_pose(root.at("camera"), origin);
   if (root.contains("objects")) {
     const json& objects = root.at("objects");
     if (!objects.is_array()) {
       throw PerceptionError(PerceptionErrorKind::bad_file, "\"objects\" must be an array", origin);
     }
     for (std::size_t i = 0; i < objects.size(); ++i) {
-      const json& node = objects[i];
-      const std::string where = "objects[" + std::to_string(i) + "].";
-      if (!node.is_object() || !node.contains("class") || !node.at("class").is_string()) {
-        throw PerceptionError(PerceptionErrorKind::bad_file, "missing \"" + where + "class\"", origin);
-      }
-      const auto object_class = object_class_from_string(node.at("class").get<std::string>());
-      if (!object_class) {
-        throw PerceptionError(PerceptionErrorKind::bad_file,
-                              "unknown class \"" + node.at("class").get<std::string>() +
-                                  "\" (apple, banana, basket)",
-                              origin);
-      }
-      SceneObject object;
-      object.object_class = *object_class;
-      if (*object_class == ObjectClass::banana) {
-        object.radius = 0.018;
-        object.colour = {40, 215, 240};
-      } else if (*object_class == ObjectClass::basket) {
-        object.radius = 0.12;
-        object.colour = {170, 90, 30};
-      }
-      if (node.contains("radius")) object.radius = detail::number(node, "radius", origin, where);
-      if (node.contains("length")) object.length = detail::number(node, "length", origin, where);
-      if (node.contains("bend_radius"))
-        object.bend_radius = detail::number(node, "bend_radius", origin, where);
-      if (node.contains("height")) object.height = detail::number(node, "height", origin, where);
-      if (node.contains("yaw")) object.yaw = detail::number(node, "yaw", origin, where);
-      if (node.contains("colour")) object.colour = parse_colour(node.at("colour"), origin, where + "colour");
-      require_positive(object.radius, where + "radius", origin);
-      require_positive(object.length, where + "length", origin);
-      require_positive(object.bend_radius, where + "bend_radius", origin);
-      require_positive(object.height, where + "height", origin);
-      if (!node.contains("position")) {
-        throw PerceptionError(PerceptionErrorKind::bad_file, "missing \"" + where + "position\"", origin);
-      }
-      const auto position = detail::numbers(node.at("position"), origin, where + "position");
-      if (position.size() == 2) {
-        object.centre = {position[0], position[1], scene.table.height + resting_height(object)};
-      } else if (position.size() == 3) {
-        object.centre = {position[0], position[1], position[2]};
-      } else {
-        throw PerceptionError(PerceptionErrorKind::bad_file,
-                              "\"" + where + "position\" needs 2 or 3 numbers", origin);
-      }
-      object.name = node.contains("name") && node.at("name").is_string()
-                        ? node.at("name").get<std::string>()
-                        : next_name(scene, object.object_class);
-      scene.objects.push_back(object);
+      scene.objects.push_back(parse_object(objects[i], i, scene, origin));
     }
   }
   if (root.contains("occluders")) {
@@ -232,22 +261,7 @@ Scene parse_scene(const std::string& json_text, const std::string& origin) {
       throw PerceptionError(PerceptionErrorKind::bad_file, "\"occluders\" must be an array", origin);
     }
     for (std::size_t i = 0; i < occluders.size(); ++i) {
-      const std::string where = "occluders[" + std::to_string(i) + "].";
-      const json& node = occluders[i];
-      Occluder occluder;
-      if (!node.is_object() || !node.contains("centre") || !node.contains("size")) {
-        throw PerceptionError(PerceptionErrorKind::bad_file,
-                              "\"" + where + "\" needs \"centre\" and \"size\"", origin);
-      }
-      occluder.centre = parse_vector3(node.at("centre"), origin, where + "centre");
-      occluder.size = parse_vector3(node.at("size"), origin, where + "size");
-      if (!(occluder.size.minCoeff() > 0)) {
-        throw PerceptionError(PerceptionErrorKind::bad_file, "\"" + where + "size\" must be positive",
-                              origin);
-      }
-      if (node.contains("yaw")) occluder.yaw = detail::number(node, "yaw", origin, where);
-      if (node.contains("colour")) occluder.colour = parse_colour(node.at("colour"), origin, where + "colour");
-      scene.occluders.push_back(occluder);
+      scene.occluders.push_back(parse_occluder(occluders[i], i, origin));
     }
   }
   return scene;
