@@ -1,6 +1,7 @@
 #include "report_plots.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -49,6 +50,17 @@ void run_gnuplot(const fs::path& gnuplot, const fs::path& script) {
     throw std::runtime_error("gnuplot failed on " + script.string() + " (exit " +
                              std::to_string(result.exit_code) + "): " + text);
   }
+}
+
+// One point style a domain: ten colours and seven filled or open marks, cycled together (10
+// and 7 share no factor), so no two of the first 70 domains look alike.
+std::string domain_point_style(std::size_t domain_index) {
+  static constexpr std::array<const char*, 10> kColours = {
+      "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+      "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  static constexpr std::array<int, 7> kMarks = {7, 5, 9, 11, 13, 1, 2};
+  return "points pt " + std::to_string(kMarks[domain_index % kMarks.size()]) +
+         " ps 1.2 lc rgb \"" + kColours[domain_index % kColours.size()] + "\"";
 }
 
 std::string number(double v) {
@@ -189,8 +201,9 @@ PlotSpec scatter_plot(const ReportIndex& index, const std::string& a, const std:
   spec.settings.push_back("set arrow from " + number(border) + "," + number(low / 1.5) + " to " +
                           number(border) + "," + number(border * 1.2) +
                           " nohead lc rgb \"red\" dt 3");
-  for (const auto& d : index.domains) {
-    Series s{d, {}, "points pt 7 ps 1.2"};
+  for (std::size_t i = 0; i < index.domains.size(); ++i) {
+    const std::string& d = index.domains[i];
+    Series s{d, {}, domain_point_style(i)};
     for (const auto& p : index.problems.at(d)) {
       auto va = metric_of(index.find(d, p, a), metric, time_floor);
       auto vb = metric_of(index.find(d, p, b), metric, time_floor);

@@ -54,8 +54,9 @@ def solve(problem, *, search="lazy-gbf", heuristic=None, time_limit=None, memory
     """Solves a Problem and returns a Result.
 
     search: one of SEARCHES (default lazy greedy best-first); heuristic: one of HEURISTICS,
-    default LM-cut for "astar" (admissible) and FF otherwise. time_limit: seconds, or text
-    with a unit ("30s", "5m", "1h"), covering grounding and search. memory_limit: MiB, or text
+    default LM-cut for "astar" (admissible; hmax on tasks with conditional effects) and FF
+    otherwise. time_limit: seconds, or text with a unit ("30s", "5m", "1h"), covering
+    grounding and search. memory_limit: MiB, or text
     ("512M", "2G"), on the search's own data. weight: weighted A*'s w. preferred: preferred
     operators in greedy searches and EHC. exploration, seed: lazy greedy search's type-based
     exploration and its random seed.

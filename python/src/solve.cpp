@@ -85,7 +85,8 @@ planner::SearchAlgorithm algorithm_of(const std::string& name) {
   throw py::value_error("unknown search '" + name + "' (bfs, astar, gbf, lazy-gbf, wastar, ehc)");
 }
 
-// Without a heuristic named, A* is admissible (LM-cut) and the other searches use FF.
+// Without a heuristic named, A* is admissible (LM-cut, or hmax where LM-cut cannot handle the
+// task) and the other searches use FF.
 planner::HeuristicKind heuristic_of(const std::optional<std::string>& name,
                                     planner::SearchAlgorithm algorithm) {
   if (!name) {
@@ -104,6 +105,7 @@ Result solve(const Problem& problem, const std::string& search,
   planner::SolveOptions options;
   options.search.algorithm = algorithm_of(search);
   options.search.heuristic = heuristic_of(heuristic, options.search.algorithm);
+  options.implied_heuristic = !heuristic.has_value();
   options.search.weight = support::check_finite(weight, "weight", 1.0);
   options.search.preferred_operators = preferred;
   options.search.type_exploration = exploration;

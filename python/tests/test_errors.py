@@ -62,15 +62,21 @@ class Errors(unittest.TestCase):
         self.assertIn("not a regular file", str(caught.exception))
 
     def test_an_unsupported_construct_is_reported_when_solving(self):
+        # The effect's condition reads the state before the action: (a) twice reaches (q).
         adl = DOMAIN.replace("(:requirements :strips)",
-                             "(:requirements :strips :typing :conditional-effects)").replace(
-            ":effect (q)", ":effect (forall (?x) (q))")
+                             "(:requirements :strips :conditional-effects)").replace(
+            "(:predicates (p) (q))", "(:predicates (p) (q) (r))").replace(
+            ":effect (q)", ":effect (and (r) (when (r) (q)))")
         problem = lookahead.parse_problem(adl, PROBLEM)
         with self.assertRaises(lookahead.UnsupportedError) as caught:
-            lookahead.solve(problem)
+            lookahead.solve(problem, search="astar", heuristic="lmcut")
         self.assertIsInstance(caught.exception, lookahead.InputError)
-        self.assertRegex(str(caught.exception), r"^<domain>:\d+:\d+: error: .*not supported")
-
+        self.assertRegex(str(caught.exception),
+                         r"^<domain>:\d+:\d+: error: not supported: lmcut with conditional effects")
+        # Not asked for by name, the admissible heuristic is one that handles the task.
+        optimal = lookahead.solve(problem, search="astar")
+        self.assertEqual(optimal.status, "solved")
+        self.assertEqual(optimal.plan, ["(a)", "(a)"])
 
 if __name__ == "__main__":
     unittest.main()

@@ -154,6 +154,11 @@ TEST(SuiteReport, ScoresAndPlotsOfAHandMadeResultsFile) {
   const std::string scatter = read_file(out / "plots" / "scatter-time-A-B.gp");
   EXPECT_NE(scatter.find("set logscale x\nset logscale y"), std::string::npos);
   EXPECT_NE(scatter.find("x with lines"), std::string::npos);
+  // Each domain its own colour and mark.
+  EXPECT_NE(scatter.find("with points pt 7 ps 1.2 lc rgb \"#1f77b4\" title \"d1\""),
+            std::string::npos) << scatter;
+  EXPECT_NE(scatter.find("with points pt 5 ps 1.2 lc rgb \"#ff7f0e\" title \"d2\""),
+            std::string::npos) << scatter;
   const std::string d1_points = read_file(out / "plots" / "scatter-time-A-B-0.dat");
   EXPECT_NE(d1_points.find("0.5 10\n"), std::string::npos) << d1_points;
   EXPECT_NE(d1_points.find("100 150\n"), std::string::npos) << d1_points;
