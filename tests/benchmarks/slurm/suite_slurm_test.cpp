@@ -143,6 +143,55 @@ TEST_F(SuiteSlurm, CancelledTaskIsRedoneOnResumeAndNothingCountsTwice) {
   EXPECT_EQ(read_lines(out / "results.csv").size(), 4u);
 }
 
+// Resume works across back ends: runs done locally are not submitted, and runs a cancelled
+// Slurm job left undone are run by a local resume, each run recorded once.
+TEST_F(SuiteSlurm, ResumeCrossesBackEnds) {
+  TempDir dir("slurm-cross");
+  const fs::path out = dir.path / "out";
+  const std::string a = "config a = command " + fake("good") + "\n";
+  const std::string b = "config b = command " + fake("good") + "\n";
+  const std::string c = "config c = command " + fake("slow:3") + "\n";
+  auto keys_of = [&] {
+    std::set<std::string> keys;
+    const auto records = read_jsonl(out / "results.jsonl");
+    for (const auto& r : records) {
+      EXPECT_EQ(r.at("status"), "solved") << r.dump();
+      keys.insert(r.at("problem").get<std::string>() + " " + r.at("config").get<std::string>());
+    }
+    EXPECT_EQ(keys.size(), records.size()) << "a run recorded twice";
+    return keys;
+  };
+  const fs::path suite = write_suite(dir.path, a);
+  auto local = run_suite(dir.path, {"--suite", suite.string(), "--out", out.string()});
+  ASSERT_EQ(local.exit_code, 0) << local.err;
+  ASSERT_EQ(keys_of().size(), 3u);
+
+  write_suite(dir.path, a + b);
+  auto slurm = run_suite(dir.path, {"--suite", suite.string(), "--out", out.string(),
+                                    "--backend", "slurm", "--runs-per-task", "1"});
+  ASSERT_EQ(slurm.exit_code, 0) << slurm.err;
+  EXPECT_NE(slurm.err.find(": 3 array tasks of 1 run"), std::string::npos) << slurm.err;
+  EXPECT_NE(slurm.err.find("3 already in"), std::string::npos) << slurm.err;
+  ASSERT_EQ(keys_of().size(), 6u);
+
+  write_suite(dir.path, a + b + c);
+  auto submitted = run_suite(dir.path, {"--suite", suite.string(), "--out", out.string(),
+                                        "--backend", "slurm", "--runs-per-task", "3",
+                                        "--no-wait"});
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.err;
+  const std::string job = job_of(out, 2);
+  ASSERT_EQ(run_command({slurm_program("scancel"), job}, dir.path).exit_code, 0);
+  ASSERT_TRUE(wait_until([&] { return queued_tasks(job, dir.path).empty(); }, 180));
+  auto resumed = run_suite(dir.path, {"--suite", suite.string(), "--out", out.string()});
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto keys = keys_of();
+  EXPECT_EQ(keys.size(), 9u);
+  for (const char* problem : {"p01.pddl", "p02.pddl", "p03.pddl"}) {
+    EXPECT_TRUE(keys.count(std::string(problem) + " c")) << problem;
+  }
+  EXPECT_EQ(read_lines(out / "results.csv").size(), 10u);
+}
+
 TEST_F(SuiteSlurm, LargeSuiteIsOneArrayJob) {
   TempDir dir("slurm-array");
   const fs::path ipc = fs::path(LOOKAHEAD_SOURCE_DIR) / "benchmarks" / "ipc";
