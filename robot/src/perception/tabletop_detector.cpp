@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include <Eigen/Eigenvalues>
 
@@ -41,38 +43,46 @@ Eigen::Vector2d mean_foot(const PartMeasure& m) {
   return m.foot.empty() ? sum : Eigen::Vector2d(sum / double(m.foot.size()));
 }
 
-struct SizeSplit {
-  int count = 1;
-  bool along_major = true;  // false: side by side, split across the long axis
-};
+// The numbers of pieces a part may hold several fruit of its colour in: longer than one (end
+// to end), wider than one (side by side, or two at an angle, which is wide too), larger than
+// one apple. Every count from two up to the size's estimate (at most kMaxPieces) is tried,
+// since a bent pair's extent overstates its count; the best-fitting cut wins.
+constexpr int kMaxPieces = 4;
 
-// The ways a part may hold several fruit of its colour: longer than one (end to end), wider
-// than one (side by side), larger than one apple.
-std::vector<SizeSplit> size_splits(const PartMeasure& m, const ShapeModelOptions& options) {
-  std::vector<SizeSplit> splits;
+void add_counts(std::vector<int>& counts, double estimate) {
+  const int most = std::clamp(int(std::lround(estimate)), 2, kMaxPieces);
+  for (int count = 2; count <= most; ++count) {
+    if (std::find(counts.begin(), counts.end(), count) == counts.end()) counts.push_back(count);
+  }
+}
+
+std::vector<int> piece_counts(const PartMeasure& m, const ShapeModelOptions& options) {
+  std::vector<int> counts;
   const double yellow = m.colours[3], apple = m.colours[1] + m.colours[2];
   if (yellow >= apple) {
     const double one = options.banana_length_max_m + options.banana_thickness_max_m;
-    if (m.length_m > one) splits.push_back({std::max(2, int(std::lround(m.length_m / (0.8 * one)))), true});
+    if (m.length_m > one) add_counts(counts, m.length_m / (0.8 * one));
     // One curved banana is its thickness plus its bend's sagitta wide.
     const double wide = 2.0 * options.banana_thickness_max_m - 0.015;
-    if (m.width_m > wide) splits.push_back({std::max(2, int(std::lround(m.width_m / (0.5 * wide)))), false});
-    return splits;
+    if (m.width_m > wide) add_counts(counts, m.width_m / (0.5 * wide));
+  } else if (const double one = 2.0 * options.apple_radius_max_m; m.length_m > 1.5 * one) {
+    add_counts(counts, m.length_m / (1.1 * one));
   }
-  const double one = 2.0 * options.apple_radius_max_m;
-  if (m.length_m > 1.5 * one) splits.push_back({int(std::lround(m.length_m / (1.1 * one))), true});
-  return splits;
+  std::sort(counts.begin(), counts.end());
+  return counts;
 }
 
 // k-segments clustering: each piece is a straight segment (centroid, principal direction,
 // extent); pixels go to the nearest segment. Fruit lying crossed or at different angles are
-// separated along their own axes rather than at the middle of the blob.
-void refine_as_segments(const std::vector<cv::Point>& pixels, int k, cv::Mat& labels) {
+// separated along their own axes rather than at the middle of the blob. Returns the sum of the
+// squared pixel distances to their segments (infinite when a segment lost its pixels).
+double refine_as_segments(const std::vector<cv::Point>& pixels, int k, cv::Mat& labels) {
   struct Segment {
     Eigen::Vector2d centre = Eigen::Vector2d::Zero(), direction = Eigen::Vector2d::UnitX();
     double low = 0, high = 0;
   };
   std::vector<Segment> segments(static_cast<std::size_t>(k));
+  double objective = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < 8; ++iteration) {
     for (int j = 0; j < k; ++j) {
       Segment& s = segments[std::size_t(j)];
@@ -84,7 +94,7 @@ void refine_as_segments(const std::vector<cv::Point>& pixels, int k, cv::Mat& la
           ++n;
         }
       }
-      if (n < 3) return;
+      if (n < 3) return std::numeric_limits<double>::infinity();
       s.centre = sum / n;
       Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
       s.low = s.high = 0;
@@ -101,6 +111,7 @@ void refine_as_segments(const std::vector<cv::Point>& pixels, int k, cv::Mat& la
         s.high = std::max(s.high, t);
       }
     }
+    objective = 0;
     for (std::size_t i = 0; i < pixels.size(); ++i) {
       const Eigen::Vector2d p(pixels[i].x, pixels[i].y);
       double best = 1e18;
@@ -113,40 +124,101 @@ void refine_as_segments(const std::vector<cv::Point>& pixels, int k, cv::Mat& la
           labels.at<int>(int(i)) = j;
         }
       }
+      objective += best;
     }
   }
+  return objective;
 }
 
-// One blob cut into k pieces: k-means on the pixels' coordinate along (or across) the blob's
-// principal axis in the image.
-std::vector<TabletopPart> split_part(const TabletopPart& part, SizeSplit split) {
+// The directions a blob's cut may start from: its principal axis in the image and turns of it
+// by 180 / kCutStarts degrees.
+constexpr int kCutStarts = 6;
+
+// One blob cut into k pieces: k-means on the pixels' coordinate along start direction `start`,
+// refined as k segments. Fruit end to end, side by side or at an angle each need another start;
+// the caller keeps the start whose pieces fit their models best. Returns the pieces (none when
+// a segment lost its pixels) and the segments' squared pixel distances.
+std::pair<std::vector<TabletopPart>, double> split_part(const TabletopPart& part, int count,
+                                                        int start) {
   std::vector<cv::Point> pixels;
   cv::findNonZero(part.mask, pixels);
-  if (int(pixels.size()) < 2 * split.count) return {part};
+  if (int(pixels.size()) < 2 * count) return {};
   const cv::Moments moments = cv::moments(part.mask, true);
-  const double angle = 0.5 * std::atan2(2.0 * moments.mu11, moments.mu20 - moments.mu02);
-  const double ax = split.along_major ? std::cos(angle) : -std::sin(angle);
-  const double ay = split.along_major ? std::sin(angle) : std::cos(angle);
+  const double major = 0.5 * std::atan2(2.0 * moments.mu11, moments.mu20 - moments.mu02);
+  const double angle = major + start * std::numbers::pi / kCutStarts;
   std::vector<float> coordinate(pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) {
-    coordinate[i] = float(ax * pixels[i].x + ay * pixels[i].y);
+    coordinate[i] = float(std::cos(angle) * pixels[i].x + std::sin(angle) * pixels[i].y);
   }
-  cv::Mat labels(detail::kmeans_1d(coordinate, split.count), true);
-  refine_as_segments(pixels, split.count, labels);
+  cv::Mat labels(detail::kmeans_1d(coordinate, count), true);
+  const double objective = refine_as_segments(pixels, count, labels);
+  if (!std::isfinite(objective)) return {};
   std::vector<TabletopPart> pieces;
-  for (int j = 0; j < split.count; ++j) {
+  for (int j = 0; j < count; ++j) {
     cv::Mat mask = cv::Mat::zeros(part.mask.size(), CV_8UC1);
-    int count = 0;
+    int pixels_in_piece = 0;
     for (std::size_t i = 0; i < pixels.size(); ++i) {
       if (labels.at<int>(int(i)) != j) continue;
       mask.at<std::uint8_t>(pixels[i]) = 255;
-      ++count;
+      ++pixels_in_piece;
     }
-    if (count == 0) continue;
+    if (pixels_in_piece == 0) continue;
     const cv::Rect inner = cv::boundingRect(mask);
-    pieces.push_back(TabletopPart{inner + part.box.tl(), mask(inner).clone(), count});
+    pieces.push_back(TabletopPart{inner + part.box.tl(), mask(inner).clone(), pixels_in_piece});
   }
-  return pieces;
+  return {std::move(pieces), objective};
+}
+
+// Where piece `a` touches piece `b`: the mean of a's feet within 1 cm of the closest approach
+// (every fourth point of each, plenty at a few millimetres a pixel), and that distance. Fruit
+// side by side touch along their length, so the mean lies near a's middle; fruit end to end
+// touch at an end.
+std::pair<double, Eigen::Vector2d> contact(const PartMeasure& a, const PartMeasure& b) {
+  constexpr std::size_t kStep = 4;
+  constexpr double kBand = 0.01;
+  std::vector<double> distance;
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.foot.size(); i += kStep) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < b.foot.size(); j += kStep) d = std::min(d, (a.foot[i] - b.foot[j]).norm());
+    distance.push_back(d);
+    closest = std::min(closest, d);
+  }
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int count = 0;
+  for (std::size_t k = 0; k < distance.size(); ++k) {
+    if (distance[k] > closest + kBand) continue;
+    sum += a.foot[k * kStep];
+    ++count;
+  }
+  return {closest, count ? Eigen::Vector2d(sum / count) : sum};
+}
+
+// A banana that touches its neighbour at one of its ends (fruit end to end, in a line or at an
+// angle) may have lost or gained pixels at that end in the cut: its middle is measured from
+// its free end instead. One touched at its side (side by side) keeps its fit.
+template <typename Piece>  // a TabletopDetector::Candidate: measure, fit
+void refit_bananas_cut_at_an_end(std::vector<Piece>& pieces, const PlaneFrame& plane,
+                                 const ShapeModelOptions& options) {
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (pieces[i].fit.object_class != ObjectClass::banana) continue;
+    const PartMeasure& own = pieces[i].measure;
+    double nearest = std::numeric_limits<double>::infinity();
+    Eigen::Vector2d touch = Eigen::Vector2d::Zero();
+    for (std::size_t j = 0; j < pieces.size(); ++j) {
+      if (j == i) continue;
+      const auto [distance, at] = contact(own, pieces[j].measure);
+      if (distance < nearest) {
+        nearest = distance;
+        touch = at;
+      }
+    }
+    if (!std::isfinite(nearest)) continue;
+    const double along = (touch - mean_foot(own)).dot(own.major_axis);
+    if (std::abs(along) >= 0.25 * own.length_m) {
+      pieces[i].fit = fit_banana(own, plane, options, &touch);
+    }
+  }
 }
 
 Detection make_detection(const ModelFit& fit, const cv::Rect& box, const cv::Mat& mask) {
@@ -174,37 +246,32 @@ std::vector<TabletopDetector::Candidate> TabletopDetector::fit_parts(
     PartMeasure measure = measure_part(part, frame.depth, segmentation.height, colour_classes, geometry,
                                        plane, options_.models);
     const ModelFit fit = best_fit(measure, plane, options_.models);
-    // A split is kept when its pieces fit their models better than the whole did.
+    // A split is kept when its pieces fit their models better than the whole did; of cuts that
+    // fit equally well, the one into fewer pieces, then the one whose segments fit the pixels
+    // closest.
     std::vector<Candidate> best;
-    double best_score = fit.confidence();
-    for (const SizeSplit& split : size_splits(measure, options_.models)) {
-      if (split.count > 4) continue;
-      std::vector<Candidate> pieces;
-      double sum = 0;
-      for (TabletopPart& piece : split_part(part, split)) {
-        PartMeasure m = measure_part(piece, frame.depth, segmentation.height, colour_classes, geometry,
-                                     plane, options_.models);
-        const ModelFit f = best_fit(m, plane, options_.models);
-        pieces.push_back(Candidate{std::move(piece), std::move(m), f});
-      }
-      // Bananas cut end to end: the middle of each is measured from its free end.
-      for (std::size_t i = 0; split.along_major && i < pieces.size(); ++i) {
-        if (pieces[i].fit.object_class != ObjectClass::banana) continue;
-        const Eigen::Vector2d own = mean_foot(pieces[i].measure);
-        const Eigen::Vector2d* nearest = nullptr;
-        Eigen::Vector2d cut;
-        for (std::size_t j = 0; j < pieces.size(); ++j) {
-          const Eigen::Vector2d other = mean_foot(pieces[j].measure);
-          if (j == i || (nearest != nullptr && (other - own).norm() >= (cut - own).norm() * 2.0)) continue;
-          cut = 0.5 * (own + other);
-          nearest = &cut;
+    double best_score = fit.confidence(), best_objective = 0;
+    for (const int count : piece_counts(measure, options_.models)) {
+      for (int start = 0; start < kCutStarts; ++start) {
+        auto [cut, objective] = split_part(part, count, start);
+        std::vector<Candidate> pieces;
+        for (TabletopPart& piece : cut) {
+          PartMeasure m = measure_part(piece, frame.depth, segmentation.height, colour_classes,
+                                       geometry, plane, options_.models);
+          const ModelFit f = best_fit(m, plane, options_.models);
+          pieces.push_back(Candidate{std::move(piece), std::move(m), f});
         }
-        if (nearest != nullptr) pieces[i].fit = fit_banana(pieces[i].measure, plane, options_.models, nearest);
-      }
-      for (const Candidate& piece : pieces) sum += piece.fit.confidence();
-      if (pieces.size() >= 2 && sum / double(pieces.size()) > best_score) {
-        best_score = sum / double(pieces.size());
-        best = std::move(pieces);
+        if (pieces.size() < 2) continue;
+        refit_bananas_cut_at_an_end(pieces, plane, options_.models);
+        double sum = 0;
+        for (const Candidate& piece : pieces) sum += piece.fit.confidence();
+        const double score = sum / double(pieces.size());
+        const bool tie = std::abs(score - best_score) < 1e-6 && best.size() == pieces.size();
+        if ((score > best_score + 1e-6) || (tie && objective < best_objective)) {
+          best_score = score;
+          best_objective = objective;
+          best = std::move(pieces);
+        }
       }
     }
     if (!best.empty()) {

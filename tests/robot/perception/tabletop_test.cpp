@@ -147,6 +147,23 @@ TEST(Tabletop, TwoBananasSideBySide) {
   }
 }
 
+// Two bananas meeting at their ends at an angle (a wide V, as the simulation drew on seed 20):
+// wider than one banana but no longer, so only a cut along each banana's own axis finds both.
+TEST(Tabletop, TwoBananasMeetingAtAnAngle) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    Scene scene = sim_scene(seed, seed != 2);
+    const double turn = 0.3 * (double(seed) - 2.0);
+    const Eigen::Rotation2Dd rotation(turn);
+    const Eigen::Vector2d centre(0.083, 0.218);
+    const Eigen::Vector2d a = centre + rotation * Eigen::Vector2d(0.0065, 0.0617);
+    const Eigen::Vector2d b = centre + rotation * Eigen::Vector2d(-0.0065, -0.0617);
+    scene.add_banana(a.x(), a.y(), 0.826 + turn);
+    scene.add_banana(b.x(), b.y(), -0.380 + turn);
+    SCOPED_TRACE(seed);
+    expect_all_found(scene);
+  }
+}
+
 TEST(Tabletop, AppleAgainstBanana) {
   for (unsigned seed = 1; seed <= 3; ++seed) {
     Scene scene = sim_scene(seed, true);
