@@ -15,6 +15,7 @@
 #include <boost/program_options.hpp>
 
 #include "configs.hpp"
+#include "lookahead/support/option_values.hpp"
 #include "lookahead/support/output_file.hpp"
 #include "lookahead/support/version.hpp"
 #include "report.hpp"
@@ -133,8 +134,7 @@ struct RunArgs {
   std::vector<std::string> config_names;
   std::string out_dir, planner, validator, backend = "local";
   std::string address_space = "auto";
-  double time_limit = 0;
-  std::uint64_t memory_limit = 0;
+  std::string time_limit, memory_limit;  // checked in make_run_options
   int jobs = 1;
   SlurmOptions slurm;
 };
@@ -142,8 +142,10 @@ struct RunArgs {
 void add_run_options(po::options_description& desc, RunArgs& a) {
   add_suite_options(desc, a.choice);
   desc.add_options()("configs", po::value(&a.config_names)->multitoken(), "configurations to run")(
-      "time-limit", po::value(&a.time_limit), "seconds per run (default: suite file, else 300)")(
-      "memory-limit", po::value(&a.memory_limit), "MB per run (default: suite file, else 8192)")(
+      "time-limit", po::value(&a.time_limit),
+      "per run: seconds, or 30s, 5m, 2h (default: suite file, else 300)")(
+      "memory-limit", po::value(&a.memory_limit),
+      "per run: MiB, or 512M, 2G (default: suite file, else 8192)")(
       "jobs", po::value(&a.jobs)->default_value(1), "runs in parallel (local back end)")(
       "out", po::value(&a.out_dir)->required(), "results folder")(
       "planner", po::value(&a.planner), "our planner (default: beside suite)")(
@@ -202,9 +204,12 @@ RunOptions make_run_options(const RunArgs& a, const po::variables_map& vm) {
   RunOptions options;
   options.problems = suite.problems;
   options.configs = chosen_configs(suite, a.config_names);
-  options.time_limit_s = a.time_limit > 0 ? a.time_limit : suite.time_limit_s.value_or(300);
-  options.memory_limit_mb =
-      a.memory_limit > 0 ? a.memory_limit : suite.memory_limit_mb.value_or(8192);
+  // The planner's checks (finite, positive, in range): a bad value is a usage error.
+  options.time_limit_s = a.time_limit.empty()
+                             ? suite.time_limit_s.value_or(300)
+                             : lookahead::support::parse_duration_seconds(a.time_limit, "--time-limit");
+  options.memory_limit_mb = a.memory_limit.empty() ? suite.memory_limit_mb.value_or(8192)
+                                                   : memory_limit_mb(a.memory_limit, "--memory-limit");
   options.validate_time_limit_s = validation_time_limit(options.time_limit_s);
   options.jobs = a.jobs;
   options.out_dir = fs::absolute(a.out_dir);
@@ -433,6 +438,9 @@ int main(int argc, char** argv) {
   } catch (const po::error& e) {
     std::cerr << "suite " << command << ": " << e.what() << "\n";
     print_usage(std::cerr);
+    return kExitUsage;
+  } catch (const lookahead::support::OptionValueError& e) {
+    std::cerr << "suite " << command << ": " << e.what() << "\n";
     return kExitUsage;
   } catch (const SuiteIoError& e) {
     std::cerr << "suite " << command << ": error: the suite could not write its own files, "

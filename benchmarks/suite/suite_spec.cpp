@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "lookahead/support/input_file.hpp"
+#include "lookahead/support/option_values.hpp"
 
 namespace lookahead::suite {
 
@@ -109,7 +113,36 @@ Config parse_config_directive(const std::vector<std::string>& words, const std::
   return c;
 }
 
+// The suite file, read through the guarded reader; its errors name the file.
+std::string read_suite_text(const fs::path& file) {
+  try {
+    return support::read_input_file(file.string());
+  } catch (const support::InputFileError& e) {
+    throw SuiteError(std::string(e.what()) + " (the suite file)");
+  }
+}
+
+// `time-limit`, `memory-limit` and `problems-per-domain`, checked by the helpers the planner's
+// options use (finite, positive, in range); throws support::OptionValueError naming the field.
+void apply_limit_directive(const std::string& directive, const std::string& value, Suite& suite) {
+  if (directive == "time-limit") {
+    suite.time_limit_s = support::parse_duration_seconds(value, directive);
+  } else if (directive == "memory-limit") {
+    suite.memory_limit_mb = memory_limit_mb(value, directive);
+  } else {
+    suite.problems_per_domain = static_cast<int>(support::parse_integer(value, directive, 1, INT_MAX));
+  }
+}
+
 }  // namespace
+
+std::uint64_t memory_limit_mb(const std::string& text, const std::string& what) {
+  const std::uint64_t bytes = support::parse_memory_bytes(text, what);
+  if (bytes < (1ull << 20)) {
+    throw support::OptionValueError(what + ": must be at least 1 MiB (got '" + text + "')");
+  }
+  return bytes >> 20;
+}
 
 bool natural_less(const std::string& a, const std::string& b) {
   std::size_t i = 0;
@@ -230,8 +263,8 @@ void limit_problems_per_domain(std::vector<Problem>& problems, int n) {
 }
 
 Suite load_suite_file(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw SuiteError(file.string() + ": cannot open suite file");
+  // The guarded reader: a directory, a device or a FIFO is refused at once, never read.
+  std::istringstream in(read_suite_text(file));
   const fs::path base = fs::absolute(file).parent_path();
   auto resolve = [&base](const std::string& p) {
     fs::path path(p);
@@ -253,24 +286,11 @@ Suite load_suite_file(const fs::path& file) {
     if (line.empty()) continue;
     auto words = split_words(line);
     const std::string& directive = words[0];
-    auto number_argument = [&]() -> double {
-      if (words.size() != 2) throw fail(directive + " takes one number");
-      try {
-        std::size_t used = 0;
-        double v = std::stod(words[1], &used);
-        if (used != words[1].size() || v <= 0) throw std::invalid_argument(words[1]);
-        return v;
-      } catch (const std::exception&) {
-        throw fail(directive + ": not a positive number: " + words[1]);
-      }
-    };
     try {
-      if (directive == "time-limit") {
-        suite.time_limit_s = number_argument();
-      } else if (directive == "memory-limit") {
-        suite.memory_limit_mb = static_cast<std::uint64_t>(number_argument());
-      } else if (directive == "problems-per-domain") {
-        suite.problems_per_domain = static_cast<int>(number_argument());
+      if (directive == "time-limit" || directive == "memory-limit" ||
+          directive == "problems-per-domain") {
+        if (words.size() != 2) throw fail(directive + " takes one value");
+        apply_limit_directive(directive, words[1], suite);
       } else if (directive == "stop-after-failure") {
         if (words.size() != 1) throw fail("stop-after-failure takes no argument");
         suite.stop_after_failure = true;

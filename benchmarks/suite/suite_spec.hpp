@@ -6,9 +6,11 @@
 //
 // Suite file format (one directive per line, '#' starts a comment, paths are relative to the
 // suite file's folder):
-//   time-limit SECONDS
-//   memory-limit MEGABYTES
+//   time-limit SECONDS             or with a unit: 30s, 5m, 2h (positive, at most a year)
+//   memory-limit MEGABYTES         or with a unit: 512M, 2G (at least 1 MiB, at most 1 PiB)
 //   problems-per-domain N          keep the first N problems of each domain (natural order)
+// The limits are checked as the planner's --time-limit and --memory-limit are
+// (support/option_values.hpp); the file is read through support::read_input_file.
 //   domains DIR...                 problem folders, or folders of problem folders
 //   problem DOMAIN_DIR PROBLEM_FILE [DOMAIN_FILE]   files relative to DOMAIN_DIR
 //   config NAME                    a named configuration (see `suite configs`)
@@ -55,7 +57,14 @@ class SuiteError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Throws SuiteError ("file:line: message"; an unreadable file or one that is not a regular
+// file: "file: reason").
 Suite load_suite_file(const std::filesystem::path& file);
+
+// A memory limit in MiB from "512", "512M", "2G" (no unit: MiB); throws
+// support::OptionValueError naming `what` for a value that is not finite, not positive, under
+// 1 MiB or over 1 PiB.
+std::uint64_t memory_limit_mb(const std::string& text, const std::string& what);
 
 // Every problem of the given folders (a folder with no .pddl files but with subfolders stands
 // for its subfolders), sorted by domain and natural order.
