@@ -10,6 +10,7 @@
 
 #include "json_util.hpp"
 #include "lookahead/robot/perception/errors.hpp"
+#include "lookahead/support/input_file.hpp"
 
 namespace lookahead::robot::perception {
 
@@ -33,16 +34,38 @@ std::vector<int> parse_ints(const std::string& text) {
   return values;
 }
 
-void require_file(const std::string& path, const char* what) {
+// The guarded reader's checks (a readable regular file within `max_bytes`) without reading:
+// OpenCV opens the cfg and the weights itself.
+void require_file(const std::string& path, const char* what, std::uint64_t max_bytes) {
   if (path.empty()) {
     throw PerceptionError(PerceptionErrorKind::bad_value, std::string("YOLO needs a ") + what + " file");
   }
-  if (!std::filesystem::is_regular_file(path)) {
-    throw PerceptionError(PerceptionErrorKind::file_not_found, std::string("no ") + what + " file", path);
+  try {
+    support::check_input_file(path, support::InputLimits{max_bytes});
+  } catch (const support::InputFileError& error) {
+    const bool missing = error.problem() == support::InputFileProblem::NotFound;
+    throw PerceptionError(missing ? PerceptionErrorKind::file_not_found : PerceptionErrorKind::bad_file,
+                          std::string(what) + " file: " + std::string(error.what()).substr(path.size() + 2),
+                          path);
   }
 }
 
+std::vector<std::string> read_names(const std::string& path) {
+  std::stringstream stream(detail::read_text_file(path));
+  std::vector<std::string> names;
+  std::string line;
+  while (std::getline(stream, line)) {
+    line = trim(line);
+    if (!line.empty()) names.push_back(line);
+  }
+  return names;
+}
+
 }  // namespace
+
+std::uint64_t yolo_weights_max_bytes() {
+  return std::max(kYoloWeightsMaxBytes, support::default_max_input_bytes());
+}
 
 DarknetCfgSummary summarise_darknet_cfg(const std::string& cfg_text) {
   struct Section {
@@ -165,9 +188,10 @@ std::vector<std::size_t> non_maximum_suppression(const std::vector<RawBox>& boxe
 }
 
 YoloDetector::YoloDetector(YoloOptions options) : options_(std::move(options)) {
-  require_file(options_.cfg_path, "cfg");
-  require_file(options_.weights_path, "weights");
-  require_file(options_.names_path, "names");
+  const std::uint64_t text_cap = support::default_max_input_bytes();
+  require_file(options_.cfg_path, "cfg", text_cap);
+  require_file(options_.weights_path, "weights", yolo_weights_max_bytes());
+  require_file(options_.names_path, "names", text_cap);
   if (options_.input_width <= 0 || options_.input_height <= 0 || options_.input_width % 32 != 0 ||
       options_.input_height % 32 != 0) {
     throw PerceptionError(PerceptionErrorKind::bad_value, "YOLO input size must be a positive multiple of 32");
@@ -176,14 +200,7 @@ YoloDetector::YoloDetector(YoloOptions options) : options_(std::move(options)) {
       !(options_.nms_iou_threshold >= 0 && options_.nms_iou_threshold <= 1)) {
     throw PerceptionError(PerceptionErrorKind::bad_value, "YOLO thresholds must be in [0, 1]");
   }
-  {
-    std::ifstream names(options_.names_path);
-    std::string line;
-    while (std::getline(names, line)) {
-      line = trim(line);
-      if (!line.empty()) names_.push_back(line);
-    }
-  }
+  names_ = read_names(options_.names_path);
   if (names_.empty()) {
     throw PerceptionError(PerceptionErrorKind::bad_file, "names file lists no classes", options_.names_path);
   }

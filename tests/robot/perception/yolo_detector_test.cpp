@@ -1,8 +1,11 @@
 // YOLO through OpenCV DNN: the real darknet loading path with a tiny generated model and
 // random weights, file errors, and box decoding / NMS on synthetic output tensors.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <vector>
@@ -173,6 +176,63 @@ TEST(YoloDetector, MissingAndMismatchedFilesGiveClearErrors) {
   options = model.options;
   options.input_width = 30;
   EXPECT_EQ(kind_of(options), PerceptionErrorKind::bad_value);
+}
+
+// The YOLO files go through the guarded reader's checks: devices, directories and FIFOs are
+// refused by name, names and cfg files are held to the input cap, weights to their own cap.
+PerceptionError load_error(const YoloOptions& options) {
+  try {
+    YoloDetector detector(options);
+  } catch (const PerceptionError& error) {
+    return error;
+  }
+  ADD_FAILURE() << "the model loaded";
+  return PerceptionError(PerceptionErrorKind::unavailable, "loaded");
+}
+
+TEST(YoloDetector, FilesThatAreNotRegularAreRefusedByName) {
+  TinyModel model;
+  const std::string fifo = model.dir.file("names.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& path : {std::string("/dev/zero"), fifo, model.dir.file("")}) {
+    for (std::string YoloOptions::*file : {&YoloOptions::names_path, &YoloOptions::weights_path}) {
+      YoloOptions options = model.options;
+      options.*file = path;
+      const PerceptionError error = load_error(options);
+      EXPECT_EQ(error.kind(), PerceptionErrorKind::bad_file) << path << ": " << error.what();
+      EXPECT_EQ(error.path(), path);
+      EXPECT_NE(std::string(error.what()).find("not a regular file"), std::string::npos) << error.what();
+    }
+  }
+}
+
+TEST(YoloDetector, NamesFileOverTheInputCapIsRefusedWeightsHaveTheirOwnCap) {
+  TinyModel model;
+  std::string many;
+  for (int i = 0; i < 100; ++i) many += "apple\nbanana\nbowl\n";
+  perception_test::write_text(model.dir.file("big.names"), many);  // 1700 bytes
+  ::setenv("LOOKAHEAD_MAX_INPUT_BYTES", "1K", 1);
+  YoloOptions options = model.options;
+  options.names_path = model.dir.file("big.names");
+  const PerceptionError names = load_error(options);
+  EXPECT_EQ(names.kind(), PerceptionErrorKind::bad_file) << names.what();
+  EXPECT_EQ(names.path(), options.names_path);
+  EXPECT_NE(std::string(names.what()).find("too large"), std::string::npos) << names.what();
+  // The tiny model's weights (over 1 KiB) are within the weights cap, which the input cap
+  // does not lower.
+  EXPECT_EQ(yolo_weights_max_bytes(), kYoloWeightsMaxBytes);
+  EXPECT_NO_THROW(YoloDetector detector(model.options));
+  ::unsetenv("LOOKAHEAD_MAX_INPUT_BYTES");
+  // A (sparse) weights file one byte over the weights cap is refused before it is read.
+  const std::string huge = model.dir.file("huge.weights");
+  perception_test::write_text(huge, "");
+  ASSERT_EQ(::truncate(huge.c_str(), static_cast<off_t>(kYoloWeightsMaxBytes + 1)), 0);
+  options = model.options;
+  options.weights_path = huge;
+  const PerceptionError weights = load_error(options);
+  EXPECT_EQ(weights.kind(), PerceptionErrorKind::bad_file) << weights.what();
+  EXPECT_EQ(weights.path(), huge);
+  EXPECT_NE(std::string(weights.what()).find("too large"), std::string::npos) << weights.what();
 }
 
 TEST(YoloDecoding, BoxesFromSyntheticOutput) {

@@ -3,7 +3,11 @@
 // but without Python: darknet .cfg + .weights + a names file (Debian's `darknet` package
 // ships yolov3.cfg, yolov3-tiny.cfg and coco.names; weights are the user's).
 //
-// Loading checks the files before OpenCV sees them: a missing file is file_not_found; a cfg
+// Loading checks the files before OpenCV sees them, as support::read_input_file does: a missing
+// file is file_not_found; a directory, a device, a FIFO or a file over its cap is bad_file,
+// named. The cfg and names files are held to the input cap (256 MiB, LOOKAHEAD_MAX_INPUT_BYTES);
+// weights (tens to hundreds of MB) to the larger of kYoloWeightsMaxBytes (1 GiB) and that cap.
+// A cfg
 // whose [yolo]/[region] `classes=` differs from the names file, or weights whose size does
 // not match the cfg, is model_mismatch. Output decoding and non-maximum suppression are
 // free functions so they can be tested on synthetic network outputs.
@@ -14,6 +18,7 @@
 //
 // Exceptions: PerceptionError when the network cannot be loaded or an image is unusable.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +28,11 @@
 #include "lookahead/robot/perception/detection.hpp"
 
 namespace lookahead::robot::perception {
+
+// The cap on a weights file (YOLOv4 is 245 MB, the largest darknet models under 1 GiB); a
+// LOOKAHEAD_MAX_INPUT_BYTES above it raises it.
+inline constexpr std::uint64_t kYoloWeightsMaxBytes = 1ull << 30;
+std::uint64_t yolo_weights_max_bytes();
 
 struct YoloOptions {
   std::string cfg_path, weights_path, names_path;
