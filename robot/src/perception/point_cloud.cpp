@@ -1,9 +1,10 @@
 // PLY export of point clouds.
 #include <cstring>
-#include <fstream>
+#include <sstream>
 
 #include "lookahead/robot/perception/errors.hpp"
 #include "lookahead/robot/perception/point_cloud.hpp"
+#include "lookahead/support/output_file.hpp"
 
 namespace lookahead::robot::perception {
 
@@ -19,8 +20,9 @@ void write_ply(const PointCloud& cloud, const std::string& path, PlyFormat forma
       cloud.valid.size() != n || (!cloud.rgb.empty() && cloud.rgb.size() != n)) {
     throw PerceptionError(PerceptionErrorKind::bad_value, "point cloud arrays differ in length");
   }
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw PerceptionError(PerceptionErrorKind::file_not_found, "cannot write", path);
+  // Built in memory, then written through the checked writer (temporary file renamed into
+  // place; a full disk or /dev/full is an error, never a silently truncated cloud).
+  std::ostringstream out(std::ios::binary);
   const bool colour = !cloud.rgb.empty();
   const bool binary = format == PlyFormat::binary_little_endian;
   out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\n"
@@ -48,7 +50,15 @@ void write_ply(const PointCloud& cloud, const std::string& path, PlyFormat forma
       out << '\n';
     }
   }
-  if (!out) throw PerceptionError(PerceptionErrorKind::file_not_found, "write failed", path);
+  try {
+    support::write_output_file(path, out.view());
+  } catch (const support::OutputFileError& error) {
+    std::string reason = error.what();
+    const std::string prefix = "cannot write " + path + ": ";
+    if (reason.rfind(prefix, 0) == 0) reason.erase(0, prefix.size());
+    throw PerceptionError(PerceptionErrorKind::file_not_found, "cannot write the point cloud: " + reason,
+                          path);
+  }
 }
 
 }  // namespace lookahead::robot::perception
