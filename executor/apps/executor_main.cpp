@@ -8,9 +8,9 @@
 // $LOOKAHEAD_DATA_DIR, else <program dir>/../share/lookahead (support/data_directory.hpp).
 //
 // Exit codes: 0 goal reached; 10 no plan exists, 11 some objects out of reach (the others are
-// done), 12 an action kept failing, 13 the planner gave up; 20 step limit; 30 bad command
-// line, 31 bad data files, 32 the trace or standard output could not be written; 40 the world
-// failed (observation, simulator, driver).
+// done), 12 an action kept failing, 13 the planner gave up; 20 step limit; 2 bad command
+// line (Fast Downward's driver: argparse), 31 bad data files, 32 the trace or standard output
+// could not be written; 40 the world failed (observation, simulator, driver).
 
 #include <filesystem>
 #include <fstream>
@@ -45,7 +45,7 @@ int sweep_command(const std::vector<std::string>& arguments);  // sweep_command.
 
 namespace {
 
-constexpr int kUsageError = 30;
+constexpr int kUsageError = 2;  // Fast Downward: a bad command line (argparse)
 constexpr int kDataError = 31;
 constexpr int kOutputError = 32;
 constexpr int kWorldError = 40;
@@ -97,9 +97,18 @@ void print_usage(std::ostream& out) {
          "data directory ($LOOKAHEAD_DATA_DIR, else ../share/lookahead beside the program)\n"
          "unless --domain names the domain file.\n"
          << describe_layouts() <<
-         "Exit codes: 0 goal reached; 10 no plan, 11 objects out of reach, 12 action kept\n"
-         "failing, 13 planner gave up; 20 step limit; 30 usage, 31 data files, 32 output\n"
-         "not written, 40 world.\n";
+         "Exit codes (Fast Downward's where the meaning exists):\n"
+         "   0  goal reached\n"
+         "   2  bad command line (unknown option, bad option value)\n"
+         "  10  no plan exists\n"
+         "  11  some objects out of reach (the others are done)\n"
+         "  12  an action kept failing\n"
+         "  13  the planner gave up\n"
+         "  20  step limit\n"
+         "  31  bad data files (binding, domain, URDF, configs)\n"
+         "  32  the trace or standard output could not be written\n"
+         "  40  the world failed (observation, simulator, driver)\n"
+         "`executor sweep` exits 1 when a run ended other than its scenario expects.\n";
 }
 
 // The trace is collected in memory and written at the end through the checked writer (a

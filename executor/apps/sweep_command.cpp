@@ -9,6 +9,10 @@
 namespace po = boost::program_options;
 using namespace lookahead::executor;
 
+namespace {
+constexpr int kUsageError = 2;  // a bad command line, as Fast Downward's driver (argparse)
+}  // namespace
+
 int sweep_command(const std::vector<std::string>& arguments) {
   std::string scenarios, seeds, world, layout;
   int jobs = 2;
@@ -25,7 +29,7 @@ int sweep_command(const std::vector<std::string>& arguments) {
     po::notify(vm);
   } catch (const po::error& error) {
     std::cerr << "executor sweep: " << error.what() << "\n" << options;
-    return 30;
+    return kUsageError;
   }
   if (vm.count("help")) {
     std::cout << options << "\n" << describe_layouts();
@@ -36,7 +40,7 @@ int sweep_command(const std::vector<std::string>& arguments) {
     sweep.seeds = parse_seed_list(seeds);
   } catch (const std::invalid_argument& error) {
     std::cerr << "executor sweep: " << error.what() << "\n";
-    return 30;
+    return kUsageError;
   }
   if (scenarios != "all") {
     std::string name;
@@ -50,7 +54,7 @@ int sweep_command(const std::vector<std::string>& arguments) {
         (void)scenario_description(name);
       } catch (const std::invalid_argument& error) {
         std::cerr << "executor sweep: " << error.what() << "\n";
-        return 30;
+        return kUsageError;
       }
       sweep.scenarios.push_back(name);
       name.clear();
@@ -58,7 +62,7 @@ int sweep_command(const std::vector<std::string>& arguments) {
   }
   if (world != "sim" && world != "fake") {
     std::cerr << "executor sweep: --world must be sim or fake\n";
-    return 30;
+    return kUsageError;
   }
   sweep.world = world == "fake" ? WorldKind::fake : WorldKind::simulation;
   sweep.jobs = jobs;
@@ -67,7 +71,7 @@ int sweep_command(const std::vector<std::string>& arguments) {
       sweep.layout = parse_layout(layout);
     } catch (const std::invalid_argument& error) {
       std::cerr << "executor sweep: " << error.what() << "\n";
-      return 30;
+      return kUsageError;
     }
   }
   sweep.on_run = [](const SweepRun& run) { std::cout << format_sweep_line(run) << std::endl; };

@@ -1,6 +1,7 @@
 // `robot dxl ...` and `robot dxl-sim`: thin command-line front ends of the Dynamixel driver
-// and simulator. Exit codes: 0 ok, 1 the servo did not answer, 30 bad arguments,
-// 31 configuration errors, 32 device or protocol errors (I/O, corrupt replies, refusals).
+// and simulator. Exit codes (the table is in robot_main.cpp and the README): 0 ok, 1 the servo
+// did not answer, 2 bad command line, 31 configuration errors, 32 device or protocol errors
+// (I/O, corrupt replies, refusals).
 #include <signal.h>
 
 #include <boost/program_options.hpp>
@@ -29,7 +30,7 @@ namespace dxl = lookahead::robot::dynamixel;
 namespace {
 
 constexpr int kExitNoAnswer = 1;
-constexpr int kExitUsage = 30;
+constexpr int kExitUsage = 2;  // Fast Downward: a bad command line
 constexpr int kExitConfig = 31;
 constexpr int kExitDevice = 32;
 
@@ -155,7 +156,7 @@ const char* kDxlUsage =
     "         (e.g. present_temperature), then the size is the register's\n"
     "  write  write --value at --addr; range-checked against the servo's control table\n"
     "  scan   ping IDs 0..253 and list the servos that answer\n"
-    "exit codes: 0 ok, 1 no answer, 30 bad arguments, 31 configuration, 32 device/protocol\n";
+    "exit codes: 0 ok, 1 no answer, 2 bad command line, 31 configuration, 32 device/protocol\n";
 
 // Boost reads "nan" and "inf" as doubles: range-check before any value reaches the bus.
 double checked_baud(const po::variables_map& vm) {

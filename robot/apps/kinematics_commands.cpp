@@ -1,6 +1,7 @@
 // `robot fk`, `robot ik`, `robot ik-bench`: thin command-line front ends of the kinematics
-// library. Exit codes follow the project's ranges: 0 ok, 10 IK not solved (best effort),
-// 30 bad arguments, 31 URDF/model errors.
+// library. Exit codes are Fast Downward's where the meaning exists (the table is in
+// robot_main.cpp and the README): 0 ok, 2 bad command line, 12 IK did not reach the target
+// (best effort: an incomplete search that ended without a solution), 31 URDF/model errors.
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <iomanip>
@@ -21,8 +22,8 @@ namespace kin = lookahead::robot::kinematics;
 
 namespace {
 
-constexpr int kExitNotSolved = 10;
-constexpr int kExitUsage = 30;
+constexpr int kExitNotSolved = 12;
+constexpr int kExitUsage = 2;
 constexpr int kExitModel = 31;
 
 struct UsageError : std::runtime_error {
@@ -210,7 +211,7 @@ int run_ik(const std::vector<std::string>& args) {
     if (!parse(args, options,
                "usage: robot ik URDF --base LINK --tip LINK --target x,y,z[,roll,pitch,yaw]\n"
                "       [--axis ax,ay,az] [--seed q1,...] [--json]\n"
-               "Solves inverse kinematics; exits 10 when the target was not reached.",
+               "Solves inverse kinematics; exits 12 when the target was not reached.",
                vm)) {
       return 0;
     }

@@ -1,6 +1,8 @@
 // `robot perceive` and `robot render`: thin front ends of the perception library. Exit codes
-// follow the project's ranges: 0 ok, 30 bad arguments, 31 unreadable or malformed input
-// files, 32 model files that do not fit together, 33 a feature missing from this build.
+// are Fast Downward's where the meaning exists (the table is in robot_main.cpp and the README):
+// 0 ok, 2 bad command line or option value, 31 input error (unreadable or malformed input
+// files, model files that do not fit together, an output file that cannot be written; the
+// kind is in the message), 34 a feature missing from this build (unsupported).
 #include <boost/program_options.hpp>
 #include <fstream>
 #include <iostream>
@@ -29,15 +31,13 @@ namespace perception = lookahead::robot::perception;
 
 namespace {
 
-constexpr int kExitUsage = 30;
+constexpr int kExitUsage = 2;
 constexpr int kExitInput = 31;
-constexpr int kExitModel = 32;
-constexpr int kExitUnavailable = 33;
+constexpr int kExitUnsupported = 34;
 
 int exit_code_for(const perception::PerceptionError& error) {
   switch (error.kind()) {
-    case perception::PerceptionErrorKind::model_mismatch: return kExitModel;
-    case perception::PerceptionErrorKind::unavailable: return kExitUnavailable;
+    case perception::PerceptionErrorKind::unavailable: return kExitUnsupported;
     case perception::PerceptionErrorKind::bad_value: return kExitUsage;
     default: return kExitInput;
   }

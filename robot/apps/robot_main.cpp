@@ -1,4 +1,5 @@
 // The `robot` program: dispatches to the subcommands the components registered.
+// Exit codes (kExitCodeTable below, printed by --help; the README has the same table).
 #include <iostream>
 
 #include "command_registry.hpp"
@@ -7,6 +8,20 @@
 
 namespace {
 
+constexpr int kExitUsage = 2;
+constexpr int kExitError = 1;
+
+const char* kExitCodeTable =
+    "exit codes (Fast Downward's where the meaning exists; the kind is in the message):\n"
+    "   0  ok\n"
+    "   1  the servo did not answer (dxl), or another runtime error\n"
+    "   2  bad command line (unknown command or option, bad option value)\n"
+    "  12  ik: the target was not reached (best effort)\n"
+    "  31  input error: unreadable or malformed files (URDF, arm or camera config, images,\n"
+    "      YOLO model files that do not fit together), an output file not written\n"
+    "  32  device or protocol error (serial I/O, corrupt replies, refusals)\n"
+    "  34  feature not in this build (e.g. the Kinect without libfreenect)\n";
+
 void print_usage(std::ostream& out) {
   out << "usage: robot <command> [options]\n\ncommands:\n";
   for (const auto& [name, command] : lookahead::robot::app::command_registry()) {
@@ -14,7 +29,8 @@ void print_usage(std::ostream& out) {
         << command.summary << "\n";
   }
   out << "\n`robot <command> --help` describes a command's options; `robot --version` prints\n"
-         "the version and git revision.\n";
+         "the version and git revision.\n\n"
+      << kExitCodeTable;
 }
 
 }  // namespace
@@ -22,7 +38,7 @@ void print_usage(std::ostream& out) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     print_usage(std::cerr);
-    return 2;
+    return kExitUsage;
   }
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
@@ -38,7 +54,7 @@ int main(int argc, char** argv) {
   if (it == registry.end()) {
     std::cerr << "robot: unknown command '" << name << "'\n";
     print_usage(std::cerr);
-    return 2;
+    return kExitUsage;
   }
   std::vector<std::string> args(argv + 2, argv + argc);
   try {
@@ -48,6 +64,6 @@ int main(int argc, char** argv) {
     return code;
   } catch (const std::exception& error) {
     std::cerr << "robot " << name << ": error: " << error.what() << "\n";
-    return 1;
+    return kExitError;
   }
 }

@@ -2,6 +2,7 @@
 // non-zero exit, and option values are checked, never wrapped around.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -49,10 +50,33 @@ TEST(ExecutorCli, StandardOutputThatCannotBeWrittenIsAnError) {
 TEST(ExecutorCli, SeedOutsideItsRangeIsAUsageError) {
   for (const std::string seed : {"-1", "4294967296", "1.5", "x"}) {
     const auto result = run_program(kFakeRun + " --seed " + seed, 60);
-    EXPECT_EQ(result.exit_code, 30) << seed << "\n" << result.error_output;
+    EXPECT_EQ(result.exit_code, 2) << seed << "\n" << result.error_output;
     EXPECT_NE(result.error_output.find("--seed"), std::string::npos) << result.error_output;
   }
   EXPECT_EQ(run_program(kFakeRun + " --seed 4294967295", 120).exit_code, 0);
+}
+
+// Fast Downward's convention (argparse): a bad command line exits 2 in every command, and the
+// help prints the exit-code table.
+TEST(ExecutorCli, BadCommandLinesExitTwo) {
+  for (const std::string args :
+       {"", "no-such-command", "run --no-such-option", "run --scenario no-such-scenario --world fake",
+        "run --scenario basic --world moon", "run --scenario basic --layout no-such-layout",
+        "sweep --no-such-option", "sweep --world moon", "sweep --seeds 3-x",
+        "sweep --scenarios no-such-scenario", "sweep --layout no-such-layout"}) {
+    const auto result = run_program(kExecutor + " " + args, 60);
+    EXPECT_EQ(result.exit_code, 2) << "executor " << args << "\n" << result.error_output;
+  }
+  FILE* help = ::popen((kExecutor + " --help").c_str(), "r");
+  ASSERT_NE(help, nullptr);
+  std::string text;
+  char buffer[4096];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, help)) > 0) text.append(buffer, got);
+  EXPECT_EQ(::pclose(help), 0);
+  for (const char* line : {"   2  bad command line", "  31  bad data files", "  40  the world failed"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+  }
 }
 
 }  // namespace

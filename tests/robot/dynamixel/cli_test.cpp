@@ -70,7 +70,7 @@ TEST(DynamixelCli, SimulatorServesTheDxlCommand) {
   EXPECT_EQ(run("dxl ping --port " + sim.path + " --id 5 --retries 0 --latency-ms 5"),
             1);  // --dead 5
   EXPECT_EQ(run("dxl write --port " + sim.path + " --id 2 --addr torque_enable --value 3" + slow),
-            30);
+            2);  // out of the register's range: a bad option value
   EXPECT_EQ(run("dxl read --port " + sim.path + " --id 2 --addr p_gain" + slow), 0);
   EXPECT_EQ(run("dxl-sim --config /nonexistent.json"), 31);
   EXPECT_EQ(sim.stop(), 0);
@@ -90,7 +90,7 @@ TEST(DynamixelCli, IdWriteAwaitsTheNewIdAndRefusesADuplicate) {
   // ID 7 exists (the right finger): refused, and servo 2 keeps its ID.
   const auto duplicate = lookahead::testing::run_program(
       kRobot + " dxl write --id 2 --addr id --value 7" + bus, 30);
-  EXPECT_EQ(duplicate.exit_code, 30) << duplicate.error_output;
+  EXPECT_EQ(duplicate.exit_code, 2) << duplicate.error_output;
   EXPECT_NE(duplicate.error_output.find("ID 7 already answers"), std::string::npos)
       << duplicate.error_output;
   EXPECT_EQ(run("dxl ping --id 2" + bus), 0);
@@ -100,4 +100,33 @@ TEST(DynamixelCli, IdWriteAwaitsTheNewIdAndRefusesADuplicate) {
   EXPECT_EQ(moved.exit_code, 0) << moved.error_output;
   EXPECT_EQ(run("dxl ping --id 20" + bus), 0);
   EXPECT_EQ(run("dxl ping --retries 0 --id 2" + bus), 1);
+}
+
+// Fast Downward's convention (argparse): a bad command line exits 2 in every robot command;
+// `robot --help` prints the exit-code table.
+TEST(RobotCli, BadCommandLinesExitTwoInEveryCommand) {
+  const std::string urdf = LOOKAHEAD_SOURCE_DIR "/robot/urdf/ur5.urdf --base base_link --tip tool0";
+  for (const std::string& args :
+       {std::string(""), std::string("no-such-command"), std::string("dxl ping --no-such-option"),
+        std::string("dxl-sim --no-such-option"), "fk " + urdf + " --no-such-option",
+        "ik " + urdf + " --target 1,x,3",
+        std::string("ik-bench --samples 5"), std::string("perceive --rgb a.png"),
+        std::string("perceive --rgb a.png --depth b.png --threshold high"),
+        std::string("render --scene s.json")}) {
+    const auto result = lookahead::testing::run_program(kRobot + " " + args, 60);
+    EXPECT_EQ(result.exit_code, 2) << "robot " << args << "\n" << result.error_output;
+  }
+  // An unreachable target: the best effort is reported with FD's "incomplete search" code.
+  EXPECT_EQ(lookahead::testing::run_program(kRobot + " ik " + urdf + " --target 5,0,0", 60).exit_code, 12);
+  FILE* help = ::popen((kRobot + " --help").c_str(), "r");
+  ASSERT_NE(help, nullptr);
+  std::string text;
+  char buffer[4096];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, help)) > 0) text.append(buffer, got);
+  EXPECT_EQ(::pclose(help), 0);
+  for (const char* line : {"   2  bad command line", "  12  ik: the target was not reached",
+                           "  31  input error", "  34  feature not in this build"}) {
+    EXPECT_NE(text.find(line), std::string::npos) << line << "\n" << text;
+  }
 }

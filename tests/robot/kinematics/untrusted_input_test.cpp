@@ -126,7 +126,7 @@ TEST(UntrustedUrdf, NonFiniteJointsAndTargetsAreUsageErrors) {
                                    "ik " + arm + " --target 0.3,nan,0.2",
                                    "ik " + arm + " --target 0.3,0.1,0.2 --budget-ms nan"}) {
     const auto result = run_program(kRobot + " " + option, 30);
-    EXPECT_EQ(result.exit_code, 30) << option << "\n" << result.error_output;
+    EXPECT_EQ(result.exit_code, 2) << option << "\n" << result.error_output;
   }
   const auto fine = run_program(kRobot + " fk " + arm + " --joints 0,0,0,0,0,0", 30);
   EXPECT_EQ(fine.exit_code, 0) << fine.error_output;
