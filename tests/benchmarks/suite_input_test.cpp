@@ -14,8 +14,15 @@ using namespace suite_test;
 
 // `suite run` under `timeout`: a hang ends the test with exit 124 instead of blocking it.
 CommandResult run_suite_bounded(const fs::path& scratch, const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {"/usr/bin/timeout", "-k", "5", "30", suite_binary().string(),
-                                   "run", "--planner", planner_for_tests().string(), "--out",
+  std::vector<std::string> argv = {"/usr/bin/timeout",
+                                   "-k",
+                                   "5",
+                                   "30",
+                                   suite_binary().string(),
+                                   "run",
+                                   "--planner",
+                                   planner_for_tests().string(),
+                                   "--out",
                                    (scratch / "out").string()};
   argv.insert(argv.end(), args.begin(), args.end());
   return run_command(argv, scratch);
@@ -32,7 +39,8 @@ TEST(SuiteInput, SuiteFileThatIsNotARegularFileIsAnErrorNamingIt) {
     EXPECT_NE(result.exit_code, 0) << file;
     EXPECT_NE(result.exit_code, 124) << file << ": hung";
     EXPECT_NE(result.err.find(file.string() + ": not a regular file"), std::string::npos)
-        << file << "\n" << result.err;
+        << file << "\n"
+        << result.err;
   }
 }
 
@@ -40,21 +48,23 @@ TEST(SuiteInput, BadTimeAndMemoryLimitsAreUsageErrorsNamingTheOption) {
   TempDir dir("input-limits");
   const fs::path suite = write_suite(dir.path, "");
   const std::vector<std::vector<std::string>> bad = {
-      {"--time-limit", "inf"},   {"--time-limit", "1e300"}, {"--time-limit", "-1"},
-      {"--time-limit", "0"},     {"--time-limit", "nan"},   {"--memory-limit", "-5"},
-      {"--memory-limit", "0"},   {"--memory-limit", "inf"}, {"--memory-limit", "1e300"}};
+      {"--time-limit", "inf"}, {"--time-limit", "1e300"}, {"--time-limit", "-1"},
+      {"--time-limit", "0"},   {"--time-limit", "nan"},   {"--memory-limit", "-5"},
+      {"--memory-limit", "0"}, {"--memory-limit", "inf"}, {"--memory-limit", "1e300"}};
   for (const auto& option : bad) {
     auto result = run_suite_bounded(dir.path, {"--suite", suite.string(), option[0], option[1]});
     EXPECT_EQ(result.exit_code, 2) << option[0] << " " << option[1] << "\n" << result.err;
     EXPECT_NE(result.err.find(option[0] + ":"), std::string::npos)
-        << option[0] << " " << option[1] << "\n" << result.err;
+        << option[0] << " " << option[1] << "\n"
+        << result.err;
   }
 }
 
 TEST(SuiteInput, BadLimitsInTheSuiteFileNameTheFileLineAndDirective) {
   TempDir dir("input-file-limits");
-  const std::vector<std::string> bad = {"time-limit inf",    "time-limit 1e300", "time-limit -1",
-                                        "memory-limit -5",   "memory-limit inf", "memory-limit 1e300",
+  const std::vector<std::string> bad = {"time-limit inf",        "time-limit 1e300",
+                                        "time-limit -1",         "memory-limit -5",
+                                        "memory-limit inf",      "memory-limit 1e300",
                                         "problems-per-domain 0", "problems-per-domain 1e300"};
   for (const std::string& line : bad) {
     const fs::path suite = write_suite(dir.path, line + "\n");
@@ -62,7 +72,8 @@ TEST(SuiteInput, BadLimitsInTheSuiteFileNameTheFileLineAndDirective) {
     EXPECT_EQ(result.exit_code, 1) << line << "\n" << result.err;
     const std::string directive = line.substr(0, line.find(' '));
     EXPECT_NE(result.err.find("test.suite:2: " + directive + ":"), std::string::npos)
-        << line << "\n" << result.err;
+        << line << "\n"
+        << result.err;
   }
 }
 

@@ -39,9 +39,11 @@ Output run_capturing(const std::string& command) {
 // A rendered frame of the test table scene (no noise), as rgb.png and depth.png in `dir`.
 std::string render_frame(const perception_test::TempDir& dir) {
   const std::string frame = " --rgb " + dir.file("rgb.png") + " --depth " + dir.file("depth.png");
-  const auto rendered = lookahead::testing::run_program(
-      kRobot + " render --no-noise --scene " LOOKAHEAD_SOURCE_DIR
-               "/tests/robot/perception/data/table_scene.json" + frame);
+  const auto rendered =
+      lookahead::testing::run_program(kRobot +
+                                      " render --no-noise --scene " LOOKAHEAD_SOURCE_DIR
+                                      "/tests/robot/perception/data/table_scene.json" +
+                                      frame);
   EXPECT_EQ(rendered.exit_code, 0) << rendered.error_output;
   return frame;
 }
@@ -87,7 +89,8 @@ TEST(PerceiveProgram, WithoutACameraFileItSaysPositionsAreInCameraCoordinates) {
 TEST(PerceiveProgram, APointCloudThatCannotBeWrittenIsAnError) {
   perception_test::TempDir dir("perceive_ply");
   const std::string frame = render_frame(dir);
-  const auto full = lookahead::testing::run_program(kRobot + " perceive" + frame + " --ply /dev/full");
+  const auto full =
+      lookahead::testing::run_program(kRobot + " perceive" + frame + " --ply /dev/full");
   EXPECT_NE(full.exit_code, 0) << full.error_output;
   EXPECT_NE(full.error_output.find("/dev/full"), std::string::npos) << full.error_output;
   const auto missing = lookahead::testing::run_program(kRobot + " perceive" + frame + " --ply " +
