@@ -25,6 +25,7 @@ std::vector<Diagnostic> check_domain(const ast::Domain& domain, const ParseOptio
     checker.check_condition(action.precondition, scope);
     checker.check_effect(action.effect, scope);
   }
+  for (const auto& axiom : domain.axioms) checker.check_axiom(axiom);
   return out;
 }
 
@@ -51,6 +52,7 @@ std::vector<Diagnostic> check_problem(const ast::Problem& problem, const ast::Do
   for (const auto& init : problem.init) {
     if (init.kind == ast::InitElement::Kind::Atom) {
       checker.check_atom(init.atom, no_variables, true);
+      checker.check_not_derived(init.atom, "the initial state (:init)");
     } else {
       checker.require(init.location, {":action-costs", ":numeric-fluents"},
                       "numeric initial value");

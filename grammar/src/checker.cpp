@@ -258,6 +258,29 @@ void Checker::declare_domain(const ast::Domain& domain) {
       error(f.location, "undefined type '" + f.result_type + "'");
     }
   }
+  for (const auto& a : domain.axioms) derived_.insert(a.predicate);
+}
+
+// The head names a declared predicate with variables typed within its declaration; the body
+// is a goal description over the head's variables (PDDL 2.2).
+void Checker::check_axiom(const ast::Axiom& axiom) {
+  require(axiom.location, {":derived-predicates"}, "derived predicate (:derived)");
+  check_parameters(axiom.parameters, "parameter");
+  ast::Atom head{axiom.predicate, {}, axiom.location};
+  for (const auto& p : axiom.parameters) {
+    head.arguments.push_back(ast::Term{ast::Term::Kind::Variable, p.name, p.location});
+  }
+  Scope scope;
+  for (const auto& p : axiom.parameters) scope.push_back(&p);
+  check_atom(head, scope, false);
+  check_condition(axiom.body, scope);
+}
+
+// Derived predicates are defined by their axioms alone: no effect may change them and no
+// initial state may list them (PDDL 2.2).
+void Checker::check_not_derived(const ast::Atom& atom, const char* where) {
+  if (derived_.count(atom.predicate) == 0) return;
+  error(atom.location, "derived predicate '" + atom.predicate + "' cannot appear in " + where);
 }
 
 void Checker::declare_objects(const std::vector<ast::TypedName>& objects) {
@@ -451,6 +474,7 @@ void Checker::check_effect(const ast::Effect& e, Scope& scope) {
     case Kind::Add:
     case Kind::Delete:
       check_atom(e.atom, scope, false);
+      check_not_derived(e.atom, "an effect");
       return;
     case Kind::Forall: {
       require(e.location, {":conditional-effects"}, "universal effect (forall)");

@@ -53,6 +53,10 @@ class Checker {
   void check_declaration_parameters(const std::vector<ast::TypedName>& parameters);
   void check_condition(const ast::Condition& condition, Scope& scope);
   void check_effect(const ast::Effect& effect, Scope& scope);
+  // A `(:derived ...)` rule (after declare_domain).
+  void check_axiom(const ast::Axiom& axiom);
+  // An error at `atom` when its predicate is derived; `where` names the place ("an effect").
+  void check_not_derived(const ast::Atom& atom, const char* where);
   // `ground`: no variables allowed (init facts).
   void check_atom(const ast::Atom& atom, const Scope& scope, bool ground);
   void check_function_term(const ast::Atom& function, const Scope& scope, bool ground);
@@ -92,6 +96,7 @@ class Checker {
   std::unordered_map<std::string, NameInfo> names_;
   std::unordered_map<std::string, const ast::PredicateDeclaration*> predicates_;
   std::unordered_map<std::string, const ast::FunctionDeclaration*> functions_;
+  std::set<std::string> derived_;  // predicates some `(:derived ...)` defines
 };
 
 }  // namespace lookahead::grammar::detail

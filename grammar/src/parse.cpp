@@ -29,7 +29,6 @@ std::optional<std::string> unsupported_construct(std::string_view rest) {
     ++length;
   std::string token(rest.substr(0, length));
   for (char& c : token) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (token == ":derived") return "derived predicates (:derived)";
   if (token == ":durative-action") return "durative actions (:durative-action)";
   if (token == ":process" || token == ":event") return "PDDL+ processes and events (" + token + ")";
   if (token == ":constraints") return "constraints (:constraints)";

@@ -235,6 +235,14 @@ class Printer {
       }
       out_ += ")\n";
     }
+    for (const auto& a : d.axioms) {
+      out_ += "  (:derived (" + a.predicate;
+      if (!a.parameters.empty()) out_ += ' ';
+      typed(a.parameters, true);
+      out_ += ")\n    ";
+      condition(a.body);
+      out_ += ")\n";
+    }
     out_ += ")\n";
   }
 

@@ -174,6 +174,18 @@ struct Action : x3::position_tagged {
   boost::optional<Effect> effect;
 };
 
+// <derived-def> ::= (:derived <atomic formula skeleton> <GD>)
+struct DerivedRule : x3::position_tagged {
+  PredicateSkeleton head;
+  Condition body;
+};
+
+// <structure-def> ::= <action-def> | <derived-def>
+struct Structure : x3::variant<Action, DerivedRule> {
+  using base_type::base_type;
+  using base_type::operator=;
+};
+
 // (define (domain <name>) [<require-def>] [<types-def>] [<constants-def>] [<predicates-def>]
 //         [<functions-def>] <structure-def>*)
 struct Domain : x3::position_tagged {
@@ -183,7 +195,7 @@ struct Domain : x3::position_tagged {
   boost::optional<std::vector<TypedNameGroup>> constants;
   boost::optional<std::vector<PredicateSkeleton>> predicates;
   boost::optional<std::vector<FunctionGroup>> functions;
-  std::vector<Action> actions;
+  std::vector<Structure> structures;
 };
 
 // (= <function term> <number>)

@@ -22,8 +22,9 @@ BOOST_FUSION_ADAPT_STRUCT(lookahead::grammar::syntax::ForallEffect, variables, b
 BOOST_FUSION_ADAPT_STRUCT(lookahead::grammar::syntax::WhenEffect, condition, body)
 BOOST_FUSION_ADAPT_STRUCT(lookahead::grammar::syntax::Action, name, parameters, precondition,
                           effect)
+BOOST_FUSION_ADAPT_STRUCT(lookahead::grammar::syntax::DerivedRule, head, body)
 BOOST_FUSION_ADAPT_STRUCT(lookahead::grammar::syntax::Domain, name, requirements, types, constants,
-                          predicates, functions, actions)
+                          predicates, functions, structures)
 BOOST_FUSION_ADAPT_STRUCT(lookahead::grammar::syntax::NumericInit, function, value)
 BOOST_FUSION_ADAPT_STRUCT(lookahead::grammar::syntax::Metric, direction, expression)
 BOOST_FUSION_ADAPT_STRUCT(lookahead::grammar::syntax::Problem, name, domain_name, requirements,

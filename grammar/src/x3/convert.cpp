@@ -211,6 +211,33 @@ class Converter {
     return out;
   }
 
+  ast::Action action(const Action& a) const {
+    ast::Action out;
+    out.name = lower(a.name.text);
+    out.location = location(a);
+    if (a.parameters) out.parameters = typed(*a.parameters);
+    if (a.precondition) {
+      out.precondition = condition(*a.precondition);
+    } else {
+      out.precondition.location = out.location;
+    }
+    if (a.effect) {
+      out.effect = effect(*a.effect);
+    } else {
+      out.effect.location = out.location;
+    }
+    return out;
+  }
+
+  ast::Axiom axiom(const DerivedRule& r) const {
+    ast::Axiom out;
+    out.predicate = lower(r.head.name.text);
+    out.parameters = typed(r.head.parameters);
+    out.body = condition(r.body);
+    out.location = location(r);
+    return out;
+  }
+
   ast::Domain domain(const Domain& d) const {
     ast::Domain out;
     out.name = lower(d.name.text);
@@ -242,22 +269,12 @@ class Converter {
         }
       }
     }
-    for (const auto& a : d.actions) {
-      ast::Action action;
-      action.name = lower(a.name.text);
-      action.location = location(a);
-      if (a.parameters) action.parameters = typed(*a.parameters);
-      if (a.precondition) {
-        action.precondition = condition(*a.precondition);
+    for (const auto& structure : d.structures) {
+      if (const auto* a = boost::get<Action>(&structure.get())) {
+        out.actions.push_back(action(*a));
       } else {
-        action.precondition.location = action.location;
+        out.axioms.push_back(axiom(boost::get<DerivedRule>(structure.get())));
       }
-      if (a.effect) {
-        action.effect = effect(*a.effect);
-      } else {
-        action.effect.location = action.location;
-      }
-      out.actions.push_back(std::move(action));
     }
     return out;
   }

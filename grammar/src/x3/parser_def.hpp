@@ -61,6 +61,7 @@ constexpr tokens::Keyword kw_constants{":constants"};
 constexpr tokens::Keyword kw_predicates{":predicates"};
 constexpr tokens::Keyword kw_functions{":functions"};
 constexpr tokens::Keyword kw_action{":action"};
+constexpr tokens::Keyword kw_derived{":derived"};
 constexpr tokens::Keyword kw_parameters{":parameters"};
 constexpr tokens::Keyword kw_precondition{":precondition"};
 constexpr tokens::Keyword kw_effect{":effect"};
@@ -132,6 +133,8 @@ struct PreconditionClass;
 struct EffectPartClass;
 struct ActionEndClass;
 struct ActionClass : x3::annotate_on_success {};
+struct DerivedClass : x3::annotate_on_success {};
+struct StructureClass;
 struct SectionKeywordClass;
 struct DomainEndClass;
 struct ObjectsSectionClass;
@@ -205,9 +208,11 @@ const x3::rule<PreconditionClass, Condition> precondition = ":precondition";
 const x3::rule<EffectPartClass, Effect> effect_part = ":effect";
 const x3::rule<ActionEndClass> action_end = "':parameters', ':precondition', ':effect' or ')'";
 const x3::rule<ActionClass, Action> action = "(:action ...)";
+const x3::rule<DerivedClass, DerivedRule> derived = "(:derived ...)";
+const x3::rule<StructureClass, Structure> structure = "(:action ...) or (:derived ...)";
 const x3::rule<SectionKeywordClass> section_keyword =
     "a domain section in order (:requirements, :types, :constants, :predicates, :functions, "
-    ":action)";
+    ":action, :derived)";
 const x3::rule<DomainEndClass> domain_end = "')'";
 const x3::rule<ObjectsSectionClass, std::vector<TypedNameGroup>> objects_section = "(:objects ...)";
 const x3::rule<InitElementClass, InitElement> init_element = "init element";
@@ -290,11 +295,13 @@ const auto effect_part_def = kw_effect > effect;
 const auto action_end_def = lit(')');
 const auto action_def =
     (lit('(') >> kw_action) > name > -parameters > -precondition > -effect_part > action_end;
+const auto derived_def = (lit('(') >> kw_derived) > predicate_skeleton > condition > ')';
+const auto structure_def = action | derived;
 const auto section_keyword_def = !x3::eps;
 const auto domain_end_def = lit(')') | (lit('(') > section_keyword);
 const auto domain_def = lit('(') > kw_define > '(' > kw_domain > name > ')' >
                         -requirements_section > -types_section > -constants_section >
-                        -predicates_section > -functions_section > *action > domain_end;
+                        -predicates_section > -functions_section > *structure > domain_end;
 
 // ---- problems ----
 const auto objects_section_def = (lit('(') >> kw_objects) > typed_names > ')';
@@ -321,8 +328,8 @@ BOOST_SPIRIT_DEFINE(condition, condition_body, empty_condition, and_condition, o
                     exists_condition, equals_condition)
 BOOST_SPIRIT_DEFINE(effect, effect_body, empty_effect, and_effect, forall_effect, when_effect,
                     negative_effect, positive_effect, increase_effect)
-BOOST_SPIRIT_DEFINE(parameters, precondition, effect_part, action_end, action, section_keyword,
-                    domain_end, domain)
+BOOST_SPIRIT_DEFINE(parameters, precondition, effect_part, action_end, action, derived, structure,
+                    section_keyword, domain_end, domain)
 BOOST_SPIRIT_DEFINE(objects_section, init_element, init_body, numeric_init, init_section,
                     goal_section, direction, metric_section, problem_end, problem)
 

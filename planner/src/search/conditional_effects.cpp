@@ -63,4 +63,13 @@ void OperatorEffects::apply_conditional(OperatorId op, std::uint64_t* fact_bits)
   }
 }
 
+void OperatorEffects::apply_general(OperatorId op, std::uint64_t* fact_bits) const {
+  if (conditional_.empty()) {
+    apply_strips(op, fact_bits);
+  } else {
+    apply_conditional(op, fact_bits);
+  }
+  evaluate_axioms(fact_bits);
+}
+
 }  // namespace lookahead::planner

@@ -9,6 +9,26 @@
 
 namespace lookahead::planner::detail {
 
+namespace {
+
+// Axioms as free operators from their positive body to their head. Negated body literals are
+// dropped (Fast Downward's relaxation does the same): the relaxed value stays admissible
+// because only preconditions are removed. They are no steps of plans: origin kNoOrigin.
+void add_relaxed_axioms(const GroundTask& task, GroundTask& view, std::vector<OperatorId>& origin) {
+  for (const auto& axiom : task.axioms) {
+    GroundOperator relaxed;
+    relaxed.name = task.fact_names[axiom.head];
+    relaxed.preconditions = axiom.body;
+    relaxed.add_effects.push_back(axiom.head);
+    relaxed.cost = 0;
+    view.operators.push_back(std::move(relaxed));
+    origin.push_back(kNoOrigin);
+  }
+  view.axioms.clear();
+}
+
+}  // namespace
+
 GroundTask relaxed_strips_view(const GroundTask& task, std::vector<OperatorId>& origin) {
   GroundTask view = task;
   origin.clear();
@@ -36,6 +56,7 @@ GroundTask relaxed_strips_view(const GroundTask& task, std::vector<OperatorId>& 
       origin.push_back(o);
     }
   }
+  add_relaxed_axioms(task, view, origin);
   return view;
 }
 
@@ -66,11 +87,13 @@ Cost ConditionalRelaxationHeuristic::evaluate(const std::uint64_t* fact_bits,
   const Cost h = inner_->evaluate(fact_bits, &view_preferred_);
   for (OperatorId op : view_preferred_) {
     const OperatorId o = origin_[op];
-    if (seen_[o]) continue;
+    if (o == kNoOrigin || seen_[o]) continue;
     seen_[o] = 1;
     preferred->push_back(o);
   }
-  for (OperatorId op : view_preferred_) seen_[origin_[op]] = 0;
+  for (OperatorId op : view_preferred_) {
+    if (origin_[op] != kNoOrigin) seen_[origin_[op]] = 0;
+  }
   return h;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// hmax, hadd and FF on a task with conditional effects: they run on a STRIPS view of its
+// hmax, hadd and FF on a task with conditional effects or axioms: they run on a STRIPS view of its
 // delete relaxation in which each conditional effect is an operator of its own, with the
 // operator's preconditions plus the effect's conditions, the effect's adds and the
 // operator's cost (negative conditions and deletes are dropped, as negative preconditions
@@ -17,7 +17,11 @@
 
 namespace lookahead::planner::detail {
 
-// The view; origin[k] is the task operator that view operator k comes from.
+// Axioms of derived predicates join the view as operators of cost 0 (their positive body as
+// preconditions, their head as add effect); they come from no task operator.
+inline constexpr OperatorId kNoOrigin = 0xffffffffu;
+
+// The view; origin[k] is the task operator that view operator k comes from, or kNoOrigin.
 GroundTask relaxed_strips_view(const GroundTask& task, std::vector<OperatorId>& origin);
 
 class ConditionalRelaxationHeuristic final : public Heuristic {

@@ -13,14 +13,14 @@
 namespace lookahead::planner {
 
 std::unique_ptr<Heuristic> make_heuristic(HeuristicKind kind, const GroundTask& task) {
-  if (task.has_conditional_effects()) {
+  if (task.has_conditional_effects() || task.has_axioms()) {
     switch (kind) {
       case HeuristicKind::HMax:
       case HeuristicKind::HAdd:
       case HeuristicKind::FF:
         return std::make_unique<detail::ConditionalRelaxationHeuristic>(task, kind);
       case HeuristicKind::LmCut:
-        throw std::invalid_argument("lmcut does not support conditional effects");
+        throw std::invalid_argument("lmcut does not support conditional effects or axioms");
       default:
         break;
     }

@@ -30,6 +30,7 @@ SearchContext::SearchContext(const GroundTask& t, const SearchOptions& o, Search
 
 std::optional<SearchContext::Start> SearchContext::start(FactState& state, Evaluator* evaluator) {
   state = FactState::initial(task);
+  effects.evaluate_axioms(state.bits());
   const StateId id = space.insert(state).first;
   if (!evaluator) return Start{id, 0};
   const Cost h = evaluator->evaluate(id, state);
@@ -180,12 +181,15 @@ void improve(const GroundTask& task, const SearchOptions& options, SearchResult&
 std::string unsupported_configuration(const GroundTask& task, const SearchOptions& options) {
   const bool heuristic_used = options.algorithm != SearchAlgorithm::BreadthFirst &&
                               options.algorithm != SearchAlgorithm::LamaFirst;
-  if (!task.has_conditional_effects()) return {};
+  if (!task.has_conditional_effects() && !task.has_axioms()) return {};
+  const std::string feature = !task.has_axioms()             ? "conditional effects"
+                              : task.has_conditional_effects() ? "conditional effects and derived predicates"
+                                                               : "derived predicates";
   if (options.algorithm == SearchAlgorithm::LamaFirst) {
-    return "lama-first (its landmarks) with conditional effects; use lazy-gbf with ff";
+    return "lama-first (its landmarks) with " + feature + "; use lazy-gbf with ff";
   }
   if (heuristic_used && options.heuristic == HeuristicKind::LmCut) {
-    return "lmcut with conditional effects; use hmax for optimal plans, or ff";
+    return "lmcut with " + feature + "; use hmax for optimal plans, or ff";
   }
   return {};
 }

@@ -12,16 +12,45 @@ void throw_g_overflow() {
 SearchSpace::SearchSpace(const GroundTask& task)
     : packer_(task),
       registry_(packer_),
-      stride_(std::max<std::size_t>(packer_.fact_words(), 1)) {}
+      stride_(std::max<std::size_t>(packer_.fact_words(), 1)) {
+  if (!task.has_axioms()) return;
+  derived_mask_.assign(stride_, 0);
+  for (FactId f : task.derived_facts) set_fact(derived_mask_.data(), f);
+  basic_.resize(stride_);
+  axioms_ = std::make_unique<const AxiomEvaluator>(task);
+}
 
-std::pair<StateId, bool> SearchSpace::insert(StateView state) {
-  auto r = registry_.insert(state.bits());
+std::pair<StateId, bool> SearchSpace::insert_bits(const std::uint64_t* bits) {
+  auto r = registry_.insert(bits);
   if (r.second) nodes_.ensure(registry_.size());
   return r;
 }
 
+StateView SearchSpace::basic_facts(const std::uint64_t* bits) {
+  for (std::size_t w = 0; w < stride_; ++w) basic_[w] = bits[w] & ~derived_mask_[w];
+  return StateView(basic_.data());
+}
+
+// The successors keep their derived facts (heuristics and the goal test read them); the
+// registry is given their basic facts.
+void SearchSpace::stage_with_axioms(const FactState& state, const std::vector<OperatorId>& ops,
+                                    const OperatorEffects& effects) {
+  batch_.resize(ops.size() * stride_);
+  registry_.clear_staged();
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    std::uint64_t* bits = batch_.data() + i * stride_;
+    std::copy_n(state.bits(), stride_, bits);
+    effects.apply(ops[i], bits);
+    registry_.stage(basic_facts(bits).bits());
+  }
+}
+
 void SearchSpace::stage_successors(const FactState& state, const std::vector<OperatorId>& ops,
                                    const OperatorEffects& effects) {
+  if (axioms_) [[unlikely]] {
+    stage_with_axioms(state, ops, effects);
+    return;
+  }
   batch_.resize(ops.size() * stride_);
   registry_.clear_staged();
   for (std::size_t i = 0; i < ops.size(); ++i) {

@@ -7,11 +7,13 @@
 //   new --mark_dead_end--> dead end
 //
 // update_parent() records a cheaper path without moving the node (greedy searches keep its
-// place in the open list). The space also builds an expansion's successors as one batch
+// place in the open list). On a task with axioms, the registry keeps the basic facts only and
+// unpack() evaluates the derived ones again. The space also builds an expansion's successors as one batch
 // (stage_successors), so that their hash-table lookups in the registry overlap.
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -61,9 +63,17 @@ class SearchSpace {
   // A state buffer of this task's size.
   FactState make_state() const { return FactState(packer_.fact_words()); }
 
-  // Registers a state; returns its id and true when it is new (its node is then New).
-  std::pair<StateId, bool> insert(StateView state);
-  void unpack(StateId id, FactState& out) const { registry_.unpack(id, out.bits()); }
+  // Registers a state; returns its id and true when it is new (its node is then New). On a
+  // task with axioms only the basic facts are registered (derived ones follow from them).
+  std::pair<StateId, bool> insert(StateView state) {
+    if (!derived_mask_.empty()) [[unlikely]] return insert_bits(basic_facts(state.bits()).bits());
+    return insert_bits(state.bits());
+  }
+  // The state's facts, derived ones evaluated again (they are not stored).
+  void unpack(StateId id, FactState& out) const {
+    registry_.unpack(id, out.bits());
+    if (axioms_) [[unlikely]] axioms_->evaluate(out.bits());
+  }
 
   // The successors of `state` by each of `ops`, built and staged as one batch; then
   // staged(i) is the i-th successor and insert_staged(i) registers it (same as insert()).
@@ -111,6 +121,15 @@ class SearchSpace {
     n.op = op;
   }
 
+  std::pair<StateId, bool> insert_bits(const std::uint64_t* bits);
+  // Axiom tasks: a copy of `bits` without the derived facts, in basic_.
+  StateView basic_facts(const std::uint64_t* bits);
+  void stage_with_axioms(const FactState& state, const std::vector<OperatorId>& ops,
+                         const OperatorEffects& effects);
+
+  std::vector<std::uint64_t> derived_mask_;     // per word; empty without axioms
+  std::vector<std::uint64_t> basic_;             // scratch of basic_facts
+  std::unique_ptr<const AxiomEvaluator> axioms_;  // null without axioms
   StatePacker packer_;
   StateRegistry registry_;
   PerStateData<SearchNode> nodes_;

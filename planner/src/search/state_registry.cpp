@@ -69,7 +69,14 @@ StatePacker::StatePacker(const GroundTask& task, bool use_mutex_groups) {
       pending.push_back({bits_for(group.size() + 1), group});
     }
   }
-  if (pending.empty()) {
+  // Derived facts are evaluated from the others, never stored: a task with axioms gets a
+  // one-bit field per basic fact, and pack() must be given states without derived facts.
+  std::vector<char> derived(n, 0);
+  for (FactId f : task.derived_facts) {
+    if (f >= n) throw std::invalid_argument("derived fact out of range");
+    derived[f] = 1;
+  }
+  if (pending.empty() && !task.has_axioms()) {
     identity_ = true;
     packed_words_ = fact_words_;
     packed_bits_ = n;
@@ -77,7 +84,7 @@ StatePacker::StatePacker(const GroundTask& task, bool use_mutex_groups) {
   }
   identity_ = false;
   for (FactId f = 0; f < n; ++f)
-    if (fact_field_[f] == 0xffffffffu) pending.push_back({1, {f}});
+    if (fact_field_[f] == 0xffffffffu && !derived[f]) pending.push_back({1, {f}});
   std::stable_sort(pending.begin(), pending.end(),
                    [](const Pending& a, const Pending& b) { return a.bits > b.bits; });
   std::vector<std::uint32_t> used;  // bits used per word

@@ -154,6 +154,8 @@ OperatorEffects::OperatorEffects(const GroundTask& task) {
   pre_begin_.push_back(static_cast<std::uint32_t>(pre_.size()));
   neg_begin_.push_back(static_cast<std::uint32_t>(neg_.size()));
   if (task.has_conditional_effects()) add_conditional_effects(task);
+  if (task.has_axioms()) axioms_ = std::make_shared<const AxiomEvaluator>(task);
+  plain_strips_ = conditional_.empty() && !axioms_;
 }
 
 bool OperatorEffects::applicable(OperatorId op, const std::uint64_t* fact_bits) const {

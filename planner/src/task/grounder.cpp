@@ -14,6 +14,10 @@
 // positive fluent conditions are reached (bindings still waiting for them are kept, and
 // fired when the fixpoint of the atoms found so far is done).
 //
+// Axioms (derived predicates) take part as schemas whose one add effect is their head: a
+// derived atom is reached when some axiom's positive body is, negated body atoms being ignored
+// as negative preconditions are. Their instances become the task's ground axioms.
+//
 // Afterwards static predicates (in no effect) vanish, fluent atoms that are initially true
 // and never deleted are dropped as always true, and the remaining fluent atoms become the
 // dense fact ids of the GroundTask.
@@ -97,6 +101,7 @@ class Grounder {
  public:
   explicit Grounder(const LiftedTask& task)
       : task_(task),
+        axiom_schemas_(axiom_schemas(task)),
         effect_bindings_(task, [this](const LiftedAtom& atom, const ObjectId* binding) {
           return lookup(atom, binding) != kNoAtom;
         }) {}
@@ -159,6 +164,11 @@ class Grounder {
   }
   bool fire_pending_effects();
   void instantiate_operators(GroundTask& result, std::vector<char>& deleted);
+  void instantiate_axiom(const LiftedAxiom& axiom, const ObjectId* arguments, GroundTask& result);
+  void simplify_axioms(GroundTask& result, const Numbering& numbering);
+  // Axioms as schemas for the reachability fixpoint: all rule parameters, body as precondition,
+  // the head as the one add effect.
+  static std::vector<LiftedSchema> axiom_schemas(const LiftedTask& task);
   [[gnu::noinline]] void ground_conditional_effects(const LiftedSchema& schema,
                                                     const ObjectId* arguments,
                                                     GroundOperator& ground,
@@ -311,6 +321,7 @@ class Grounder {
   }
 
   const LiftedTask& task_;
+  std::vector<LiftedSchema> axiom_schemas_;  // compiled_ after the task's schemas
   std::vector<CompiledSchema> compiled_;
   // predicate -> (schema, slot) pairs that atoms of the predicate can trigger
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> triggers_;
@@ -483,8 +494,10 @@ void Grounder::compile() {
   triggers_.assign(task_.predicates.size(), {});
   std::vector<char> in_init_predicate(task_.predicates.size(), 0);
   for (const auto& atom : task_.init) in_init_predicate[atom.predicate] = 1;
-  for (std::uint32_t s = 0; s < task_.schemas.size(); ++s) {
-    const LiftedSchema& schema = task_.schemas[s];
+  const auto num_schemas = static_cast<std::uint32_t>(task_.schemas.size());
+  const auto total = num_schemas + static_cast<std::uint32_t>(axiom_schemas_.size());
+  for (std::uint32_t s = 0; s < total; ++s) {
+    const LiftedSchema& schema = s < num_schemas ? task_.schemas[s] : axiom_schemas_[s - num_schemas];
     CompiledSchema compiled = compile_conditions(schema, in_init_predicate);
     if (schema.parameters.empty()) {
       shared_join_order(compiled);
@@ -514,6 +527,10 @@ void Grounder::instantiate_operators(GroundTask& result, std::vector<char>& dele
   for (const Instance& instance : instances_) {
     const LiftedSchema& schema = *compiled_[instance.schema].schema;
     const ObjectId* arguments = instance_arguments_.data() + instance.offset;
+    if (instance.schema >= task_.schemas.size()) {
+      instantiate_axiom(task_.axioms[instance.schema - task_.schemas.size()], arguments, result);
+      continue;
+    }
     GroundOperator& ground = result.operators.emplace_back();
     for (const auto& atom : schema.precondition.positive) {
       if (fluent(atom.predicate)) ground.preconditions.push_back(lookup(atom, arguments));
@@ -556,6 +573,73 @@ void sort_unique_facts(FactList& list) {
   if (list.size() < 2) return;
   std::sort(list.begin(), list.end());
   list.resize(static_cast<std::size_t>(std::unique(list.begin(), list.end()) - list.begin()));
+}
+
+std::vector<LiftedSchema> Grounder::axiom_schemas(const LiftedTask& task) {
+  std::vector<LiftedSchema> schemas;
+  for (const auto& axiom : task.axioms) {
+    LiftedSchema& schema = schemas.emplace_back();
+    schema.name = task.predicates[axiom.predicate].name;
+    schema.parameters = axiom.parameters;
+    schema.arity = axiom.parameters.size();
+    schema.precondition = axiom.body;
+    LiftedAtom head{axiom.predicate, {}, axiom.location};
+    for (std::uint32_t k = 0; k < axiom.arity; ++k) {
+      head.arguments.push_back(LiftedTerm{LiftedTerm::Kind::Variable, k});
+    }
+    schema.add_effects.push_back(std::move(head));
+    schema.location = axiom.location;
+  }
+  return schemas;
+}
+
+// Pass 1 for axioms: the body's fluent atoms in atom ids (negated atoms never reached are
+// never true, so those literals hold and vanish) and the head.
+void Grounder::instantiate_axiom(const LiftedAxiom& axiom, const ObjectId* arguments,
+                                 GroundTask& result) {
+  GroundAxiom ground;
+  for (const auto& atom : axiom.body.positive) {
+    if (fluent(atom.predicate)) ground.body.push_back(lookup(atom, arguments));
+  }
+  for (const auto& atom : axiom.body.negative) {
+    if (!fluent(atom.predicate)) continue;  // checked while grounding
+    const AtomId id = lookup(atom, arguments);
+    if (id != kNoAtom) ground.negative_body.push_back(id);
+  }
+  sort_unique_facts(ground.body);
+  sort_unique_facts(ground.negative_body);
+  scratch_.assign(arguments, arguments + axiom.arity);
+  ground.head = atoms_.find(axiom.predicate, scratch_);
+  ground.stratum = axiom.stratum;
+  result.axioms.push_back(std::move(ground));
+}
+
+// Pass 2 for axioms: atom ids to fact ids; an axiom that needs an always-true atom false, or
+// p and (not p), never fires and is dropped.
+void Grounder::simplify_axioms(GroundTask& result, const Numbering& numbering) {
+  auto to_facts = [&](FactList& list) {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (!numbering.always_true[list[k]]) list[kept++] = numbering.fact_of[list[k]];
+    }
+    list.resize(kept);
+  };
+  std::size_t kept = 0;
+  for (GroundAxiom& axiom : result.axioms) {
+    if (std::any_of(axiom.negative_body.begin(), axiom.negative_body.end(),
+                    [&](AtomId id) { return numbering.always_true[id] != 0; })) {
+      continue;
+    }
+    to_facts(axiom.body);
+    to_facts(axiom.negative_body);
+    axiom.head = numbering.fact_of[axiom.head];
+    const bool contradictory =
+        std::find_first_of(axiom.body.begin(), axiom.body.end(), axiom.negative_body.begin(),
+                           axiom.negative_body.end()) != axiom.body.end();
+    if (contradictory) continue;
+    result.axioms[kept++] = std::move(axiom);
+  }
+  result.axioms.resize(kept);
 }
 
 // Pass 1 for conditional effects: each binding whose static literals hold and whose positive
@@ -621,6 +705,7 @@ Grounder::Numbering Grounder::number_facts(GroundTask& result, const std::vector
     const auto arguments = atoms_.arguments(id);
     GroundAtom atom{atoms_.predicate(id), {arguments.begin(), arguments.end()}};
     result.fact_names.push_back(atom_name(task_, atom));
+    if (task_.predicates[atom.predicate].derived) result.derived_facts.push_back(numbering.fact_of[id]);
     result.fact_atoms.push_back(std::move(atom));
     if (initially_true[id]) result.initial_state.push_back(numbering.fact_of[id]);
   }
@@ -750,8 +835,9 @@ bool Grounder::ground_goal(GroundTask& result, const Numbering& numbering) {
 // Mutex groups from the invariants, verified on the task; operators that need two facts of
 // one group are dropped; the disjoint groups pack states.
 void Grounder::attach_mutex_groups(GroundTask& result) {
-  // The invariant synthesis knows no conditional effects: no groups, states unpacked.
-  if (result.has_conditional_effects()) return;
+  // The invariant synthesis knows no conditional effects and no axioms: no groups, states
+  // unpacked.
+  if (result.has_conditional_effects() || result.has_axioms()) return;
   auto groups = verified_mutex_groups(task_, result, result.fact_atoms);
   remove_operators_needing_mutex_facts(result, groups);
   result.mutex_groups = disjoint_mutex_groups(groups, result.num_facts());
@@ -768,6 +854,7 @@ GroundingResult Grounder::build() {
   instantiate_operators(result, deleted);
   const Numbering numbering = number_facts(result, deleted);
   simplify_operators(result, numbering);
+  simplify_axioms(result, numbering);
   if (grounding::may_have_duplicate_operators(task_)) grounding::remove_duplicate_operators(result);
   grounded.goal_relaxed_reachable = ground_goal(result, numbering);
   auto& statistics = grounded.statistics;

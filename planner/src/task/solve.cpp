@@ -66,7 +66,8 @@ class Pipeline {
   }
 
   // The search configuration cannot handle the task: an implied LM-cut becomes hmax, else an
-  // Unsupported error located at the first action with conditional effects.
+  // Unsupported error located at the first action with conditional effects (or the first
+  // axiom).
   void refuse_unsupported(const LiftedTask& lifted, const PlanningProblem& problem) {
     const std::string reason = unsupported_configuration(*result.task, search_);
     if (reason.empty()) return;
@@ -75,7 +76,9 @@ class Pipeline {
     if (options_.implied_heuristic && search_.heuristic == HeuristicKind::LmCut &&
         unsupported_configuration(*result.task, replaced).empty()) {
       search_ = replaced;
-      result.configuration_note = "hmax instead of lmcut, which does not support conditional effects";
+      result.configuration_note =
+          std::string("hmax instead of lmcut, which does not support ") +
+          (result.task->has_conditional_effects() ? "conditional effects" : "derived predicates");
       return;
     }
     grammar::SourceLocation location;
@@ -85,6 +88,7 @@ class Pipeline {
         break;
       }
     }
+    if (!location.known() && !lifted.axioms.empty()) location = lifted.axioms.front().location;
     throw LoadError(grammar::ParseError(grammar::DiagnosticKind::Unsupported, location,
                                         "not supported: " + reason),
                     problem.sources);

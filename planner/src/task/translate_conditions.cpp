@@ -78,7 +78,7 @@ namespace {
 LiftedCondition compile_goal(Dnf dnf, const grammar::SourceLocation& location, Context& context) {
   auto& task = context.task;
   const auto predicate = static_cast<PredicateId>(task.predicates.size());
-  task.predicates.push_back(LiftedPredicate{"__goal", 0, true});
+  task.predicates.push_back(LiftedPredicate{"__goal", 0, true, false, 0});
   const LiftedAtom reached{predicate, {}, location};
   for (auto& disjunct : dnf) {
     LiftedSchema schema;

@@ -96,6 +96,10 @@ void translate_effects(const ast::Effect& effect, Context& context, LiftedSchema
 // translate_actions.cpp
 void translate_actions(const ast::Domain& domain, Context& context);
 
+// translate_axioms.cpp: `(:derived ...)` rules as LiftedAxioms, stratified (after the actions,
+// which mark the predicates their effects change).
+void translate_axioms(const ast::Domain& domain, Context& context);
+
 // translate_problem.cpp
 void translate_init_goal_metric(const ast::Problem& problem, Context& context);
 

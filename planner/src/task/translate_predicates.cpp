@@ -24,7 +24,7 @@ void translate_predicates(const ast::Domain& domain, Context& context) {
     context.predicate_ids.emplace(declaration.name,
                                   static_cast<PredicateId>(context.task.predicates.size()));
     context.task.predicates.push_back(
-        LiftedPredicate{declaration.name, declaration.parameters.size(), false});
+        LiftedPredicate{declaration.name, declaration.parameters.size(), false, false, 0});
   }
   for (const auto& declaration : domain.functions) {
     if (context.function_ids.count(declaration.name)) {

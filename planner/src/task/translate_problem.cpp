@@ -28,6 +28,10 @@ void translate_init_goal_metric(const ast::Problem& problem, Context& context) {
     if (element.kind == ast::InitElement::Kind::Atom) {
       if (element.atom.predicate == "=") unsupported(element.location, "equality in init");
       task.init.push_back(translate_ground_atom(element.atom, context));
+      if (task.predicates[task.init.back().predicate].derived) {
+        fail(element.location, "derived predicate '" + element.atom.predicate +
+                                   "' cannot appear in the initial state (:init)");
+      }
       continue;
     }
     const LiftedFunctionTerm term = translate_function_term(element.atom, context);
@@ -79,6 +83,7 @@ LiftedTask translate(const grammar::ast::Domain& domain, const grammar::ast::Pro
   translation::finish_type_members(context);
   translation::translate_predicates(domain, context);
   translation::translate_actions(domain, context);
+  translation::translate_axioms(domain, context);
   translation::translate_init_goal_metric(problem, context);
   return std::move(context.task);
 }

@@ -2,11 +2,13 @@
 // step's action is bound to the step's objects, checked for arity and types, its
 // precondition evaluated on the current set of atoms (static ones included, quantifiers over
 // the typed objects), its effects (`when` and `forall` included) collected in that state,
-// then the deletes and the adds applied in that order.
+// then the deletes and the adds applied in that order. Derived atoms are evaluated on each
+// state from the domain's rules (derived_atoms.hpp) before conditions are read.
 
 #include <algorithm>
 #include <set>
 
+#include "derived_atoms.hpp"
 #include "formula_evaluator.hpp"
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
@@ -112,6 +114,7 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
   ValidationResult result;
   std::set<GroundAtom> state(task.init.begin(), task.init.end());
   const validation::FormulaEvaluator evaluator(task, state);
+  const validation::DerivedAtoms derived(task, problem.domain, evaluator);
   auto fail_step = [&](std::size_t index, const std::string& message) {
     result.valid = false;
     result.failed_step = index;
@@ -131,6 +134,7 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
     std::vector<ObjectId> arguments;
     const std::string wrong = bind_arguments(task, evaluator, *action, step, bindings, arguments);
     if (!wrong.empty()) return fail_step(index, wrong);
+    derived.add(state);  // conditions read derived atoms; effects never change them
     if (!evaluator.holds(action->precondition, bindings)) {
       return fail_step(index, unmet_precondition(task, action->name, arguments, state));
     }
@@ -139,10 +143,12 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
     if (schema == task.schemas.size()) return fail_step(index, "precondition is false");
     std::vector<GroundAtom> adds, deletes;
     evaluator.collect(action->effect, bindings, adds, deletes);
+    derived.remove(state);
     for (const auto& atom : deletes) state.erase(atom);
     state.insert(adds.begin(), adds.end());
     result.cost += instance_cost(task, task.schemas[schema], arguments);
   }
+  derived.add(state);
   const std::vector<ObjectId> none;
   for (const auto& atom : task.goal.positive) {
     const GroundAtom ground = instantiate(atom, none);

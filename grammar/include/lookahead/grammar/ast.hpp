@@ -154,6 +154,19 @@ struct Action {
   }
 };
 
+// `(:derived (p ?x - t ...) GD)`: a PDDL 2.2 axiom. `p` is a declared predicate, the
+// parameters are the head's variables (typed as in the declaration or more narrowly), the body
+// any goal description over them.
+struct Axiom {
+  std::string predicate;
+  std::vector<TypedName> parameters;
+  Condition body;
+  SourceLocation location;
+  bool operator==(const Axiom& o) const {
+    return predicate == o.predicate && parameters == o.parameters && body == o.body;
+  }
+};
+
 struct Domain {
   std::string name;
   std::vector<Requirement> requirements;
@@ -162,11 +175,12 @@ struct Domain {
   std::vector<PredicateDeclaration> predicates;
   std::vector<FunctionDeclaration> functions;
   std::vector<Action> actions;
+  std::vector<Axiom> axioms;  // `(:derived ...)`, in the order written
   SourceLocation location;
   bool operator==(const Domain& o) const {
     return name == o.name && requirements == o.requirements && types == o.types &&
            constants == o.constants && predicates == o.predicates &&
-           functions == o.functions && actions == o.actions;
+           functions == o.functions && actions == o.actions && axioms == o.axioms;
   }
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// The grounded task (STRIPS plus conditional effects): what search and heuristics work on.
+// The grounded task (STRIPS plus conditional effects and axioms): what search and heuristics
+// work on.
 //
 // Facts are dense ids 0..num_facts-1 and are exactly the bit positions of a packed state.
 // Only fluent facts appear: static facts were evaluated away during grounding, facts that
@@ -67,6 +68,16 @@ struct GroundOperator {
   bool reaches_goal = false;  // achieves a disjunctive goal: cost 0, not a step of plans
 };
 
+// A ground axiom (PDDL 2.2 derived predicates): in every state, the head (a derived fact) holds
+// when every body fact holds and no negative body fact does, evaluated stratum by stratum to
+// a fixed point (axiom_evaluator.hpp). A derived fact in negative_body is of a lower stratum.
+struct GroundAxiom {
+  FactList body;           // must be true, sorted
+  FactList negative_body;  // must be false, sorted
+  FactId head = 0;
+  std::uint32_t stratum = 0;
+};
+
 struct GroundTask {
   SymbolTable symbols;
   std::vector<GroundAtom> fact_atoms;       // by FactId (empty for a task built by hand)
@@ -79,9 +90,15 @@ struct GroundTask {
   // Groups of facts of which at most one is true in any reachable state (from invariant
   // synthesis); may be empty. Every fact is in at most one group. Used to pack states.
   std::vector<std::vector<FactId>> mutex_groups;
+  // Derived predicates: the facts that axioms define (sorted; never in initial_state nor in an
+  // effect, and not stored by the state registry, which keeps only the other, basic facts),
+  // and the ground axioms, sorted by stratum. Both empty for a task without `:derived`.
+  std::vector<FactId> derived_facts;
+  std::vector<GroundAxiom> axioms;
 
   std::size_t num_facts() const { return fact_names.size(); }
   bool has_conditional_effects() const;  // some operator has conditional effects
+  bool has_axioms() const { return !derived_facts.empty(); }
 };
 
 }  // namespace lookahead::planner

@@ -6,7 +6,8 @@
 // equalities and inequalities), effects are add and delete lists plus a cost made of a
 // constant and function terms looked up in the numeric init, plus conditional effects.
 // Supported: STRIPS with typing (including `either`), negative preconditions, equality,
-// constants in actions, action costs, and ADL normalised at translation
+// constants in actions, action costs, derived predicates (PDDL 2.2 axioms, stratified,
+// translate_axioms.cpp), and ADL normalised at translation
 // (translate_normalise.cpp): universal conditions expanded over their objects, existential
 // ones made extra schema parameters, disjunctions split into several schemas of the same
 // name, `when` and `forall` effects kept as conditional effects. Anything else is refused by
@@ -63,7 +64,10 @@ struct LiftedObject {
 struct LiftedPredicate {
   std::string name;
   std::size_t arity = 0;
-  bool fluent = false;  // occurs in some effect; otherwise static (evaluated when grounding)
+  // Occurs in some effect or is derived; otherwise static (evaluated when grounding).
+  bool fluent = false;
+  bool derived = false;       // defined by axioms (`:derived`), never by effects or the init
+  std::uint32_t stratum = 0;  // derived only: its layer under the stratified semantics
 };
 
 struct LiftedFunction {
@@ -135,6 +139,20 @@ struct LiftedSchema {
   grammar::SourceLocation location;
 };
 
+// A PDDL 2.2 axiom after normalisation: for every binding of `parameters` under which `body`
+// holds, the head `(predicate ?0 .. ?arity-1)` is derived. parameters[0, arity) are the head's
+// variables, the rest existential variables of the body. A body whose DNF has several
+// disjuncts gives one axiom per disjunct. Negative literals of derived predicates are
+// negation by failure: true unless derived, and always of a strictly lower stratum.
+struct LiftedAxiom {
+  PredicateId predicate = 0;
+  std::vector<LiftedParameter> parameters;
+  std::size_t arity = 0;
+  LiftedCondition body;
+  std::uint32_t stratum = 0;  // the head predicate's
+  grammar::SourceLocation location;
+};
+
 struct NumericValue {
   double value = 0.0;
   grammar::SourceLocation location;
@@ -148,6 +166,7 @@ struct LiftedTask {
   std::vector<LiftedPredicate> predicates;
   std::vector<LiftedFunction> functions;
   std::vector<LiftedSchema> schemas;
+  std::vector<LiftedAxiom> axioms;  // sorted by stratum
   std::vector<GroundAtom> init;  // sorted, unique
   std::map<std::pair<FunctionId, std::vector<ObjectId>>, NumericValue> numeric_init;
   LiftedCondition goal;          // no variables

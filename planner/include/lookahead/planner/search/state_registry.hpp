@@ -49,6 +49,7 @@ class StatePacker {
   bool is_identity() const { return identity_; }
   std::size_t num_fields() const { return fields_.size(); }
 
+  // `fact_bits` must have no derived fact set (they have no field).
   void pack(const std::uint64_t* fact_bits, std::uint64_t* packed) const;
   void unpack(const std::uint64_t* packed, std::uint64_t* fact_bits) const;
 

@@ -14,9 +14,11 @@
 //  of range or whose cost is negative; queries throw nothing.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
+#include "lookahead/planner/search/axiom_evaluator.hpp"
 
 namespace lookahead::planner {
 
@@ -57,15 +59,29 @@ class SuccessorGenerator {
 
 // Applies an operator to a fact bitset in place: deletes first, then adds. Conditional
 // effects (conditional_effects.cpp) are tested on the old state and their deletes and adds
-// join the operator's; a task without them never leaves the STRIPS loop below.
+// join the operator's; then, on a task with axioms, the derived facts of the new state are
+// evaluated (axiom_evaluator.hpp). A STRIPS task never leaves the loops of apply_strips.
 class OperatorEffects {
  public:
   explicit OperatorEffects(const GroundTask& task);
   void apply(OperatorId op, std::uint64_t* fact_bits) const {
-    if (!conditional_.empty()) [[unlikely]] {
-      apply_conditional(op, fact_bits);
+    if (!plain_strips_) [[unlikely]] {
+      apply_general(op, fact_bits);
       return;
     }
+    apply_strips(op, fact_bits);
+  }
+  // Sets the derived facts of a state from its basic ones (nothing without axioms); apply()
+  // does it for every successor, the caller for a state that comes from elsewhere.
+  void evaluate_axioms(std::uint64_t* fact_bits) const {
+    if (axioms_) axioms_->evaluate(fact_bits);
+  }
+  // Full applicability test (positive and negative preconditions); for validation.
+  bool applicable(OperatorId op, const std::uint64_t* fact_bits) const;
+  Cost cost(OperatorId op) const { return costs_[op]; }
+
+ private:
+  void apply_strips(OperatorId op, std::uint64_t* fact_bits) const {
     for (std::uint32_t i = del_begin_[op], e = del_begin_[op + 1]; i < e; ++i) {
       const FactId f = del_[i];
       fact_bits[f >> 6] &= ~(std::uint64_t{1} << (f & 63));
@@ -75,11 +91,11 @@ class OperatorEffects {
       fact_bits[f >> 6] |= std::uint64_t{1} << (f & 63);
     }
   }
-  // Full applicability test (positive and negative preconditions); for validation.
-  bool applicable(OperatorId op, const std::uint64_t* fact_bits) const;
-  Cost cost(OperatorId op) const { return costs_[op]; }
+  // Conditional effects and/or axioms: out of line, so the STRIPS path stays as it was.
+  void apply_general(OperatorId op, std::uint64_t* fact_bits) const;
 
- private:
+  bool plain_strips_ = true;  // no conditional effects and no axioms
+  std::shared_ptr<const AxiomEvaluator> axioms_;  // null without axioms
   std::vector<std::uint32_t> del_begin_, add_begin_, pre_begin_, neg_begin_;
   std::vector<FactId> del_, add_, pre_, neg_;
   std::vector<Cost> costs_;
