@@ -176,13 +176,27 @@ std::vector<Case> cases() {
        "(define (domain x)\n  (:requirements :typing)\n  (:types b a - object c a - object))",
        false, 3, 26, "duplicate type 'a' (first declared at 3:13)"},
       // ---- valid PDDL outside the fragment: "not supported", at the construct ----
-      {"derived predicate", Kind::Domain,
-       "(define (domain x)\n  (:predicates (p) (q))\n  (:derived (q) (p)))", false, 3, 4,
-       "not supported: derived predicates (:derived)"},
-      {"derived predicate after an action", Kind::Domain,
-       "(define (domain x)\n  (:predicates (p) (q))\n  (:action a :effect (p))\n"
-       "  (:DERIVED (q) (p)))",
-       false, 4, 4, "not supported: derived predicates (:derived)"},
+      // ---- derived predicates (PDDL 2.2) ----
+      {"derived predicate changed by an effect", Kind::Domain,
+       "(define (domain x)\n  (:requirements :derived-predicates)\n  (:predicates (p) (q))\n"
+       "  (:action a :effect (q))\n  (:derived (q) (p)))",
+       false, 4, 22, "derived predicate 'q' cannot appear in an effect"},
+      {"derived predicate not declared", Kind::Domain,
+       "(define (domain x)\n  (:requirements :derived-predicates)\n  (:predicates (p))\n"
+       "  (:action a :effect (p))\n  (:DERIVED (r) (p)))",
+       false, 5, 3, "undefined predicate 'r'"},
+      {"derived predicate of the wrong type", Kind::Domain,
+       "(define (domain x)\n  (:requirements :derived-predicates :typing)\n  (:types a b)\n"
+       "  (:predicates (p ?x - a) (q ?x - a))\n  (:derived (q ?y - b) (p ?y)))",
+       false, 5, 16, "type mismatch"},
+      {"derived predicate body with a free variable", Kind::Domain,
+       "(define (domain x)\n  (:requirements :derived-predicates)\n  (:predicates (p ?x) (q ?x))\n"
+       "  (:derived (q ?x) (p ?z)))",
+       false, 4, 23, "?z"},
+      {"derived predicate without its rule", Kind::Domain,
+       "(define (domain x)\n  (:requirements :derived-predicates)\n  (:predicates (p) (q))\n"
+       "  (:derived (q)))",
+       false, 4, 16, "expected condition"},
       {"durative action", Kind::Domain,
        "(define (domain x)\n  (:predicates (p))\n  (:durative-action a :parameters ()\n"
        "   :duration (= ?duration 1) :condition (at start (p)) :effect (at end (p))))",

@@ -640,6 +640,9 @@ void Grounder::simplify_axioms(GroundTask& result, const Numbering& numbering) {
     result.axioms[kept++] = std::move(axiom);
   }
   result.axioms.resize(kept);
+  // Instances come in the order reachability found them; the task lists axioms by stratum.
+  std::stable_sort(result.axioms.begin(), result.axioms.end(),
+                   [](const GroundAxiom& a, const GroundAxiom& b) { return a.stratum < b.stratum; });
 }
 
 // Pass 1 for conditional effects: each binding whose static literals hold and whose positive

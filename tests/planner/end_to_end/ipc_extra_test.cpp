@@ -1,7 +1,7 @@
 // IPC domains that are not among benchmarks/ipc (pddl/ipc-extra): one problem of each is
 // solved by the default configuration (lazy GBF + FF + preferred operators) and the plan
-// validated on the lifted task. Then the edges of the supported fragment: derived predicates
-// and numeric conditions are rejected as "not supported" at their location, ADL variants of
+// validated on the lifted task. Then the edges of the supported fragment: numeric conditions
+// are rejected as "not supported" at their location, ADL variants of
 // an action are solved, STRIPS details (equality, constants,
 // zero-parameter actions, costs from static functions) are handled.
 
@@ -186,9 +186,6 @@ TEST(IpcExtraErrors, ConstructsOutsideTheFragmentAreRefusedAtTheirLocation) {
     std::uint32_t line, column;
   };
   const std::vector<Unsupported> table = {
-      {"derived predicate", kBoardPre, kBoardEff,
-       "\n  (:derived (at ?p - person ?c - city) (in ?p ?c))", "not supported: derived predicates",
-       12, 4},
       {"numeric comparison", "(and (at ?p ?c) (> (fuel-level ?a ?c) 0))", kBoardEff, "",
        "not supported: numeric comparison '>'", 5, 99},
   };

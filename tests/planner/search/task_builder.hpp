@@ -62,6 +62,24 @@ class TaskBuilder {
     task_.negative_goal = facts(negative);
     return *this;
   }
+  // A ground axiom deriving `head` (made a derived fact) in stratum `stratum`.
+  TaskBuilder& axiom(const std::string& head, const std::vector<std::string>& body,
+                     const std::vector<std::string>& negative_body = {},
+                     std::uint32_t stratum = 0) {
+    GroundAxiom a;
+    a.head = fact(head);
+    a.body = facts(body);
+    a.negative_body = facts(negative_body);
+    a.stratum = stratum;
+    auto& derived = task_.derived_facts;
+    if (!std::binary_search(derived.begin(), derived.end(), a.head)) {
+      derived.insert(std::lower_bound(derived.begin(), derived.end(), a.head), a.head);
+    }
+    auto at = std::upper_bound(task_.axioms.begin(), task_.axioms.end(), stratum,
+                               [](std::uint32_t s, const GroundAxiom& x) { return s < x.stratum; });
+    task_.axioms.insert(at, a);
+    return *this;
+  }
   TaskBuilder& mutex(const std::vector<std::string>& names) {
     task_.mutex_groups.push_back(facts(names));
     return *this;

@@ -139,13 +139,12 @@ TEST_F(Cli, InputErrorsAreRenderedWithFastDownwardExitCodes) {
 }
 
 TEST_F(Cli, ConstructsWithoutAGrammarRuleAreUnsupportedNotSyntaxErrors) {
-  // Derived predicates, durative actions and numeric comparisons are valid PDDL the grammar
-  // has no rule for: exit 34 ("not supported"), not 31, from check and from solve.
+  // Durative actions and numeric comparisons are valid PDDL the grammar has no rule for:
+  // exit 34 ("not supported"), not 31, from check and from solve.
   const auto problem = write("problem.pddl",
                              "(define (problem p) (:domain d) (:objects o)\n"
                              "  (:init (q o)) (:goal (p o)))\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"(:derived (p ?x) (q ?x))", "not supported: derived predicates (:derived)"},
       {"(:durative-action a :parameters (?x) :duration (= ?duration 1)\n"
        "    :condition (at start (q ?x)) :effect (at end (p ?x)))",
        "not supported: durative actions (:durative-action)"},
@@ -166,6 +165,32 @@ TEST_F(Cli, ConstructsWithoutAGrammarRuleAreUnsupportedNotSyntaxErrors) {
     run = planner("solve " + domain.string() + " " + problem.string() + " --stats-json stats.json");
     EXPECT_EQ(run.code, 34) << run.err;
     EXPECT_EQ(stats()["status"], "unsupported");
+  }
+}
+
+TEST_F(Cli, DerivedPredicatesSolveAndACycleThroughNegationIsAnInputError) {
+  const auto problem = write("problem.pddl",
+                             "(define (problem p) (:domain d) (:objects o)\n"
+                             "  (:init (q o)) (:goal (r o)))\n");
+  const std::string head = "(define (domain d)\n  (:requirements :adl :derived-predicates)\n"
+                           "  (:predicates (p ?x) (q ?x) (r ?x) (done ?x))\n"
+                           "  (:action a :parameters (?x) :precondition (q ?x) :effect (done ?x))\n";
+  const auto good = write("good.pddl", head + "  (:derived (p ?x) (and (q ?x) (not (done ?x))))\n"
+                                              "  (:derived (r ?x) (and (q ?x) (not (p ?x)))))\n");
+  Outcome run = planner("solve " + good.string() + " " + problem.string() + " --plan-file plan");
+  EXPECT_EQ(run.code, 0) << run.err;
+  run = planner("validate " + good.string() + " " + problem.string() + " plan");
+  EXPECT_EQ(run.code, 0) << run.out << run.err;
+  // p needs (not r), r needs (not p): no stratification; exit 31 from check and from solve.
+  const auto cyclic = write("cyclic.pddl", head + "  (:derived (p ?x) (and (q ?x) (not (r ?x))))\n"
+                                                  "  (:derived (r ?x) (and (q ?x) (not (p ?x)))))\n");
+  for (const std::string& command : {"check " + cyclic.string(),
+                                    "solve " + cyclic.string() + " " + problem.string()}) {
+    run = planner(command);
+    EXPECT_EQ(run.code, 31) << run.err;
+    EXPECT_NE(run.err.find(cyclic.string() + ":5:3:"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("'p', 'r'"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("cannot be stratified"), std::string::npos) << run.err;
   }
 }
 

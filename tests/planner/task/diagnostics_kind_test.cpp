@@ -40,9 +40,12 @@ TEST(DiagnosticKinds, AreSetWhereTheErrorIsRaised) {
   EXPECT_EQ(kind_of("(define (domain d) (:predicates (p ?x))"), DiagnosticKind::Syntax);
   EXPECT_EQ(kind_of(domain_with("(:action a :parameters (?x) :precondition (r ?x) :effect (p ?x))")),
             DiagnosticKind::Semantic);
-  // Unsupported in the grammar (no rule for :derived) and in the translation (a numeric
-  // effect).
-  EXPECT_EQ(kind_of(domain_with("(:derived (p ?x) (q ?x))")), DiagnosticKind::Unsupported);
+  // Unsupported in the grammar (no rule for :durative-action) and in the translation (a
+  // numeric effect); a derived predicate defined through its own negation is Semantic.
+  EXPECT_EQ(kind_of(domain_with("(:durative-action a :parameters (?x) :duration (= ?duration 1)"
+                                " :condition (at start (q ?x)) :effect (at end (p ?x)))")),
+            DiagnosticKind::Unsupported);
+  EXPECT_EQ(kind_of(domain_with("(:derived (p ?x) (not (p ?x)))")), DiagnosticKind::Semantic);
   EXPECT_EQ(kind_of("(define (domain d) (:requirements :adl :numeric-fluents)"
                     " (:predicates (p ?x) (q ?x)) (:functions (fuel))"
                     " (:action a :parameters (?x) :precondition (q ?x)"
