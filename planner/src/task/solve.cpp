@@ -76,9 +76,11 @@ class Pipeline {
     if (options_.implied_heuristic && search_.heuristic == HeuristicKind::LmCut &&
         unsupported_configuration(*result.task, replaced).empty()) {
       search_ = replaced;
-      result.configuration_note =
-          std::string("hmax instead of lmcut, which does not support ") +
-          (result.task->has_conditional_effects() ? "conditional effects" : "derived predicates");
+      const GroundTask& task = *result.task;
+      const char* what = !task.has_axioms()               ? "conditional effects"
+                         : task.has_conditional_effects() ? "conditional effects and derived predicates"
+                                                          : "derived predicates";
+      result.configuration_note = std::string("hmax instead of lmcut, which does not support ") + what;
       return;
     }
     grammar::SourceLocation location;

@@ -1,7 +1,8 @@
 // The derived-predicate domains of pddl/adl (blocks-derived: `clear` derived and `above` the
 // transitive closure of `on`; power-flow: `fed` a closure over closed switches, `safely-fed`
-// negating the stratum-0 `dangerous`): every problem solved by the default configuration and
-// others, every plan valid; optimal lengths from breadth-first search, A* blind and A* hmax,
+// negating the stratum-0 `dangerous`; irrigation: `watered` a closure read by the condition of
+// a conditional effect): every problem solved by the default configuration and others, every
+// plan valid; optimal lengths from breadth-first search, A* blind and A* hmax,
 // which agree; LM-cut and lama-first refused as unsupported unless LM-cut was only implied.
 
 #include <gtest/gtest.h>
@@ -28,6 +29,8 @@ const Problem kProblems[] = {
     {"blocks-derived", "p02", 6},
     {"power-flow", "p01", 3},
     {"power-flow", "p02", 3},
+    {"irrigation", "p01", 3},
+    {"irrigation", "p02", 4},
 };
 
 PlanningProblem load(const Problem& p) {
@@ -67,6 +70,12 @@ TEST(DerivedDomains, EveryConfigurationSolvesWithValidPlans) {
           std::tuple{SearchAlgorithm::EnforcedHillClimbing, HeuristicKind::FF, false},
           std::tuple{SearchAlgorithm::LazyGreedy, HeuristicKind::GoalCount, false}}) {
       const SolveResult result = solve_with(problem, algorithm, heuristic, preferred);
+      // Waiting too early in irrigation p02 grows f1 for good: enforced hill-climbing, which
+      // never backtracks, may walk into that dead end and give up.
+      if (algorithm == SearchAlgorithm::EnforcedHillClimbing && p.domain == "irrigation" &&
+          result.status == SearchStatus::Exhausted) {
+        continue;
+      }
       ASSERT_EQ(result.status, SearchStatus::Solved) << to_string(algorithm);
       const ValidationResult valid = validate(problem, result.plan.steps);
       EXPECT_TRUE(valid.valid) << valid.message;
