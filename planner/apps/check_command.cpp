@@ -20,7 +20,9 @@ std::string summary(const planner::PlanningProblem& loaded, bool with_problem) {
   std::ostringstream text;
   text << "ok: domain " << domain.name << " (" << domain.types.size() << " types, "
        << domain.constants.size() << " constants, " << domain.predicates.size()
-       << " predicates, " << domain.actions.size() << " actions)";
+       << " predicates, " << domain.actions.size() << " actions";
+  if (!domain.axioms.empty()) text << ", " << domain.axioms.size() << " derivation rules";
+  text << ")";
   if (with_problem) {
     const auto& problem = loaded.problem;
     std::size_t atoms = 0;

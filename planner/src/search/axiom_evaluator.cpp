@@ -53,6 +53,9 @@ AxiomEvaluator::AxiomEvaluator(const GroundTask& task) : derived_(task.derived_f
         basic_neg_.push_back(f);
       }
     }
+    const auto a = static_cast<std::uint32_t>(head_.size());
+    if (basic_neg_.size() > basic_neg_begin_.back()) with_basic_neg_.push_back(a);
+    if (count == 0) unconditional_.push_back(a);
     head_.push_back(axiom.head);
     initial_count_.push_back(count);
   }
@@ -106,14 +109,14 @@ void AxiomEvaluator::evaluate(std::uint64_t* fact_bits) const {
       queue_.push_back(static_cast<FactId>(w * 64 + std::countr_zero(word)));
     }
   }
-  for (std::uint32_t a = 0; a < head_.size(); ++a) {
-    count_[a] = initial_count_[a];
+  std::copy(initial_count_.begin(), initial_count_.end(), count_.begin());  // a memcpy
+  for (std::uint32_t a : with_basic_neg_) {
     for (std::uint32_t i = basic_neg_begin_[a]; i < basic_neg_begin_[a + 1]; ++i) {
       // A true negated basic fact: one literal more than can ever be satisfied.
       if (test_fact(fact_bits, basic_neg_[i])) count_[a] = initial_count_[a] + 1;
     }
   }
-  for (std::uint32_t a = 0; a < head_.size(); ++a) {
+  for (std::uint32_t a : unconditional_) {
     if (count_[a] == 0) fire(a, fact_bits);
   }
   drain(fact_bits);

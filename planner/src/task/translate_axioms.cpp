@@ -28,7 +28,7 @@ void translate_axiom(const ast::Axiom& axiom, Context& context) {
   if (it == context.predicate_ids.end()) {
     fail(axiom.location, "undefined predicate '" + axiom.predicate + "' in (:derived ...)");
   }
-  LiftedPredicate& predicate = task.predicates[it->second];
+  const LiftedPredicate& predicate = task.predicates[it->second];
   if (predicate.arity != axiom.parameters.size()) {
     fail(axiom.location, "derived predicate '" + axiom.predicate + "' takes " +
                              std::to_string(predicate.arity) + " arguments, the rule gives " +

@@ -44,6 +44,8 @@ class AxiomEvaluator {
   // negative basic body facts of axiom a: basic_neg_[basic_neg_begin_[a] .. [a + 1])
   std::vector<std::uint32_t> basic_neg_begin_;
   std::vector<FactId> basic_neg_;
+  std::vector<std::uint32_t> with_basic_neg_;  // the axioms that have negated basic facts
+  std::vector<std::uint32_t> unconditional_;   // those with no counted literal (may fire at once)
   // by fact: the axioms with it in their positive body, and those with (not fact) in it
   std::vector<std::uint32_t> pos_begin_, pos_axioms_;
   std::vector<std::uint32_t> nbf_begin_, nbf_axioms_;
