@@ -201,8 +201,12 @@ class Reporter {
       std::cerr << "parsed in " << so_far.parse_seconds << " s\n";
     } else if (phase == planner::SolvePhase::Ground) {
       const auto& grounding = so_far.grounding_statistics;
-      std::cerr << "grounded: " << so_far.facts << " facts, " << so_far.operators << " operators, "
-                << so_far.mutex_groups << " mutex groups in "
+      std::cerr << "grounded: " << so_far.facts << " facts, " << so_far.operators << " operators, ";
+      if (so_far.task && so_far.task->has_axioms()) {
+        std::cerr << so_far.task->derived_facts.size() << " derived facts, "
+                  << so_far.task->axioms.size() << " axioms, ";
+      }
+      std::cerr << so_far.mutex_groups << " mutex groups in "
                 << grounding.translate_seconds + grounding.ground_seconds << " s\n";
     }
   }
