@@ -19,8 +19,8 @@ std::string summary(const planner::PlanningProblem& loaded, bool with_problem) {
   const auto& domain = loaded.domain;
   std::ostringstream text;
   text << "ok: domain " << domain.name << " (" << domain.types.size() << " types, "
-       << domain.constants.size() << " constants, " << domain.predicates.size()
-       << " predicates, " << domain.actions.size() << " actions";
+       << domain.constants.size() << " constants, " << domain.predicates.size() << " predicates, "
+       << domain.actions.size() << " actions";
   if (!domain.axioms.empty()) text << ", " << domain.axioms.size() << " derivation rules";
   text << ")";
   if (with_problem) {

@@ -21,7 +21,8 @@ constexpr ExitCodeMeaning kExitCodeMeanings[] = {
     {kCriticalError, "critical error: internal error, or output that could not be written"},
     {kInputError, "input error: syntax, semantic, unreadable file or input over a limit"},
     {kSearchCriticalError, "internal error during the search"},
-    {kUnsupported, "construct not supported by the planner (e.g. durative actions, numeric conditions)"},
+    {kUnsupported,
+     "construct not supported by the planner (e.g. durative actions, numeric conditions)"},
 };
 
 constexpr InputErrorExit kInputErrorExits[] = {

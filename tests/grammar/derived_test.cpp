@@ -62,8 +62,9 @@ TEST(Derived, WithoutTheRequirementItIsAWarningAtTheRule) {
 
 TEST(Derived, ADerivedPredicateInTheInitIsALocatedError) {
   const ast::Domain domain = parse_domain(kDomain, "towers.pddl").domain;
-  const char* problem = "(define (problem t1) (:domain towers)\n  (:objects a b - block)\n"
-                        "  (:init (on a b)\n         (above a b))\n  (:goal (clear a)))";
+  const char* problem =
+      "(define (problem t1) (:domain towers)\n  (:objects a b - block)\n"
+      "  (:init (on a b)\n         (above a b))\n  (:goal (clear a)))";
   try {
     parse_problem(problem, "t1.pddl", domain);
     FAIL() << "no error";

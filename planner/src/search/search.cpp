@@ -182,9 +182,10 @@ std::string unsupported_configuration(const GroundTask& task, const SearchOption
   const bool heuristic_used = options.algorithm != SearchAlgorithm::BreadthFirst &&
                               options.algorithm != SearchAlgorithm::LamaFirst;
   if (!task.has_conditional_effects() && !task.has_axioms()) return {};
-  const std::string feature = !task.has_axioms()             ? "conditional effects"
-                              : task.has_conditional_effects() ? "conditional effects and derived predicates"
-                                                               : "derived predicates";
+  const std::string feature = !task.has_axioms() ? "conditional effects"
+                              : task.has_conditional_effects()
+                                  ? "conditional effects and derived predicates"
+                                  : "derived predicates";
   if (options.algorithm == SearchAlgorithm::LamaFirst) {
     return "lama-first (its landmarks) with " + feature + "; use lazy-gbf with ff";
   }

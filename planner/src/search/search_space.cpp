@@ -10,9 +10,7 @@ void throw_g_overflow() {
 }
 
 SearchSpace::SearchSpace(const GroundTask& task)
-    : packer_(task),
-      registry_(packer_),
-      stride_(std::max<std::size_t>(packer_.fact_words(), 1)) {
+    : packer_(task), registry_(packer_), stride_(std::max<std::size_t>(packer_.fact_words(), 1)) {
   if (!task.has_axioms()) return;
   derived_mask_.assign(stride_, 0);
   for (FactId f : task.derived_facts) set_fact(derived_mask_.data(), f);

@@ -8,8 +8,8 @@
 //
 // update_parent() records a cheaper path without moving the node (greedy searches keep its
 // place in the open list). On a task with axioms, the registry keeps the basic facts only and
-// unpack() evaluates the derived ones again. The space also builds an expansion's successors as one batch
-// (stage_successors), so that their hash-table lookups in the registry overlap.
+// unpack() evaluates the derived ones again. The space also builds an expansion's successors
+// as one batch (stage_successors), so that their hash-table lookups in the registry overlap.
 
 #include <cstdint>
 #include <limits>
@@ -66,13 +66,15 @@ class SearchSpace {
   // Registers a state; returns its id and true when it is new (its node is then New). On a
   // task with axioms only the basic facts are registered (derived ones follow from them).
   std::pair<StateId, bool> insert(StateView state) {
-    if (!derived_mask_.empty()) [[unlikely]] return insert_bits(basic_facts(state.bits()).bits());
+    if (!derived_mask_.empty()) [[unlikely]]
+      return insert_bits(basic_facts(state.bits()).bits());
     return insert_bits(state.bits());
   }
   // The state's facts, derived ones evaluated again (they are not stored).
   void unpack(StateId id, FactState& out) const {
     registry_.unpack(id, out.bits());
-    if (axioms_) [[unlikely]] axioms_->evaluate(out.bits());
+    if (axioms_) [[unlikely]]
+      axioms_->evaluate(out.bits());
   }
 
   // The successors of `state` by each of `ops`, built and staged as one batch; then
@@ -127,8 +129,8 @@ class SearchSpace {
   void stage_with_axioms(const FactState& state, const std::vector<OperatorId>& ops,
                          const OperatorEffects& effects);
 
-  std::vector<std::uint64_t> derived_mask_;     // per word; empty without axioms
-  std::vector<std::uint64_t> basic_;             // scratch of basic_facts
+  std::vector<std::uint64_t> derived_mask_;       // per word; empty without axioms
+  std::vector<std::uint64_t> basic_;              // scratch of basic_facts
   std::unique_ptr<const AxiomEvaluator> axioms_;  // null without axioms
   StatePacker packer_;
   StateRegistry registry_;

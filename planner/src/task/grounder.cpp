@@ -497,7 +497,8 @@ void Grounder::compile() {
   const auto num_schemas = static_cast<std::uint32_t>(task_.schemas.size());
   const auto total = num_schemas + static_cast<std::uint32_t>(axiom_schemas_.size());
   for (std::uint32_t s = 0; s < total; ++s) {
-    const LiftedSchema& schema = s < num_schemas ? task_.schemas[s] : axiom_schemas_[s - num_schemas];
+    const LiftedSchema& schema =
+        s < num_schemas ? task_.schemas[s] : axiom_schemas_[s - num_schemas];
     CompiledSchema compiled = compile_conditions(schema, in_init_predicate);
     if (schema.parameters.empty()) {
       shared_join_order(compiled);
@@ -641,8 +642,9 @@ void Grounder::simplify_axioms(GroundTask& result, const Numbering& numbering) {
   }
   result.axioms.resize(kept);
   // Instances come in the order reachability found them; the task lists axioms by stratum.
-  std::stable_sort(result.axioms.begin(), result.axioms.end(),
-                   [](const GroundAxiom& a, const GroundAxiom& b) { return a.stratum < b.stratum; });
+  std::stable_sort(
+      result.axioms.begin(), result.axioms.end(),
+      [](const GroundAxiom& a, const GroundAxiom& b) { return a.stratum < b.stratum; });
 }
 
 // Pass 1 for conditional effects: each binding whose static literals hold and whose positive
@@ -708,7 +710,8 @@ Grounder::Numbering Grounder::number_facts(GroundTask& result, const std::vector
     const auto arguments = atoms_.arguments(id);
     GroundAtom atom{atoms_.predicate(id), {arguments.begin(), arguments.end()}};
     result.fact_names.push_back(atom_name(task_, atom));
-    if (task_.predicates[atom.predicate].derived) result.derived_facts.push_back(numbering.fact_of[id]);
+    if (task_.predicates[atom.predicate].derived)
+      result.derived_facts.push_back(numbering.fact_of[id]);
     result.fact_atoms.push_back(std::move(atom));
     if (initially_true[id]) result.initial_state.push_back(numbering.fact_of[id]);
   }

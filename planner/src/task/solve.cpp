@@ -77,10 +77,12 @@ class Pipeline {
         unsupported_configuration(*result.task, replaced).empty()) {
       search_ = replaced;
       const GroundTask& task = *result.task;
-      const char* what = !task.has_axioms()               ? "conditional effects"
-                         : task.has_conditional_effects() ? "conditional effects and derived predicates"
-                                                          : "derived predicates";
-      result.configuration_note = std::string("hmax instead of lmcut, which does not support ") + what;
+      const char* what = !task.has_axioms() ? "conditional effects"
+                         : task.has_conditional_effects()
+                             ? "conditional effects and derived predicates"
+                             : "derived predicates";
+      result.configuration_note =
+          std::string("hmax instead of lmcut, which does not support ") + what;
       return;
     }
     grammar::SourceLocation location;

@@ -108,10 +108,9 @@ std::vector<std::vector<char>> reachability(std::size_t n, const std::vector<Dep
       names += (names.empty() ? "'" : ", '") + task.predicates[r].name + "'";
     }
   }
-  fail(*negative.location, "derived predicates " + names +
-                               " depend on each other through a negation (not (" +
-                               task.predicates[negative.from].name +
-                               " ...)): the axioms cannot be stratified");
+  fail(*negative.location,
+       "derived predicates " + names + " depend on each other through a negation (not (" +
+           task.predicates[negative.from].name + " ...)): the axioms cannot be stratified");
 }
 
 void stratify(LiftedTask& task) {
@@ -133,8 +132,9 @@ void stratify(LiftedTask& task) {
     }
   }
   for (auto& axiom : task.axioms) axiom.stratum = task.predicates[axiom.predicate].stratum;
-  std::stable_sort(task.axioms.begin(), task.axioms.end(),
-                   [](const LiftedAxiom& a, const LiftedAxiom& b) { return a.stratum < b.stratum; });
+  std::stable_sort(
+      task.axioms.begin(), task.axioms.end(),
+      [](const LiftedAxiom& a, const LiftedAxiom& b) { return a.stratum < b.stratum; });
 }
 
 }  // namespace
@@ -146,7 +146,8 @@ void translate_axioms(const ast::Domain& domain, Context& context) {
     if (it == context.predicate_ids.end()) continue;  // translate_axiom reports it
     auto& predicate = context.task.predicates[it->second];
     if (predicate.fluent && !predicate.derived) {
-      fail(axiom.location, "derived predicate '" + axiom.predicate + "' cannot appear in an effect");
+      fail(axiom.location,
+           "derived predicate '" + axiom.predicate + "' cannot appear in an effect");
     }
     predicate.fluent = predicate.derived = true;
   }

@@ -25,12 +25,8 @@ struct Problem {
 };
 
 const Problem kProblems[] = {
-    {"blocks-derived", "p01", 6},
-    {"blocks-derived", "p02", 6},
-    {"power-flow", "p01", 3},
-    {"power-flow", "p02", 3},
-    {"irrigation", "p01", 3},
-    {"irrigation", "p02", 4},
+    {"blocks-derived", "p01", 6}, {"blocks-derived", "p02", 6}, {"power-flow", "p01", 3},
+    {"power-flow", "p02", 3},     {"irrigation", "p01", 3},     {"irrigation", "p02", 4},
 };
 
 PlanningProblem load(const Problem& p) {
@@ -88,9 +84,10 @@ TEST(DerivedDomains, OptimalSearchesAgreeOnTheKnownLengths) {
   for (const Problem& p : kProblems) {
     SCOPED_TRACE(p.domain + " " + p.problem);
     const PlanningProblem problem = load(p);
-    for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::BreadthFirst, HeuristicKind::Blind},
-                                        std::pair{SearchAlgorithm::AStar, HeuristicKind::Blind},
-                                        std::pair{SearchAlgorithm::AStar, HeuristicKind::HMax}}) {
+    for (auto [algorithm, heuristic] :
+         {std::pair{SearchAlgorithm::BreadthFirst, HeuristicKind::Blind},
+          std::pair{SearchAlgorithm::AStar, HeuristicKind::Blind},
+          std::pair{SearchAlgorithm::AStar, HeuristicKind::HMax}}) {
       const SolveResult result = solve_with(problem, algorithm, heuristic, false);
       ASSERT_EQ(result.status, SearchStatus::Solved);
       EXPECT_EQ(result.plan.steps.size(), p.optimal_length) << to_string(algorithm);
@@ -116,8 +113,8 @@ TEST(DerivedDomains, APlanViolatingADerivedPreconditionIsRejected) {
   result = validate(power, {PlanStep{"close", {"w5"}}});
   EXPECT_FALSE(result.valid);
   EXPECT_NE(result.message.find("(not (dangerous)) is false"), std::string::npos) << result.message;
-  result = validate(power, {PlanStep{"open", {"w2"}}, PlanStep{"close", {"w5"}},
-                            PlanStep{"close", {"w4"}}});
+  result = validate(
+      power, {PlanStep{"open", {"w2"}}, PlanStep{"close", {"w5"}}, PlanStep{"close", {"w4"}}});
   EXPECT_TRUE(result.valid) << result.message;
 }
 

@@ -139,13 +139,14 @@ TEST(AxiomEvaluator, SuccessorsCarryDerivedFactsTheRegistryDoesNotStore) {
 
 TEST(AxiomEvaluator, SearchesReadDerivedPreconditionsAndGoals) {
   const GroundTask task = token_task();
-  for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::BreadthFirst, HeuristicKind::Blind},
-                                      std::pair{SearchAlgorithm::AStar, HeuristicKind::HMax},
-                                      std::pair{SearchAlgorithm::AStar, HeuristicKind::Blind},
-                                      std::pair{SearchAlgorithm::EagerGreedy, HeuristicKind::HAdd},
-                                      std::pair{SearchAlgorithm::LazyGreedy, HeuristicKind::FF},
-                                      std::pair{SearchAlgorithm::EnforcedHillClimbing, HeuristicKind::FF},
-                                      std::pair{SearchAlgorithm::LazyGreedy, HeuristicKind::GoalCount}}) {
+  for (auto [algorithm, heuristic] :
+       {std::pair{SearchAlgorithm::BreadthFirst, HeuristicKind::Blind},
+        std::pair{SearchAlgorithm::AStar, HeuristicKind::HMax},
+        std::pair{SearchAlgorithm::AStar, HeuristicKind::Blind},
+        std::pair{SearchAlgorithm::EagerGreedy, HeuristicKind::HAdd},
+        std::pair{SearchAlgorithm::LazyGreedy, HeuristicKind::FF},
+        std::pair{SearchAlgorithm::EnforcedHillClimbing, HeuristicKind::FF},
+        std::pair{SearchAlgorithm::LazyGreedy, HeuristicKind::GoalCount}}) {
     SCOPED_TRACE(to_string(algorithm));
     SearchOptions options;
     options.algorithm = algorithm;

@@ -172,20 +172,23 @@ TEST_F(Cli, DerivedPredicatesSolveAndACycleThroughNegationIsAnInputError) {
   const auto problem = write("problem.pddl",
                              "(define (problem p) (:domain d) (:objects o)\n"
                              "  (:init (q o)) (:goal (r o)))\n");
-  const std::string head = "(define (domain d)\n  (:requirements :adl :derived-predicates)\n"
-                           "  (:predicates (p ?x) (q ?x) (r ?x) (done ?x))\n"
-                           "  (:action a :parameters (?x) :precondition (q ?x) :effect (done ?x))\n";
-  const auto good = write("good.pddl", head + "  (:derived (p ?x) (and (q ?x) (not (done ?x))))\n"
-                                              "  (:derived (r ?x) (and (q ?x) (not (p ?x)))))\n");
+  const std::string head =
+      "(define (domain d)\n  (:requirements :adl :derived-predicates)\n"
+      "  (:predicates (p ?x) (q ?x) (r ?x) (done ?x))\n"
+      "  (:action a :parameters (?x) :precondition (q ?x) :effect (done ?x))\n";
+  const auto good = write("good.pddl", head +
+                                           "  (:derived (p ?x) (and (q ?x) (not (done ?x))))\n"
+                                           "  (:derived (r ?x) (and (q ?x) (not (p ?x)))))\n");
   Outcome run = planner("solve " + good.string() + " " + problem.string() + " --plan-file plan");
   EXPECT_EQ(run.code, 0) << run.err;
   run = planner("validate " + good.string() + " " + problem.string() + " plan");
   EXPECT_EQ(run.code, 0) << run.out << run.err;
   // p needs (not r), r needs (not p): no stratification; exit 31 from check and from solve.
-  const auto cyclic = write("cyclic.pddl", head + "  (:derived (p ?x) (and (q ?x) (not (r ?x))))\n"
-                                                  "  (:derived (r ?x) (and (q ?x) (not (p ?x)))))\n");
-  for (const std::string& command : {"check " + cyclic.string(),
-                                    "solve " + cyclic.string() + " " + problem.string()}) {
+  const auto cyclic = write("cyclic.pddl", head +
+                                               "  (:derived (p ?x) (and (q ?x) (not (r ?x))))\n"
+                                               "  (:derived (r ?x) (and (q ?x) (not (p ?x)))))\n");
+  for (const std::string& command :
+       {"check " + cyclic.string(), "solve " + cyclic.string() + " " + problem.string()}) {
     run = planner(command);
     EXPECT_EQ(run.code, 31) << run.err;
     EXPECT_NE(run.err.find(cyclic.string() + ":5:3:"), std::string::npos) << run.err;

@@ -69,10 +69,9 @@ TEST(DerivedTranslation, StrataFollowNegationAndAxiomsAreSortedByThem) {
   EXPECT_EQ(stratum(task, "reach"), 0u);
   EXPECT_EQ(stratum(task, "alone"), 1u);  // (not (reach ?x))
   EXPECT_EQ(stratum(task, "ok"), 2u);     // (not (alone ?x))
-  EXPECT_TRUE(std::is_sorted(task.axioms.begin(), task.axioms.end(),
-                             [](const LiftedAxiom& a, const LiftedAxiom& b) {
-                               return a.stratum < b.stratum;
-                             }));
+  EXPECT_TRUE(std::is_sorted(
+      task.axioms.begin(), task.axioms.end(),
+      [](const LiftedAxiom& a, const LiftedAxiom& b) { return a.stratum < b.stratum; }));
 }
 
 TEST(DerivedTranslation, ACycleThroughNegationIsASemanticErrorNamingThePredicates) {
@@ -103,9 +102,9 @@ TEST(DerivedTranslation, ACycleThroughNegationIsASemanticErrorNamingThePredicate
 }
 
 TEST(DerivedTranslation, PositiveCyclesAreOneStratum) {
-  const LiftedTask task = translated(domain_with(
-      "  (:derived (reach ?x) (or (start ?x) (bad ?x)))\n"
-      "  (:derived (bad ?x) (and (reach ?x) (cut ?x)))\n"));
+  const LiftedTask task =
+      translated(domain_with("  (:derived (reach ?x) (or (start ?x) (bad ?x)))\n"
+                             "  (:derived (bad ?x) (and (reach ?x) (cut ?x)))\n"));
   EXPECT_EQ(stratum(task, "reach"), stratum(task, "bad"));
 }
 
@@ -129,12 +128,12 @@ TEST(DerivedGrounding, GroundAxiomsDefineFactsOutsideTheStoredState) {
     EXPECT_FALSE(std::binary_search(task.derived_facts.begin(), task.derived_facts.end(), f));
   }
   for (const auto& axiom : task.axioms) {
-    EXPECT_TRUE(std::binary_search(task.derived_facts.begin(), task.derived_facts.end(), axiom.head));
+    EXPECT_TRUE(
+        std::binary_search(task.derived_facts.begin(), task.derived_facts.end(), axiom.head));
   }
-  EXPECT_TRUE(std::is_sorted(task.axioms.begin(), task.axioms.end(),
-                             [](const GroundAxiom& a, const GroundAxiom& b) {
-                               return a.stratum < b.stratum;
-                             }));
+  EXPECT_TRUE(std::is_sorted(
+      task.axioms.begin(), task.axioms.end(),
+      [](const GroundAxiom& a, const GroundAxiom& b) { return a.stratum < b.stratum; }));
 }
 
 TEST(DerivedGrounding, SolvesAndTheValidatorDerivesOnEveryState) {

@@ -179,8 +179,8 @@ struct Domain {
   SourceLocation location;
   bool operator==(const Domain& o) const {
     return name == o.name && requirements == o.requirements && types == o.types &&
-           constants == o.constants && predicates == o.predicates &&
-           functions == o.functions && actions == o.actions && axioms == o.axioms;
+           constants == o.constants && predicates == o.predicates && functions == o.functions &&
+           actions == o.actions && axioms == o.axioms;
   }
 };
 

@@ -94,7 +94,7 @@ class OperatorEffects {
   // Conditional effects and/or axioms: out of line, so the STRIPS path stays as it was.
   void apply_general(OperatorId op, std::uint64_t* fact_bits) const;
 
-  bool plain_strips_ = true;  // no conditional effects and no axioms
+  bool plain_strips_ = true;                      // no conditional effects and no axioms
   std::shared_ptr<const AxiomEvaluator> axioms_;  // null without axioms
   std::vector<std::uint32_t> del_begin_, add_begin_, pre_begin_, neg_begin_;
   std::vector<FactId> del_, add_, pre_, neg_;
