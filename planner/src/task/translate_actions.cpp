@@ -1,6 +1,7 @@
 // Action schemas: typed parameters (with their candidate objects), precondition, effects. A
 // precondition is normalised to DNF and each disjunct becomes a schema of its own, with the
-// existential variables it uses as extra parameters after the action's.
+// existential variables it uses as extra parameters after the action's. One whose DNF would
+// exceed kMaxDisjuncts is first made linear with derived predicates (translate_axiomatise.cpp).
 
 #include <unordered_set>
 
@@ -52,7 +53,13 @@ void translate_actions(const ast::Domain& domain, Context& context) {
     std::vector<LiftedParameter> existentials;
     context.variables = &existentials;
     context.variable_base = static_cast<std::uint32_t>(head.arity);
-    Dnf precondition = normalise(action.precondition, false, context);
+    Dnf precondition;
+    try {
+      precondition = normalise(action.precondition, false, context);
+    } catch (const DisjunctionTooLarge&) {
+      existentials.clear();  // exponential as DNF: linear with derived predicates
+      precondition = normalise(axiomatise_precondition(action, context), false, context);
+    }
     context.variables = nullptr;
     for (auto& conjunct : precondition) {
       LiftedSchema schema = head;

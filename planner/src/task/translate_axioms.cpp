@@ -152,6 +152,7 @@ void translate_axioms(const ast::Domain& domain, Context& context) {
     predicate.fluent = predicate.derived = true;
   }
   for (const auto& axiom : domain.axioms) translate_axiom(axiom, context);
+  for (const auto& axiom : context.generated_axioms) translate_axiom(axiom, context);
   stratify(context.task);
 }
 

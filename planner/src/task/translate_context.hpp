@@ -29,6 +29,9 @@ struct Context {
   // variable_base + position. Null (goals): existentials are expanded over their objects.
   std::vector<LiftedParameter>* variables = nullptr;
   std::uint32_t variable_base = 0;
+  // Rules for the derived predicates made by axiomatise_precondition, translated with the
+  // domain's own.
+  std::vector<ast::Axiom> generated_axioms;
 };
 
 // A condition in disjunctive normal form: true is one empty conjunction, false none.
@@ -36,6 +39,12 @@ using Dnf = std::vector<LiftedCondition>;
 // At most this many disjuncts (operators of one action, effects of one `when`) are made by
 // splitting a disjunction; a larger one is refused as "disjunction too large".
 inline constexpr std::size_t kMaxDisjuncts = 64;
+
+// The Unsupported error of a DNF over kMaxDisjuncts; its own type, so that a precondition
+// can be made linear with derived predicates instead (translate_axiomatise.cpp).
+struct DisjunctionTooLarge : grammar::ParseError {
+  explicit DisjunctionTooLarge(const grammar::SourceLocation& location);
+};
 
 // Throws a ParseError with one Semantic error at `location`.
 [[noreturn]] void fail(const grammar::SourceLocation& location, const std::string& message);
@@ -95,6 +104,12 @@ void translate_effects(const ast::Effect& effect, Context& context, LiftedSchema
 
 // translate_actions.cpp
 void translate_actions(const ast::Domain& domain, Context& context);
+
+// translate_axiomatise.cpp: the precondition of `action` with each disjunctive top-level
+// conjunct replaced by an atom of a new derived predicate over its free variables, and each
+// universal one, (forall (?y) phi), by (not (p ..)) with p defined by (exists (?y) (not phi));
+// the rules go to context.generated_axioms. Its DNF is then a single conjunction.
+ast::Condition axiomatise_precondition(const ast::Action& action, Context& context);
 
 // translate_axioms.cpp: `(:derived ...)` rules as LiftedAxioms, stratified (after the actions,
 // which mark the predicates their effects change).

@@ -16,10 +16,7 @@ using Kind = ast::Condition::Kind;
 Dnf true_dnf() { return Dnf(1); }
 
 Dnf disjoin(Dnf a, Dnf b, const grammar::SourceLocation& location) {
-  if (a.size() + b.size() > kMaxDisjuncts) {
-    unsupported(location, "disjunction too large (more than " + std::to_string(kMaxDisjuncts) +
-                              " disjuncts after normalisation)");
-  }
+  if (a.size() + b.size() > kMaxDisjuncts) throw DisjunctionTooLarge(location);
   for (auto& conjunct : b) a.push_back(std::move(conjunct));
   return a;
 }
@@ -97,11 +94,13 @@ Dnf junction(const std::vector<ast::Condition>& children, bool negated, bool con
 
 }  // namespace
 
+DisjunctionTooLarge::DisjunctionTooLarge(const grammar::SourceLocation& location)
+    : grammar::ParseError(grammar::DiagnosticKind::Unsupported, location,
+                          "not supported: disjunction too large (more than " +
+                              std::to_string(kMaxDisjuncts) + " disjuncts after normalisation)") {}
+
 Dnf conjoin(const Dnf& a, const Dnf& b, const grammar::SourceLocation& location) {
-  if (a.size() * b.size() > kMaxDisjuncts) {
-    unsupported(location, "disjunction too large (more than " + std::to_string(kMaxDisjuncts) +
-                              " disjuncts after normalisation)");
-  }
+  if (a.size() * b.size() > kMaxDisjuncts) throw DisjunctionTooLarge(location);
   Dnf result;
   for (const auto& x : a) {
     for (const auto& y : b) {

@@ -79,7 +79,14 @@ std::string unmet_precondition(const LiftedTask& task, const std::string& name,
     ++count;
     only = &schema;
   }
-  if (count == 1 && only->parameters.size() == only->arity) {
+  // Atoms of derived predicates made from the precondition (`__pre-`) are not in the state.
+  auto generated = [&](const std::vector<LiftedAtom>& atoms) {
+    return std::any_of(atoms.begin(), atoms.end(), [&](const LiftedAtom& atom) {
+      return task.predicates[atom.predicate].name.rfind("__pre-", 0) == 0;
+    });
+  };
+  if (count == 1 && only->parameters.size() == only->arity &&
+      !generated(only->precondition.positive) && !generated(only->precondition.negative)) {
     const std::string unmet = first_false(task, only->precondition, arguments, state);
     if (!unmet.empty()) return "precondition " + unmet + " is false";
   }

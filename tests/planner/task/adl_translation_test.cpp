@@ -183,23 +183,35 @@ TEST(AdlGrounding, ExistentialsOverStaticFactsGroundEachActionOnce) {
   EXPECT_EQ(task.operators[0].name, "look c");
 }
 
-TEST(AdlTranslation, TooLargeDisjunctionsAreRefusedAtTheirLocation) {
+// A precondition whose DNF has 2^9 disjuncts: made linear with a derived predicate (the
+// universal becomes the negation of an existential rule), solved, and the plan valid.
+TEST(AdlTranslation, TooLargePreconditionsBecomeDerivedPredicates) {
   std::string objects;
   for (int i = 0; i < 7; ++i) objects += " r" + std::to_string(i + 3);
   const std::string problem_text = std::string(kProblem).replace(
       std::string(kProblem).find("r1 r2 - room"), 12, "r1 r2" + objects + " - room");
-  const std::string wide = std::string(kDomain).replace(
+  std::string wide = std::string(kDomain).replace(
       std::string(kDomain).find("(imply (clean ?r) (open ?r))"), 28,
-      "(forall (?s - room) (or (open ?s) (clean ?s)))");
-  try {
-    const PlanningProblem problem = load_strings(wide, problem_text);
-    translate(problem.domain, problem.problem);
-    FAIL() << "no error";
-  } catch (const grammar::ParseError& error) {
-    EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Unsupported);
-    EXPECT_EQ(error.first().message.rfind("not supported: disjunction too large", 0), 0u);
-    EXPECT_EQ(error.first().location.line, 19u);
-  }
+      "(forall (?s - room) (or (open ?s) (clean ?s) (= ?s hall)))");
+  // The goal needs light (lit r1): every room open or clean first.
+  const std::string lit_goal = std::string(problem_text).replace(
+      problem_text.find("(:goal (and (robot r1)"), 22, "(:goal (and (lit r1) (robot r1)");
+  const PlanningProblem problem = load_strings(wide, lit_goal);
+  const LiftedTask task = translate(problem.domain, problem.problem);
+  ASSERT_EQ(task.axioms.size(), 1u);
+  EXPECT_EQ(task.axioms[0].parameters.size(), 1u);  // ?s of the existential
+  EXPECT_EQ(task.predicates[task.axioms[0].predicate].name.rfind("__pre-", 0), 0u);
+  // r2 .. r9 are neither open nor clean: light's precondition is false.
+  EXPECT_FALSE(validate(problem, {PlanStep{"light", {"r1"}}}).valid);
+  // With every room open, the light action is applicable.
+  std::string open_rooms = "(open r1) (open r2)";
+  for (int i = 0; i < 7; ++i) open_rooms += " (open r" + std::to_string(i + 3) + ")";
+  const std::string all_open =
+      std::string(lit_goal).replace(lit_goal.find("(open r1)"), 9, open_rooms);
+  const PlanningProblem open = load_strings(wide, all_open);
+  const SolveResult solved = solve(open);
+  ASSERT_EQ(solved.status, SearchStatus::Solved);
+  EXPECT_TRUE(validate(open, solved.plan.steps).valid);
 }
 
 TEST(AdlTranslation, DisjunctiveGoalsBecomeGoalSchemasLeftOutOfPlans) {

@@ -76,7 +76,7 @@ TEST(DiagnosticKinds, LoadErrorsAndTranslationErrorsRenderWithTheSourceLine) {
   const std::string domain =
       "(define (domain d)\n  (:requirements :adl)\n"
       "  (:constants c1 c2 c3 c4 c5 c6 c7) (:predicates (p ?x) (q ?x))\n"
-      "  (:action a :parameters (?x)\n    :precondition (forall (?y) (or (p ?y) (q ?y))) :effect (p ?x)))\n";
+      "  (:action a :parameters (?x)\n    :effect (when (forall (?y) (or (p ?y) (q ?y))) (p ?x))))\n";
   const PlanningProblem loaded = load_strings(domain, kProblem, {}, "d.pddl", "p.pddl");
   try {
     translate(loaded.domain, loaded.problem);
@@ -84,7 +84,8 @@ TEST(DiagnosticKinds, LoadErrorsAndTranslationErrorsRenderWithTheSourceLine) {
   } catch (const grammar::ParseError& error) {
     const std::string text = loaded.sources.render(error.diagnostics());
     EXPECT_EQ(text.rfind("d.pddl:5:", 0), 0u) << text;
-    EXPECT_NE(text.find("    :precondition (forall (?y) (or (p ?y) (q ?y)))"), std::string::npos) << text;
+    EXPECT_NE(text.find("    :effect (when (forall (?y) (or (p ?y) (q ?y))) (p ?x))"), std::string::npos)
+        << text;
     EXPECT_NE(text.find("^"), std::string::npos) << text;
   }
   try {

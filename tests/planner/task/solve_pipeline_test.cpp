@@ -116,7 +116,7 @@ TEST(SolvePipeline, TranslationErrorsKeepTheSourceTexts) {
   const PlanningProblem problem = load_strings(
       "(define (domain d) (:requirements :adl) (:constants c1 c2 c3 c4 c5 c6 c7)\n"
       "  (:predicates (p ?x) (q ?x))\n"
-      "  (:action a :parameters (?x) :precondition (forall (?y) (or (p ?y) (q ?y))) :effect (p ?x)))",
+      "  (:action a :parameters (?x) :effect (when (forall (?y) (or (p ?y) (q ?y))) (p ?x))))",
       "(define (problem p) (:domain d) (:objects o) (:init (q o)) (:goal (p o)))", {}, "d.pddl",
       "p.pddl");
   try {

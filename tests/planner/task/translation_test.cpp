@@ -166,7 +166,7 @@ void expect_unsupported(const ast::Domain& domain, const ast::Problem& problem,
 
 TEST(Translation, UnsupportedConditionsAreLocated) {
   // A disjunction under a universal over 7 locations is 2^7 disjuncts: beyond kMaxDisjuncts,
-  // refused at the universal.
+  // refused at the universal in a goal.
   std::vector<std::string> locations;
   for (int i = 0; i < 7; ++i) locations.push_back("l" + std::to_string(i));
   const auto problem = robot_problem(locations, {{"l0", "l1"}}, "l0", "l1");
@@ -178,9 +178,10 @@ TEST(Translation, UnsupportedConditionsAreLocated) {
                              at(10, 9))},
                      at(10, 7));
   wide.variables = {typed("y", {"location"})};
+  // In a precondition it becomes a derived predicate (translate_axiomatise.cpp).
   domain.actions[0].precondition.children.push_back(wide);
-  expect_unsupported(domain, problem, "disjunction too large (more than 64 disjuncts after normalisation)",
-                     10, 7);
+  const LiftedTask lifted = translate(domain, problem);
+  EXPECT_FALSE(lifted.axioms.empty());
   // A goal that is too wide: 2^7 disjuncts.
   auto goal_problem = problem;
   goal_problem.goal = wide;
