@@ -10,8 +10,10 @@
 // translate_axioms.cpp), and ADL normalised at translation
 // (translate_normalise.cpp): universal conditions expanded over their objects, existential
 // ones made extra schema parameters, disjunctions split into several schemas of the same
-// name, `when` and `forall` effects kept as conditional effects. Anything else is refused by
-// translate() with a grammar::ParseError "not supported: <construct>" located at the node.
+// name (a precondition too large for that made linear with derived predicates named `__pre-`,
+// translate_axiomatise.cpp), `when` and `forall` effects kept as conditional effects.
+// Anything else is refused by translate() with a grammar::ParseError "not supported:
+// <construct>" located at the node.
 //
 //   LiftedTask task = translate(domain_ast, problem_ast);
 //   GroundingResult grounded = ground(task);        // relaxed-reachability grounding
