@@ -152,7 +152,15 @@ void translate_axioms(const ast::Domain& domain, Context& context) {
     predicate.fluent = predicate.derived = true;
   }
   for (const auto& axiom : domain.axioms) translate_axiom(axiom, context);
-  for (const auto& axiom : context.generated_axioms) translate_axiom(axiom, context);
+  translate_generated_axioms(0, context);
+}
+
+void translate_generated_axioms(std::size_t from, Context& context) {
+  for (std::size_t k = from; k < context.generated_axioms.size(); ++k) {
+    translate_axiom(context.generated_axioms[k], context);
+  }
+  // Again from the strata found so far: new rules only add constraints, and the least
+  // solution of more constraints is no smaller.
   stratify(context.task);
 }
 

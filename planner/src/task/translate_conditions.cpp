@@ -98,7 +98,20 @@ LiftedCondition compile_goal(Dnf dnf, const grammar::SourceLocation& location, C
 
 LiftedCondition translate_goal(const ast::Condition& goal, Context& context) {
   context.variables = nullptr;
-  Dnf dnf = normalise(goal, false, context);
+  Dnf dnf;
+  try {
+    dnf = normalise(goal, false, context);
+  } catch (const DisjunctionTooLarge&) {
+    // Made linear with derived predicates, as a precondition of an action without parameters.
+    ast::Action holder;
+    holder.name = "goal";
+    holder.precondition = goal;
+    holder.location = goal.location;
+    const std::size_t first = context.generated_axioms.size();
+    const ast::Condition linear = axiomatise_precondition(holder, context);
+    translate_generated_axioms(first, context);
+    dnf = normalise(linear, false, context);
+  }
   if (dnf.empty()) {
     // Never true: kept as (not (= o o)), which grounding finds unreachable.
     if (context.task.objects.empty()) unsupported(goal.location, "goal that can never hold");

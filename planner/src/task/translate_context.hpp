@@ -114,6 +114,9 @@ ast::Condition axiomatise_precondition(const ast::Action& action, Context& conte
 // translate_axioms.cpp: `(:derived ...)` rules as LiftedAxioms, stratified (after the actions,
 // which mark the predicates their effects change).
 void translate_axioms(const ast::Domain& domain, Context& context);
+// The rules context.generated_axioms[from ..], and the strata again (for a goal made linear
+// after the domain's rules were translated).
+void translate_generated_axioms(std::size_t from, Context& context);
 
 // translate_problem.cpp
 void translate_init_goal_metric(const ast::Problem& problem, Context& context);

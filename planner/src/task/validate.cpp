@@ -177,9 +177,16 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
                                    task.objects[b.index].name + "))");
     }
   }
-  // A disjunctive goal compiled into (__goal): the goal formula decides alone.
-  const bool compiled = std::any_of(task.schemas.begin(), task.schemas.end(),
-                                    [](const LiftedSchema& s) { return s.goal_schema; });
+  // A disjunctive goal compiled into (__goal), or one made linear with derived predicates
+  // (__pre-..): the goal formula decides alone.
+  auto generated = [&](const LiftedAtom& atom) {
+    return task.predicates[atom.predicate].name.rfind("__pre-", 0) == 0;
+  };
+  const bool compiled =
+      std::any_of(task.schemas.begin(), task.schemas.end(),
+                  [](const LiftedSchema& s) { return s.goal_schema; }) ||
+      std::any_of(task.goal.positive.begin(), task.goal.positive.end(), generated) ||
+      std::any_of(task.goal.negative.begin(), task.goal.negative.end(), generated);
   validation::Bindings no_bindings;
   const bool holds = evaluator.holds(problem.problem.goal, no_bindings);
   if (compiled) result.unmet_goals.clear();

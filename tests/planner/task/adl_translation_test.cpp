@@ -212,6 +212,18 @@ TEST(AdlTranslation, TooLargePreconditionsBecomeDerivedPredicates) {
   const SolveResult solved = solve(open);
   ASSERT_EQ(solved.status, SearchStatus::Solved);
   EXPECT_TRUE(validate(open, solved.plan.steps).valid);
+  // The same universal as a goal (with lit r1): a derived goal, and validate decides it by
+  // the goal formula.
+  std::string wide_goal = all_open;
+  const std::string goal_start = "(:goal (and (lit r1) (robot r1)";
+  wide_goal.replace(wide_goal.find(goal_start), goal_start.size(),
+                    "(:goal (and (lit r1) (forall (?s - room) (or (open ?s) (clean ?s))) (robot r1)");
+  const PlanningProblem goal_problem = load_strings(wide, wide_goal);
+  const SolveResult goal_solved = solve(goal_problem);
+  ASSERT_EQ(goal_solved.status, SearchStatus::Solved);
+  const ValidationResult valid = validate(goal_problem, goal_solved.plan.steps);
+  EXPECT_TRUE(valid.valid) << valid.message;
+  EXPECT_FALSE(validate(goal_problem, {}).valid);  // lit r1 is not true initially
 }
 
 TEST(AdlTranslation, DisjunctiveGoalsBecomeGoalSchemasLeftOutOfPlans) {

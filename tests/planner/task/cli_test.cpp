@@ -104,18 +104,19 @@ TEST_F(Cli, InputErrorsAreRenderedWithFastDownwardExitCodes) {
   EXPECT_NE(run.err.find(undefined.string() + ":5:"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("^"), std::string::npos) << run.err;  // the caret line
 
-  // A goal with 2^8 disjuncts (preconditions like it become derived predicates).
+  // An effect condition with 2^8 disjuncts (preconditions and goals like it become derived
+  // predicates; effect conditions do not).
   const auto adl = write("adl.pddl",
                          "(define (domain d)\n  (:requirements :adl)\n"
                          "  (:constants c1 c2 c3 c4 c5 c6 c7) (:predicates (p ?x) (q ?x))\n"
                          "  (:action a\n    :parameters (?x)\n"
-                         "    :precondition (q ?x)\n    :effect (p ?x)))\n");
+                         "    :effect (when (forall (?y) (or (p ?y) (q ?y))) (p ?x))))\n");
   const auto adl_problem = write("adl-problem.pddl",
                                  "(define (problem p) (:domain d) (:objects o)\n"
-                                 "  (:init (q o)) (:goal (forall (?y) (or (p ?y) (q ?y)))))\n");
+                                 "  (:init (q o)) (:goal (p o)))\n");
   run = planner("solve " + adl.string() + " " + adl_problem.string() + " --stats-json stats.json");
   EXPECT_EQ(run.code, 34) << run.err;
-  EXPECT_NE(run.err.find(adl_problem.string() + ":2:"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(adl.string() + ":6:"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("not supported: disjunction too large"), std::string::npos) << run.err;
   EXPECT_EQ(stats()["exit_code"], 34);
   EXPECT_EQ(stats()["error_kind"], "unsupported");

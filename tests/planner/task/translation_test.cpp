@@ -164,9 +164,9 @@ void expect_unsupported(const ast::Domain& domain, const ast::Problem& problem,
   }
 }
 
-TEST(Translation, UnsupportedConditionsAreLocated) {
+TEST(Translation, TooWideConditionsBecomeDerivedPredicates) {
   // A disjunction under a universal over 7 locations is 2^7 disjuncts: beyond kMaxDisjuncts,
-  // refused at the universal in a goal.
+  // so made linear with a derived predicate.
   std::vector<std::string> locations;
   for (int i = 0; i < 7; ++i) locations.push_back("l" + std::to_string(i));
   const auto problem = robot_problem(locations, {{"l0", "l1"}}, "l0", "l1");
@@ -182,13 +182,15 @@ TEST(Translation, UnsupportedConditionsAreLocated) {
   domain.actions[0].precondition.children.push_back(wide);
   const LiftedTask lifted = translate(domain, problem);
   EXPECT_FALSE(lifted.axioms.empty());
-  // A goal that is too wide: 2^7 disjuncts.
+  // So does a goal that is too wide (2^7 disjuncts): its universal becomes the negation of
+  // a derived atom.
   auto goal_problem = problem;
   goal_problem.goal = wide;
   goal_problem.goal.children[0].children = {c_atom("adjacent", {obj("l0"), var("y")}),
                                             c_atom("adjacent", {var("y"), obj("l0")})};
-  expect_unsupported(robot_domain(), goal_problem,
-                     "disjunction too large (more than 64 disjuncts after normalisation)", 10, 7);
+  const LiftedTask goal_task = translate(robot_domain(), goal_problem);
+  ASSERT_EQ(goal_task.goal.negative.size(), 1u);
+  EXPECT_TRUE(goal_task.predicates[goal_task.goal.negative[0].predicate].derived);
 }
 
 TEST(Translation, UnsupportedEffectsAndMetricsAreLocated) {
