@@ -66,7 +66,8 @@ class Pipeline {
   }
 
   // The search configuration cannot handle the task: an implied LM-cut becomes hmax, else an
-  // Unsupported error located at the first action with conditional effects.
+  // Unsupported error located at the first action with conditional effects (or the first
+  // axiom).
   void refuse_unsupported(const LiftedTask& lifted, const PlanningProblem& problem) {
     const std::string reason = unsupported_configuration(*result.task, search_);
     if (reason.empty()) return;
@@ -75,7 +76,13 @@ class Pipeline {
     if (options_.implied_heuristic && search_.heuristic == HeuristicKind::LmCut &&
         unsupported_configuration(*result.task, replaced).empty()) {
       search_ = replaced;
-      result.configuration_note = "hmax instead of lmcut, which does not support conditional effects";
+      const GroundTask& task = *result.task;
+      const char* what = !task.has_axioms() ? "conditional effects"
+                         : task.has_conditional_effects()
+                             ? "conditional effects and derived predicates"
+                             : "derived predicates";
+      result.configuration_note =
+          std::string("hmax instead of lmcut, which does not support ") + what;
       return;
     }
     grammar::SourceLocation location;
@@ -85,6 +92,7 @@ class Pipeline {
         break;
       }
     }
+    if (!location.known() && !lifted.axioms.empty()) location = lifted.axioms.front().location;
     throw LoadError(grammar::ParseError(grammar::DiagnosticKind::Unsupported, location,
                                         "not supported: " + reason),
                     problem.sources);

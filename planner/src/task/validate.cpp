@@ -2,11 +2,13 @@
 // step's action is bound to the step's objects, checked for arity and types, its
 // precondition evaluated on the current set of atoms (static ones included, quantifiers over
 // the typed objects), its effects (`when` and `forall` included) collected in that state,
-// then the deletes and the adds applied in that order.
+// then the deletes and the adds applied in that order. Derived atoms are evaluated on each
+// state from the domain's rules (derived_atoms.hpp) before conditions are read.
 
 #include <algorithm>
 #include <set>
 
+#include "derived_atoms.hpp"
 #include "formula_evaluator.hpp"
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
@@ -77,7 +79,14 @@ std::string unmet_precondition(const LiftedTask& task, const std::string& name,
     ++count;
     only = &schema;
   }
-  if (count == 1 && only->parameters.size() == only->arity) {
+  // Atoms of derived predicates made from the precondition (`__pre-`) are not in the state.
+  auto generated = [&](const std::vector<LiftedAtom>& atoms) {
+    return std::any_of(atoms.begin(), atoms.end(), [&](const LiftedAtom& atom) {
+      return task.predicates[atom.predicate].name.rfind("__pre-", 0) == 0;
+    });
+  };
+  if (count == 1 && only->parameters.size() == only->arity &&
+      !generated(only->precondition.positive) && !generated(only->precondition.negative)) {
     const std::string unmet = first_false(task, only->precondition, arguments, state);
     if (!unmet.empty()) return "precondition " + unmet + " is false";
   }
@@ -112,6 +121,7 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
   ValidationResult result;
   std::set<GroundAtom> state(task.init.begin(), task.init.end());
   const validation::FormulaEvaluator evaluator(task, state);
+  const validation::DerivedAtoms derived(task, problem.domain, evaluator);
   auto fail_step = [&](std::size_t index, const std::string& message) {
     result.valid = false;
     result.failed_step = index;
@@ -131,6 +141,7 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
     std::vector<ObjectId> arguments;
     const std::string wrong = bind_arguments(task, evaluator, *action, step, bindings, arguments);
     if (!wrong.empty()) return fail_step(index, wrong);
+    derived.add(state);  // conditions read derived atoms; effects never change them
     if (!evaluator.holds(action->precondition, bindings)) {
       return fail_step(index, unmet_precondition(task, action->name, arguments, state));
     }
@@ -139,10 +150,12 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
     if (schema == task.schemas.size()) return fail_step(index, "precondition is false");
     std::vector<GroundAtom> adds, deletes;
     evaluator.collect(action->effect, bindings, adds, deletes);
+    derived.remove(state);
     for (const auto& atom : deletes) state.erase(atom);
     state.insert(adds.begin(), adds.end());
     result.cost += instance_cost(task, task.schemas[schema], arguments);
   }
+  derived.add(state);
   const std::vector<ObjectId> none;
   for (const auto& atom : task.goal.positive) {
     const GroundAtom ground = instantiate(atom, none);
@@ -164,9 +177,16 @@ ValidationResult validate(const PlanningProblem& problem, const std::vector<Plan
                                    task.objects[b.index].name + "))");
     }
   }
-  // A disjunctive goal compiled into (__goal): the goal formula decides alone.
-  const bool compiled = std::any_of(task.schemas.begin(), task.schemas.end(),
-                                    [](const LiftedSchema& s) { return s.goal_schema; });
+  // A disjunctive goal compiled into (__goal), or one made linear with derived predicates
+  // (__pre-..): the goal formula decides alone.
+  auto generated = [&](const LiftedAtom& atom) {
+    return task.predicates[atom.predicate].name.rfind("__pre-", 0) == 0;
+  };
+  const bool compiled =
+      std::any_of(task.schemas.begin(), task.schemas.end(),
+                  [](const LiftedSchema& s) { return s.goal_schema; }) ||
+      std::any_of(task.goal.positive.begin(), task.goal.positive.end(), generated) ||
+      std::any_of(task.goal.negative.begin(), task.goal.negative.end(), generated);
   validation::Bindings no_bindings;
   const bool holds = evaluator.holds(problem.problem.goal, no_bindings);
   if (compiled) result.unmet_goals.clear();

@@ -104,11 +104,13 @@ TEST_F(Cli, InputErrorsAreRenderedWithFastDownwardExitCodes) {
   EXPECT_NE(run.err.find(undefined.string() + ":5:"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("^"), std::string::npos) << run.err;  // the caret line
 
+  // An effect condition with 2^8 disjuncts (preconditions and goals like it become derived
+  // predicates; effect conditions do not).
   const auto adl = write("adl.pddl",
                          "(define (domain d)\n  (:requirements :adl)\n"
                          "  (:constants c1 c2 c3 c4 c5 c6 c7) (:predicates (p ?x) (q ?x))\n"
                          "  (:action a\n    :parameters (?x)\n"
-                         "    :precondition (forall (?y) (or (p ?y) (q ?y)))\n    :effect (p ?x)))\n");
+                         "    :effect (when (forall (?y) (or (p ?y) (q ?y))) (p ?x))))\n");
   const auto adl_problem = write("adl-problem.pddl",
                                  "(define (problem p) (:domain d) (:objects o)\n"
                                  "  (:init (q o)) (:goal (p o)))\n");
@@ -139,13 +141,12 @@ TEST_F(Cli, InputErrorsAreRenderedWithFastDownwardExitCodes) {
 }
 
 TEST_F(Cli, ConstructsWithoutAGrammarRuleAreUnsupportedNotSyntaxErrors) {
-  // Derived predicates, durative actions and numeric comparisons are valid PDDL the grammar
-  // has no rule for: exit 34 ("not supported"), not 31, from check and from solve.
+  // Durative actions and numeric comparisons are valid PDDL the grammar has no rule for:
+  // exit 34 ("not supported"), not 31, from check and from solve.
   const auto problem = write("problem.pddl",
                              "(define (problem p) (:domain d) (:objects o)\n"
                              "  (:init (q o)) (:goal (p o)))\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"(:derived (p ?x) (q ?x))", "not supported: derived predicates (:derived)"},
       {"(:durative-action a :parameters (?x) :duration (= ?duration 1)\n"
        "    :condition (at start (q ?x)) :effect (at end (p ?x)))",
        "not supported: durative actions (:durative-action)"},
@@ -166,6 +167,35 @@ TEST_F(Cli, ConstructsWithoutAGrammarRuleAreUnsupportedNotSyntaxErrors) {
     run = planner("solve " + domain.string() + " " + problem.string() + " --stats-json stats.json");
     EXPECT_EQ(run.code, 34) << run.err;
     EXPECT_EQ(stats()["status"], "unsupported");
+  }
+}
+
+TEST_F(Cli, DerivedPredicatesSolveAndACycleThroughNegationIsAnInputError) {
+  const auto problem = write("problem.pddl",
+                             "(define (problem p) (:domain d) (:objects o)\n"
+                             "  (:init (q o)) (:goal (r o)))\n");
+  const std::string head =
+      "(define (domain d)\n  (:requirements :adl :derived-predicates)\n"
+      "  (:predicates (p ?x) (q ?x) (r ?x) (done ?x))\n"
+      "  (:action a :parameters (?x) :precondition (q ?x) :effect (done ?x))\n";
+  const auto good = write("good.pddl", head +
+                                           "  (:derived (p ?x) (and (q ?x) (not (done ?x))))\n"
+                                           "  (:derived (r ?x) (and (q ?x) (not (p ?x)))))\n");
+  Outcome run = planner("solve " + good.string() + " " + problem.string() + " --plan-file plan");
+  EXPECT_EQ(run.code, 0) << run.err;
+  run = planner("validate " + good.string() + " " + problem.string() + " plan");
+  EXPECT_EQ(run.code, 0) << run.out << run.err;
+  // p needs (not r), r needs (not p): no stratification; exit 31 from check and from solve.
+  const auto cyclic = write("cyclic.pddl", head +
+                                               "  (:derived (p ?x) (and (q ?x) (not (r ?x))))\n"
+                                               "  (:derived (r ?x) (and (q ?x) (not (p ?x)))))\n");
+  for (const std::string& command :
+       {"check " + cyclic.string(), "solve " + cyclic.string() + " " + problem.string()}) {
+    run = planner(command);
+    EXPECT_EQ(run.code, 31) << run.err;
+    EXPECT_NE(run.err.find(cyclic.string() + ":5:3:"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("'p', 'r'"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("cannot be stratified"), std::string::npos) << run.err;
   }
 }
 
@@ -536,11 +566,13 @@ TEST_F(Cli, ALoneProblemFindsItsDomainByFastDownwardsRules) {
 }
 
 TEST_F(Cli, CheckRefusesWhatSolveRefusesWithTheSameError) {
+  // An effect condition of 2^8 disjuncts (in a precondition it would become a derived
+  // predicate; effect conditions are not made linear yet).
   const auto domain = write("forall.pddl",
                             "(define (domain d)\n  (:requirements :adl)\n"
                             "  (:constants c1 c2 c3 c4 c5 c6 c7) (:predicates (p ?x) (q ?x))\n"
                             "  (:action a\n    :parameters ()\n"
-                            "    :precondition (forall (?x) (or (p ?x) (q ?x))) :effect (p c1)))\n");
+                            "    :effect (when (forall (?x) (or (p ?x) (q ?x))) (p c1))))\n");
   const auto problem = write("problem.pddl",
                              "(define (problem p) (:domain d) (:objects o)\n"
                              "  (:init (q o)) (:goal (p o)))\n");

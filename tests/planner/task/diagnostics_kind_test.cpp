@@ -40,9 +40,12 @@ TEST(DiagnosticKinds, AreSetWhereTheErrorIsRaised) {
   EXPECT_EQ(kind_of("(define (domain d) (:predicates (p ?x))"), DiagnosticKind::Syntax);
   EXPECT_EQ(kind_of(domain_with("(:action a :parameters (?x) :precondition (r ?x) :effect (p ?x))")),
             DiagnosticKind::Semantic);
-  // Unsupported in the grammar (no rule for :derived) and in the translation (a numeric
-  // effect).
-  EXPECT_EQ(kind_of(domain_with("(:derived (p ?x) (q ?x))")), DiagnosticKind::Unsupported);
+  // Unsupported in the grammar (no rule for :durative-action) and in the translation (a
+  // numeric effect); a derived predicate defined through its own negation is Semantic.
+  EXPECT_EQ(kind_of(domain_with("(:durative-action a :parameters (?x) :duration (= ?duration 1)"
+                                " :condition (at start (q ?x)) :effect (at end (p ?x)))")),
+            DiagnosticKind::Unsupported);
+  EXPECT_EQ(kind_of(domain_with("(:derived (p ?x) (not (p ?x)))")), DiagnosticKind::Semantic);
   EXPECT_EQ(kind_of("(define (domain d) (:requirements :adl :numeric-fluents)"
                     " (:predicates (p ?x) (q ?x)) (:functions (fuel))"
                     " (:action a :parameters (?x) :precondition (q ?x)"
@@ -73,7 +76,7 @@ TEST(DiagnosticKinds, LoadErrorsAndTranslationErrorsRenderWithTheSourceLine) {
   const std::string domain =
       "(define (domain d)\n  (:requirements :adl)\n"
       "  (:constants c1 c2 c3 c4 c5 c6 c7) (:predicates (p ?x) (q ?x))\n"
-      "  (:action a :parameters (?x)\n    :precondition (forall (?y) (or (p ?y) (q ?y))) :effect (p ?x)))\n";
+      "  (:action a :parameters (?x)\n    :effect (when (forall (?y) (or (p ?y) (q ?y))) (p ?x))))\n";
   const PlanningProblem loaded = load_strings(domain, kProblem, {}, "d.pddl", "p.pddl");
   try {
     translate(loaded.domain, loaded.problem);
@@ -81,7 +84,8 @@ TEST(DiagnosticKinds, LoadErrorsAndTranslationErrorsRenderWithTheSourceLine) {
   } catch (const grammar::ParseError& error) {
     const std::string text = loaded.sources.render(error.diagnostics());
     EXPECT_EQ(text.rfind("d.pddl:5:", 0), 0u) << text;
-    EXPECT_NE(text.find("    :precondition (forall (?y) (or (p ?y) (q ?y)))"), std::string::npos) << text;
+    EXPECT_NE(text.find("    :effect (when (forall (?y) (or (p ?y) (q ?y))) (p ?x))"), std::string::npos)
+        << text;
     EXPECT_NE(text.find("^"), std::string::npos) << text;
   }
   try {
