@@ -62,8 +62,9 @@ TEST(UntrustedUrdf, JointGraphsThatAreNotTreesAreRefusedNamingTheJoints) {
       {joint("j1", "b", "c") + joint("j2", "c", "b"), "form a cycle"},
   };
   for (const auto& [joints, expected] : cases) {
-    const ModelError error = model_error_of(
-        [&] { load_chain_from_string(links + joints + "</robot>", "a", "b", "graph.urdf"); });
+    const std::string urdf = links + joints + "</robot>";  // clang 14 cannot capture a binding
+    const ModelError error =
+        model_error_of([&] { load_chain_from_string(urdf, "a", "b", "graph.urdf"); });
     EXPECT_EQ(error.cause(), ModelErrorCause::malformed_urdf) << joints;
     EXPECT_NE(std::string(error.what()).find("graph.urdf: malformed URDF: "), std::string::npos)
         << error.what();
