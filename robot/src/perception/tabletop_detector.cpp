@@ -2,9 +2,11 @@
 #include "lookahead/robot/perception/tabletop_detector.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include <Eigen/Eigenvalues>
 
@@ -76,56 +78,72 @@ std::vector<int> piece_counts(const PartMeasure& m, const ShapeModelOptions& opt
 // extent); pixels go to the nearest segment. Fruit lying crossed or at different angles are
 // separated along their own axes rather than at the middle of the blob. Returns the sum of the
 // squared pixel distances to their segments (infinite when a segment lost its pixels).
+struct Segment {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero(), direction = Eigen::Vector2d::UnitX();
+  double low = 0, high = 0;
+};
+
+// Each label's segment from its pixels, in three passes over all of them (centres, scatter,
+// extents); false when a label has fewer than three pixels.
+bool fit_segments(const std::vector<cv::Point>& pixels, const cv::Mat& labels,
+                  std::vector<Segment>& segments) {
+  const std::size_t k = segments.size();
+  std::vector<Eigen::Vector2d> sum(k, Eigen::Vector2d::Zero());
+  std::vector<int> n(k, 0);
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const auto j = std::size_t(labels.at<int>(int(i)));
+    sum[j] += Eigen::Vector2d(pixels[i].x, pixels[i].y);
+    ++n[j];
+  }
+  std::vector<Eigen::Matrix2d> scatter(k, Eigen::Matrix2d::Zero());
+  for (std::size_t j = 0; j < k; ++j) {
+    if (n[j] < 3) return false;
+    segments[j].centre = sum[j] / n[j];
+    segments[j].low = segments[j].high = 0;
+  }
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const auto j = std::size_t(labels.at<int>(int(i)));
+    const Eigen::Vector2d d = Eigen::Vector2d(pixels[i].x, pixels[i].y) - segments[j].centre;
+    scatter[j] += d * d.transpose();
+  }
+  for (std::size_t j = 0; j < k; ++j) {
+    segments[j].direction =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter[j]).eigenvectors().col(1);
+  }
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    Segment& s = segments[std::size_t(labels.at<int>(int(i)))];
+    const double t = (Eigen::Vector2d(pixels[i].x, pixels[i].y) - s.centre).dot(s.direction);
+    s.low = std::min(s.low, t);
+    s.high = std::max(s.high, t);
+  }
+  return true;
+}
+
 double refine_as_segments(const std::vector<cv::Point>& pixels, int k, cv::Mat& labels) {
-  struct Segment {
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero(), direction = Eigen::Vector2d::UnitX();
-    double low = 0, high = 0;
-  };
   std::vector<Segment> segments(static_cast<std::size_t>(k));
   double objective = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < 8; ++iteration) {
-    for (int j = 0; j < k; ++j) {
-      Segment& s = segments[std::size_t(j)];
-      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-      int n = 0;
-      for (std::size_t i = 0; i < pixels.size(); ++i) {
-        if (labels.at<int>(int(i)) == j) {
-          sum += Eigen::Vector2d(pixels[i].x, pixels[i].y);
-          ++n;
-        }
-      }
-      if (n < 3) return std::numeric_limits<double>::infinity();
-      s.centre = sum / n;
-      Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-      s.low = s.high = 0;
-      for (std::size_t i = 0; i < pixels.size(); ++i) {
-        if (labels.at<int>(int(i)) != j) continue;
-        const Eigen::Vector2d d = Eigen::Vector2d(pixels[i].x, pixels[i].y) - s.centre;
-        scatter += d * d.transpose();
-      }
-      s.direction = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(1);
-      for (std::size_t i = 0; i < pixels.size(); ++i) {
-        if (labels.at<int>(int(i)) != j) continue;
-        const double t = (Eigen::Vector2d(pixels[i].x, pixels[i].y) - s.centre).dot(s.direction);
-        s.low = std::min(s.low, t);
-        s.high = std::max(s.high, t);
-      }
-    }
+    if (!fit_segments(pixels, labels, segments)) return std::numeric_limits<double>::infinity();
     objective = 0;
+    bool changed = false;
     for (std::size_t i = 0; i < pixels.size(); ++i) {
       const Eigen::Vector2d p(pixels[i].x, pixels[i].y);
       double best = 1e18;
+      int nearest = 0;
       for (int j = 0; j < k; ++j) {
         const Segment& s = segments[std::size_t(j)];
         const double t = std::clamp((p - s.centre).dot(s.direction), s.low, s.high);
         const double d = (p - s.centre - t * s.direction).squaredNorm();
         if (d < best) {
           best = d;
-          labels.at<int>(int(i)) = j;
+          nearest = j;
         }
       }
+      changed |= labels.at<int>(int(i)) != nearest;
+      labels.at<int>(int(i)) = nearest;
       objective += best;
     }
+    if (!changed) break;  // converged: the segments would come out the same
   }
   return objective;
 }
@@ -133,19 +151,30 @@ double refine_as_segments(const std::vector<cv::Point>& pixels, int k, cv::Mat& 
 // The directions a blob's cut may start from: its principal axis in the image and turns of it
 // by 180 / kCutStarts degrees.
 constexpr int kCutStarts = 6;
+constexpr std::array<int, kCutStarts> kStartOrder = {0, 3, 1, 5, 2, 4};
+constexpr double kPerfectFit = 1.0 - 1e-6;
+
+// A blob's pixels and the direction of its principal axis in the image, shared by its cuts.
+struct BlobPixels {
+  std::vector<cv::Point> pixels;
+  double major = 0;
+  explicit BlobPixels(const cv::Mat& mask) {
+    cv::findNonZero(mask, pixels);
+    const cv::Moments moments = cv::moments(mask, true);
+    major = 0.5 * std::atan2(2.0 * moments.mu11, moments.mu20 - moments.mu02);
+  }
+};
 
 // One blob cut into k pieces: k-means on the pixels' coordinate along start direction `start`,
 // refined as k segments. Fruit end to end, side by side or at an angle each need another start;
 // the caller keeps the start whose pieces fit their models best. Returns the pieces (none when
 // a segment lost its pixels) and the segments' squared pixel distances.
-std::pair<std::vector<TabletopPart>, double> split_part(const TabletopPart& part, int count,
-                                                        int start) {
-  std::vector<cv::Point> pixels;
-  cv::findNonZero(part.mask, pixels);
+std::pair<std::vector<TabletopPart>, double> split_part(const TabletopPart& part,
+                                                        const BlobPixels& blob, int count,
+                                                        int start, std::vector<int>& labels_out) {
+  const std::vector<cv::Point>& pixels = blob.pixels;
   if (int(pixels.size()) < 2 * count) return {};
-  const cv::Moments moments = cv::moments(part.mask, true);
-  const double major = 0.5 * std::atan2(2.0 * moments.mu11, moments.mu20 - moments.mu02);
-  const double angle = major + start * std::numbers::pi / kCutStarts;
+  const double angle = blob.major + start * std::numbers::pi / kCutStarts;
   std::vector<float> coordinate(pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     coordinate[i] = float(std::cos(angle) * pixels[i].x + std::sin(angle) * pixels[i].y);
@@ -153,6 +182,7 @@ std::pair<std::vector<TabletopPart>, double> split_part(const TabletopPart& part
   cv::Mat labels(detail::kmeans_1d(coordinate, count), true);
   const double objective = refine_as_segments(pixels, count, labels);
   if (!std::isfinite(objective)) return {};
+  labels_out.assign(labels.begin<int>(), labels.end<int>());
   std::vector<TabletopPart> pieces;
   for (int j = 0; j < count; ++j) {
     cv::Mat mask = cv::Mat::zeros(part.mask.size(), CV_8UC1);
@@ -251,9 +281,20 @@ std::vector<TabletopDetector::Candidate> TabletopDetector::fit_parts(
     // closest.
     std::vector<Candidate> best;
     double best_score = fit.confidence(), best_objective = 0;
-    for (const int count : piece_counts(measure, options_.models)) {
-      for (int start = 0; start < kCutStarts; ++start) {
-        auto [cut, objective] = split_part(part, count, start);
+    const std::vector<int> counts = piece_counts(measure, options_.models);
+    const std::optional<BlobPixels> blob =
+        counts.empty() ? std::nullopt : std::optional<BlobPixels>(BlobPixels(part.mask));
+    for (const int count : counts) {
+      if (best_score >= kPerfectFit) break;  // no cut into more pieces can beat it
+      std::vector<std::vector<int>> tried;  // starts that converge to one cut are fitted once
+      for (std::size_t order = 0; order < kStartOrder.size(); ++order) {
+        // Along and across the blob first; the turned starts only when neither fits perfectly.
+        if (order == 2 && best_score >= kPerfectFit) break;
+        const int start = kStartOrder[order];
+        std::vector<int> labels;
+        auto [cut, objective] = split_part(part, *blob, count, start, labels);
+        if (std::find(tried.begin(), tried.end(), labels) != tried.end()) continue;
+        tried.push_back(std::move(labels));
         std::vector<Candidate> pieces;
         for (TabletopPart& piece : cut) {
           PartMeasure m = measure_part(piece, frame.depth, segmentation.height, colour_classes,
