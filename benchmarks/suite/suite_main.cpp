@@ -18,6 +18,7 @@
 #include "lookahead/support/option_values.hpp"
 #include "lookahead/support/output_file.hpp"
 #include "lookahead/support/version.hpp"
+#include "lookahead/support/sanitizers.hpp"
 #include "report.hpp"
 #include "run_list.hpp"
 #include "runner.hpp"
@@ -190,7 +191,7 @@ std::vector<Config> chosen_configs(const Suite& suite, const std::vector<std::st
 bool address_space_limit(const std::string& choice) {
   if (choice == "on" || choice == "off") return choice == "on";
   if (choice != "auto") throw po::error("--address-space-limit takes on or off");
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(LOOKAHEAD_ADDRESS_SANITIZER)
   // The sanitizer runtime reserves terabytes of shadow memory: an address-space limit
   // stops the (equally instrumented) planner before main. The RSS watchdog still applies.
   return false;

@@ -18,6 +18,7 @@
 #include "lookahead/planner/planner.hpp"
 #include "lookahead/support/option_values.hpp"
 #include "lookahead/support/output_file.hpp"
+#include "lookahead/support/sanitizers.hpp"
 #include "watchdog.hpp"
 
 namespace lookahead::planner_cli {
@@ -120,7 +121,7 @@ std::uint64_t memory_limit_bytes(const std::string& text) {
 
 void apply_memory_limit(std::uint64_t bytes, planner::SearchOptions& search) {
   search.memory_limit_mb = bytes >> 20;
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(LOOKAHEAD_ADDRESS_SANITIZER)
   // The sanitizers reserve terabytes of address space: under them only the search's own
   // accounting (memory_limit_mb) applies.
   rlimit limit{};
