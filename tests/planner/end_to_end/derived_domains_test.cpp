@@ -7,41 +7,22 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 
+#include "adl_problems.hpp"
 #include "lookahead/planner/planner.hpp"
 
 namespace lookahead::planner {
 namespace {
 
-namespace fs = std::filesystem;
-
-const fs::path kAdl = fs::path(LOOKAHEAD_SOURCE_DIR) / "pddl" / "adl";
-
-struct Problem {
-  std::string domain, problem;
-  std::size_t optimal_length;  // by hand, and by breadth-first search
-};
+using adl_test::load;
+using adl_test::Problem;
+using adl_test::solve_with;
 
 const Problem kProblems[] = {
     {"blocks-derived", "p01", 6}, {"blocks-derived", "p02", 6}, {"power-flow", "p01", 3},
     {"power-flow", "p02", 3},     {"irrigation", "p01", 3},     {"irrigation", "p02", 4},
 };
-
-PlanningProblem load(const Problem& p) {
-  return load_files((kAdl / p.domain / "domain.pddl").string(),
-                    (kAdl / p.domain / (p.problem + ".pddl")).string());
-}
-
-SolveResult solve_with(const PlanningProblem& problem, SearchAlgorithm algorithm,
-                       HeuristicKind heuristic, bool preferred) {
-  SolveOptions options;
-  options.search.algorithm = algorithm;
-  options.search.heuristic = heuristic;
-  options.search.preferred_operators = preferred;
-  return solve(problem, options);
-}
 
 TEST(DerivedDomains, TheDefaultConfigurationSolvesWithValidPlans) {
   for (const Problem& p : kProblems) {
