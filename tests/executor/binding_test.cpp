@@ -181,6 +181,32 @@ TEST(FruitBinding, UnreachableObjectLeavesTheProblemOnlyFromTheTable) {
   EXPECT_EQ(e.goal, (std::vector<Atom>{parse_atom("(well-placed banana1)")}));
 }
 
+// A left-out object seen moved comes back into the problem (a new position is a new chance),
+// at most max_readmissions times; seen where it was, it stays out.
+TEST(FruitBinding, LeftOutObjectSeenMovedComesBackBoundedly) {
+  TableStackConfig config = fruit_config();
+  ASSERT_EQ(config.max_readmissions, 2);
+  TableStackBinding binding(config);
+  const auto banana_at = [](double x) { return scene({{"banana", 0.9, {x, 0.20, 0.02}, 50, {}}}); };
+  binding.estimate(banana_at(0.20));
+  ASSERT_TRUE(binding.exclude("banana1", "grasp failed 3 times"));
+  Estimate e = binding.estimate(banana_at(0.201));  // still: stays out
+  EXPECT_EQ(e.excluded.size(), 1u);
+  EXPECT_TRUE(e.readmitted.empty());
+  EXPECT_TRUE(e.goal.empty());
+  for (int time = 1; time <= 2; ++time) {
+    e = binding.estimate(banana_at(0.20 + 0.05 * time));  // moved 5 cm: back in
+    EXPECT_EQ(e.readmitted, (std::vector<std::string>{"banana1"})) << time;
+    EXPECT_TRUE(e.excluded.empty()) << time;
+    EXPECT_EQ(e.goal, (std::vector<Atom>{parse_atom("(well-placed banana1)")})) << time;
+    ASSERT_TRUE(binding.exclude("banana1", "grasp failed 3 times"));
+  }
+  e = binding.estimate(banana_at(0.40));  // moved again, but the readmissions are used up
+  EXPECT_EQ(e.moved, (std::vector<std::string>{"banana1"}));
+  EXPECT_TRUE(e.readmitted.empty());
+  EXPECT_EQ(e.excluded.size(), 1u);
+}
+
 // The binding file goes through the guarded reader: what is not a regular file within the
 // input cap is refused with the file named, before the JSON parser reads anything.
 TEST(FruitBinding, BindingFilesThatAreNotRegularOrTooLargeAreRefusedNamed) {

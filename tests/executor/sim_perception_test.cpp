@@ -109,8 +109,9 @@ TEST(SimPerception, EveryScenarioStartFoundOnManySeeds) {
   EXPECT_GE(strict, 0.95 * fruit);
 }
 
-// The pair layouts on the starting table of every scenario (plain and wooden tops): what the
-// detector finds is printed per layout (benchmarks/RESULTS.md); a pair never hides the basket.
+// The pair layouts on the starting table of every scenario (plain and wooden tops): every fruit
+// found within the gripper's reach, no false fruit, the basket seen; the counts are printed per
+// layout (benchmarks/RESULTS.md).
 TEST(SimPerception, PairLayoutsSurvey) {
   for (const std::string& layout_name : layout_names()) {
     const Layout layout = parse_layout(layout_name);
@@ -128,6 +129,8 @@ TEST(SimPerception, PairLayoutsSurvey) {
         false_fruit += s.false_fruit;
         complete += s.graspable == s.fruit && s.false_fruit == 0;
         EXPECT_TRUE(s.basket) << layout_name << " " << name << " seed " << seed;
+        EXPECT_EQ(s.graspable, s.fruit) << layout_name << " " << name << " seed " << seed << ":" << s.report;
+        EXPECT_EQ(s.false_fruit, 0) << layout_name << " " << name << " seed " << seed << ":" << s.report;
         if (!s.report.empty()) std::cout << layout_name << " " << name << " seed " << seed << ":" << s.report << "\n";
       }
     }

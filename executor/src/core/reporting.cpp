@@ -58,7 +58,8 @@ void TraceWriter::on_step(const StepRecord& r) {
   line["changes"] = {{"appeared", r.estimate.appeared},
                      {"disappeared", r.estimate.disappeared},
                      {"moved", r.estimate.moved},
-                     {"excluded", excluded}};
+                     {"excluded", excluded},
+                     {"readmitted", r.estimate.readmitted}};
   line["replanned"] = r.replanned;
   line["replan_reason"] = r.replan_reason;
   if (!r.excluded_now.empty()) line["excluded_now"] = r.excluded_now;
@@ -118,6 +119,7 @@ void StepLog::on_step(const StepRecord& r) {
   for (const auto& name : r.estimate.appeared) line << "[appeared " << name << "] ";
   for (const auto& name : r.estimate.disappeared) line << "[gone " << name << "] ";
   for (const auto& name : r.estimate.moved) line << "[moved " << name << "] ";
+  for (const auto& name : r.estimate.readmitted) line << "[back in the problem " << name << "] ";
   if (!r.had_expectation) {
     line << "first observation";
   } else if (r.difference.empty()) {

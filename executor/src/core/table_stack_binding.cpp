@@ -96,6 +96,8 @@ TableStackConfig load_table_stack_config(const std::string& path, const std::str
       c.match_distance = j["tracking"].value("match_distance_m", c.match_distance);
       c.move_threshold = j["tracking"].value("move_threshold_m", c.move_threshold);
       c.min_confidence = j["tracking"].value("min_confidence", c.min_confidence);
+      c.max_readmissions = j["tracking"].value("max_readmissions", c.max_readmissions);
+      if (c.max_readmissions < 0) throw BindingError(path + ": tracking.max_readmissions is negative");
     }
     field = "parking_spots_m";
     for (const auto& spot : j.at("parking_spots_m")) {
@@ -241,6 +243,11 @@ void TableStackBinding::track(const std::vector<const ObservedObject*>& movables
       if (planar_distance(object.position, movables[best_seen]->position) > config_.move_threshold) {
         estimate.moved.push_back(object.name);
         object.failed_grasps.clear();  // moved: earlier failed poses say nothing any more
+        if (object.excluded && object.readmissions < config_.max_readmissions) {
+          object.excluded = false;
+          ++object.readmissions;
+          estimate.readmitted.push_back(object.name);
+        }
       }
       object.position = movables[best_seen]->position;
       object.axis = movables[best_seen]->axis;

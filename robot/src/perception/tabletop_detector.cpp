@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "hidden_gap.hpp"
 #include "kmeans_1d.hpp"
 #include "lookahead/robot/perception/fruit_colours.hpp"
 
@@ -324,6 +325,43 @@ std::vector<TabletopDetector::Candidate> TabletopDetector::fit_parts(
   return candidates;
 }
 
+namespace {
+
+bool banana_coloured(const PartMeasure& m) { return m.colours[3] > m.colours[1] + m.colours[2]; }
+
+}  // namespace
+
+// A banana behind a nearer object (an apple lying across it) shows as separate pieces, each
+// too short for a banana. Two banana-coloured pieces, one of them not confidently fruit, that
+// touch or whose gap is hidden by something nearer become one part when that part fits a
+// banana at least as well as either piece did.
+void TabletopDetector::join_pieces_behind(std::vector<Candidate>& candidates, const RgbdFrame& frame,
+                                          const TabletopSegmentation& segmentation,
+                                          const cv::Mat& colour_classes) const {
+  const PlaneFrame plane(segmentation.plane);
+  const double unit = segmenter_.geometry().calibration().depth_unit_m;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    for (std::size_t j = i + 1; j < candidates.size(); ++j) {
+      const Candidate& a = candidates[i];
+      const Candidate& b = candidates[j];
+      if (!banana_coloured(a.measure) || !banana_coloured(b.measure)) continue;
+      if (std::min(a.fit.confidence(), b.fit.confidence()) >= options_.min_confidence) continue;
+      if (!detail::parts_joined_behind(a.part, a.measure.median_depth_m, b.part,
+                                        b.measure.median_depth_m, frame.depth, unit))
+        continue;
+      TabletopPart joined = detail::merge_parts(a.part, b.part);
+      PartMeasure m = measure_part(joined, frame.depth, segmentation.height, colour_classes,
+                                   segmenter_.geometry(), plane, options_.models);
+      const ModelFit fit = fit_banana(m, plane, options_.models);
+      const double before = std::max(a.fit.confidence(), b.fit.confidence());
+      if (fit.confidence() < options_.min_confidence || fit.confidence() < before) continue;
+      candidates[i] = Candidate{std::move(joined), std::move(m), fit};
+      candidates.erase(candidates.begin() + std::ptrdiff_t(j));
+      j = i;  // the joined part may take a third piece
+    }
+  }
+}
+
 TabletopAnalysis TabletopDetector::analyse(const RgbdFrame& frame) const {
   TabletopAnalysis analysis;
   const bool depth_ok = !frame.depth.empty() && frame.depth.type() == CV_16UC1 &&
@@ -345,6 +383,7 @@ TabletopAnalysis TabletopDetector::analyse(const RgbdFrame& frame) const {
     if (region.area() > 0) fruit_colour_classes(frame.colour(region)).copyTo(classes(region));
   }
   std::vector<Candidate> candidates = fit_parts(frame, analysis.segmentation, classes);
+  join_pieces_behind(candidates, frame, analysis.segmentation, classes);
   std::vector<const Candidate*> walls;
   for (const Candidate& c : candidates) {
     if (c.fit.confidence() >= options_.min_confidence) {

@@ -176,6 +176,20 @@ TEST(Tabletop, AppleAgainstBanana) {
   }
 }
 
+// A banana lying across the view behind an apple that hides its middle: its two ends show as
+// short pieces on either side of the apple, each too short for a banana; they are one banana.
+TEST(Tabletop, BananaWhoseMiddleAnAppleHides) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    Scene scene = sim_scene(seed, seed % 2 == 0);
+    const double yaw = 1.5708 + 0.15 * (double(seed) - 2.5);
+    scene.add_banana(0.16, 0.05, yaw);
+    // In front, as the camera sees it: nearer the camera (larger x), touching the banana.
+    scene.add_apple(0.16 + 0.057, 0.05 + 0.01 * (double(seed) - 2.5), 0.04);
+    SCOPED_TRACE(seed);
+    expect_all_found(scene);
+  }
+}
+
 TEST(Tabletop, TouchingApplesAndOnePartlyBehindAnother) {
   Scene scene = sim_scene(5, false);
   scene.add_apple(0.20, 0.00);

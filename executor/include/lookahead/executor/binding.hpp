@@ -41,6 +41,7 @@ struct Estimate {
   std::vector<std::string> disappeared;  // objects no longer seen where they must be visible
   std::vector<std::string> moved;        // objects whose position changed (no replanning)
   std::vector<ExcludedObject> excluded;  // out of the problem
+  std::vector<std::string> readmitted;   // left out before, back in the problem: seen moved
 };
 
 class BindingError : public std::runtime_error {

@@ -50,6 +50,9 @@ struct TableStackConfig {
   double match_distance = 0.06;
   double move_threshold = 0.02;
   double min_confidence = 0.3;
+  // An object left out (its grasps kept failing, or out of reach) comes back into the problem
+  // when it is seen moved, at most this many times: a new position is a new chance.
+  int max_readmissions = 2;
   std::vector<Point3> parking_spots;
 };
 
@@ -85,6 +88,7 @@ class TableStackBinding : public DomainBinding {
     std::string container;  // when in a container
     bool excluded = false;
     std::string exclusion_reason;
+    int readmissions = 0;  // times it came back into the problem after being left out
   };
   struct Container {
     std::string name;

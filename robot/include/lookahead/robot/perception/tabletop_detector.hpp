@@ -6,6 +6,8 @@
 //         ─▶ per part: apple (sphere) and banana (tube) fits; the better one if its confidence
 //            reaches min_confidence; a part too long or too large for one fruit of its colour
 //            is split by k-means on its footprint and fitted again
+//         ─▶ two banana-coloured pieces too short for a banana whose gap in the image is
+//            hidden by something nearer (a banana behind an apple) are fitted as one
 //         ─▶ the remaining tall parts grouped and fitted as the basket's wall.
 // Each detection carries its mask, its model centre and (banana) its long axis, so the
 // localiser uses the fitted centre rather than a median of surface points.
@@ -58,6 +60,8 @@ class TabletopDetector : public Detector {
   struct Candidate;
   std::vector<Candidate> fit_parts(const RgbdFrame& frame, const TabletopSegmentation& segmentation,
                                    const cv::Mat& colour_classes) const;
+  void join_pieces_behind(std::vector<Candidate>& candidates, const RgbdFrame& frame,
+                          const TabletopSegmentation& segmentation, const cv::Mat& colour_classes) const;
   TabletopSegmenter segmenter_;
   TabletopDetectorOptions options_;
   ColorDetector colour_;
