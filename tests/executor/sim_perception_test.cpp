@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "lookahead/executor/scenario.hpp"
+#include "../sanitized_run.hpp"
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
 #include "lookahead/executor/sim_scene.hpp"
 #include "lookahead/robot/perception/localiser.hpp"
@@ -87,8 +88,12 @@ FrameScore score_frame(const TableWorld& world, bool wooden, unsigned frame_seed
 // their tips overlapping, cut apart by shape; the loop's retry moves along the banana).
 TEST(SimPerception, EveryScenarioStartFoundOnManySeeds) {
   int fruit = 0, strict = 0, graspable = 0, false_fruit = 0, baskets = 0, frames = 0;
-  for (const auto& name : scenario_names()) {
+  // Under the sanitizers, every scenario on one seed (plain or wooden by turns).
+  const std::vector<std::string> names = scenario_names();
+  for (std::size_t n = 0; n < names.size(); ++n) {
+    const std::string& name = names[n];
     for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+      if (test_support::sanitized_run() && seed != 1 + n % 2) continue;
       const Scenario scenario = make_scenario(name, seed, Layout::spread);
       const TableWorld world = build_world(scenario);
       const FrameScore s = score_frame(world, scenario.wooden_table, seed * 1000u + 1u);
@@ -106,7 +111,7 @@ TEST(SimPerception, EveryScenarioStartFoundOnManySeeds) {
   std::cout << frames << " frames, " << fruit << " fruit: " << graspable << " within 4 cm, " << strict
             << " within 2 cm across / 3 cm along, " << false_fruit << " false\n";
   EXPECT_EQ(baskets, frames);
-  EXPECT_GE(strict, 0.95 * fruit);
+  if (!test_support::sanitized_run()) EXPECT_GE(strict, 0.95 * fruit);
 }
 
 // The pair layouts on the starting table of every scenario (plain and wooden tops): every fruit
@@ -117,8 +122,12 @@ TEST(SimPerception, PairLayoutsSurvey) {
     const Layout layout = parse_layout(layout_name);
     if (layout == Layout::spread) continue;
     int fruit = 0, strict = 0, graspable = 0, false_fruit = 0, frames = 0, complete = 0;
-    for (const auto& name : scenario_names()) {
+    // Under the sanitizers, the first two scenarios on a plain and a wooden top.
+    const std::vector<std::string> names = scenario_names();
+    for (std::size_t n = 0; n < names.size(); ++n) {
+      const std::string& name = names[n];
       for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+        if (test_support::sanitized_run() && (n >= 2 || seed > 2)) continue;
         const Scenario scenario = make_scenario(name, seed, layout);
         const TableWorld world = build_world(scenario);
         const FrameScore s = score_frame(world, scenario.wooden_table, seed * 1000u + 1u);

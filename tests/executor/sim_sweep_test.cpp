@@ -4,9 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include "lookahead/executor/sweep.hpp"
+#include "../sanitized_run.hpp"
 
 namespace lookahead::executor {
 namespace {
@@ -14,12 +13,12 @@ namespace {
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
 TEST(SimSweep, EveryScenarioOnSeveralSeeds) {
   // The IK searches are bounded by restarts, not by time (SimWorldOptions::ik_restarts), so a
-  // run ends the same way under the sanitizers' slow-down; there the sweep takes two of the
+  // run ends the same way under the sanitizers' slow-down; there the sweep takes one of the
   // seeds, for time, with every check. Seeds: 4 touching fruit on a wooden top, 5 bananas side
   // by side, 9 a fruit partly behind another, 12 spread on a wooden top.
-  const bool sanitized = std::getenv("LOOKAHEAD_SANITIZED") != nullptr;
   SweepOptions options;
-  options.seeds = sanitized ? std::vector<std::uint32_t>{4, 9} : std::vector<std::uint32_t>{4, 5, 9, 12};
+  options.seeds = test_support::sanitized_run() ? std::vector<std::uint32_t>{9}
+                                                : std::vector<std::uint32_t>{4, 5, 9, 12};
   options.world = WorldKind::simulation;
   options.data_dir = LOOKAHEAD_SOURCE_DIR;
   options.jobs = 9;  // the simulated servos mostly wait; the frames are rendered one at a time each

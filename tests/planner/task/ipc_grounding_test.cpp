@@ -8,6 +8,7 @@
 #include <span>
 
 #include "lookahead/planner/planner.hpp"
+#include "../../sanitized_run.hpp"
 
 namespace lookahead::planner {
 namespace {
@@ -51,7 +52,9 @@ bool sorted_unique(std::span<const FactId> facts, std::size_t num_facts) {
 TEST(IpcGrounding, EveryProblemGroundsToAWellFormedTask) {
   const auto problems = ipc_problems();
   ASSERT_GT(problems.size(), 400u);
-  for (const auto& path : problems) {
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    if (!test_support::case_taken(int(i), 4)) continue;  // under the sanitizers: every fourth
+    const auto& path = problems[i];
     SCOPED_TRACE(path.string());
     const PlanningProblem problem = load_files(domain_of(path).string(), path.string());
     GroundingStatistics stats;
