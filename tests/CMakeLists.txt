@@ -1,6 +1,12 @@
 # One GoogleTest executable per component folder: tests/<library>[/<component>]/*.cpp.
 # Tests find the project's files through LOOKAHEAD_SOURCE_DIR and its programs through
 # LOOKAHEAD_BIN_DIR.
+#
+# The work a test checks runs in the libraries and programs, optimised as the build type says;
+# the test code itself is compiled with LOOKAHEAD_TEST_CODE_FLAGS (default: no optimisation),
+# which builds the suites in less than half the time of -O3.
+set(LOOKAHEAD_TEST_CODE_FLAGS "-O0" CACHE STRING "Compile options of the test suites' own code")
+separate_arguments(lookahead_test_code_flags UNIX_COMMAND "${LOOKAHEAD_TEST_CODE_FLAGS}")
 function(lookahead_add_test_suite name)
   cmake_parse_arguments(ARG "" "DIR" "LINKS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${ARG_DIR}/*.cpp)
@@ -15,6 +21,7 @@ function(lookahead_add_test_suite name)
   endforeach()
   add_executable(test_${name} ${sources})
   target_link_libraries(test_${name} PRIVATE lookahead_options ${ARG_LINKS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_options(test_${name} PRIVATE ${lookahead_test_code_flags})
   target_compile_definitions(test_${name} PRIVATE
     LOOKAHEAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LOOKAHEAD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

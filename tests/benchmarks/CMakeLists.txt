@@ -9,6 +9,7 @@ if(TARGET suite AND TARGET planner)
   target_link_libraries(test_suite_slurm PRIVATE lookahead_options GTest::gtest GTest::gtest_main
     nlohmann_json::nlohmann_json)
   target_include_directories(test_suite_slurm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(test_suite_slurm PRIVATE ${lookahead_test_code_flags})
   target_compile_definitions(test_suite_slurm PRIVATE
     LOOKAHEAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LOOKAHEAD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(test_suite_slurm suite planner)

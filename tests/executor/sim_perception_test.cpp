@@ -111,7 +111,9 @@ TEST(SimPerception, EveryScenarioStartFoundOnManySeeds) {
   std::cout << frames << " frames, " << fruit << " fruit: " << graspable << " within 4 cm, " << strict
             << " within 2 cm across / 3 cm along, " << false_fruit << " false\n";
   EXPECT_EQ(baskets, frames);
-  if (!test_support::sanitized_run()) EXPECT_GE(strict, 0.95 * fruit);
+  if (!test_support::sanitized_run()) {
+    EXPECT_GE(strict, 0.95 * fruit);
+  }
 }
 
 // The pair layouts on the starting table of every scenario (plain and wooden tops): every fruit

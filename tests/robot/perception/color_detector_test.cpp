@@ -115,14 +115,14 @@ TEST(ColorDetector, RecallAndPrecisionByVisibility) {
         const double distance = 0.5 + 0.75 * s / 15.0;
         const Scene scene = perception_test::occluded_fruit_scene(object_class, distance, visible, rng);
         const SensorModel lighting = random_lighting(rng);
-        if (!test_support::case_taken(s, 4)) continue;
+        if (!lookahead::test_support::case_taken(s, 4)) continue;
         const RenderedFrame rendered = render(scene, kinect_v1_registered(), lighting);
         ASSERT_NEAR(rendered.truth[0].visible_fraction(), visible, 0.05);
         score(detector.detect(rendered.frame), rendered.truth, counts);
       }
       std::printf("%5.0f %%  %-7s %5.2f   %5.2f  %5.2f  (%d)\n", 100 * visible, to_string(object_class),
                   counts.recall(), counts.precision(), counts.tolerant_precision(), counts.truths);
-      if (test_support::sanitized_run()) continue;  // 4 of 16 frames: no statistics
+      if (lookahead::test_support::sanitized_run()) continue;  // 4 of 16 frames: no statistics
       const double min_recall = visible > 0.9 ? 0.9 : visible > 0.6 ? 0.85 : 0.75;
       EXPECT_GE(counts.recall(), min_recall) << to_string(object_class) << " at " << visible;
       EXPECT_GE(counts.tolerant_precision(), 0.9) << to_string(object_class) << " at " << visible;
@@ -147,7 +147,7 @@ TEST(ColorDetector, RandomTabletopScenesWithColourVariety) {
   for (int s = 0; s < 16; ++s) {
     const Scene scene = make_random_scene(options, rng);
     const SensorModel lighting = random_lighting(rng);
-    if (!test_support::case_taken(s, 4)) continue;
+    if (!lookahead::test_support::case_taken(s, 4)) continue;
     const RenderedFrame rendered = render(scene, kinect_v1_registered(), lighting);
     // Objects cut by the image border or mostly hidden are not required.
     std::vector<GroundTruthObject> required;
@@ -170,7 +170,7 @@ TEST(ColorDetector, RandomTabletopScenesWithColourVariety) {
   }
   std::printf("random tabletop scenes: recall %.2f precision %.2f (%d objects)\n", counts.recall(),
               counts.precision(), counts.truths);
-  if (test_support::sanitized_run()) return;  // 4 of 16 scenes: no statistics
+  if (lookahead::test_support::sanitized_run()) return;  // 4 of 16 scenes: no statistics
   EXPECT_GE(counts.recall(), 0.9);
   EXPECT_GE(counts.precision(), 0.9);
 }
@@ -192,7 +192,7 @@ TEST(ColorDetector, OrdinaryFruitColoursUnderBrightAndDimLight) {
   const ColorDetector detector;
   for (const Case& c : cases) {
     for (double light : {0.55, 1.0, 1.25}) {
-      if (test_support::sanitized_run() && light != 1.0) continue;
+      if (lookahead::test_support::sanitized_run() && light != 1.0) continue;
       Scene scene;
       if (c.object_class == ObjectClass::apple) {
         scene.add_apple(0, 0, 0.04, c.colour);
