@@ -59,8 +59,14 @@ std::optional<std::string> bad_name_character(std::string_view text, std::size_t
   return std::string("character '") + static_cast<char>(c) + "' in a name" + rule;
 }
 
+// A UTF-8 byte-order mark, which some editors write at the start of a file, is not part of
+// the text: it is skipped, and columns on the first line count from after it, as an editor
+// shows them.
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
 template <typename Tree, typename Parse>
 auto parse_syntax(std::string_view text, const std::string& file, Parse parse) {
+  if (text.starts_with(kUtf8ByteOrderMark)) text.remove_prefix(kUtf8ByteOrderMark.size());
   const detail::LineIndex lines(text);
   if (auto error = detail::lexical_prepass(text)) {
     fail(lines, error->offset, file, error->message,

@@ -325,6 +325,22 @@ TEST(Malformed, TableOfInputsPointsAtTheMistake) {
   }
 }
 
+// Some editors start a UTF-8 file with a byte-order mark: it is skipped, and columns on the
+// first line count from after it.
+TEST(Malformed, Utf8ByteOrderMarkIsSkipped) {
+  const std::string bom = "\xEF\xBB\xBF";
+  EXPECT_EQ(parse_domain(bom + kShopDomain, "bom.pddl").domain.name, "shop");
+  try {
+    parse_domain(bom + "(define (domain d) (:predicates (p ?x))", "bom.pddl");
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.first().location.line, 1u);
+    EXPECT_EQ(e.first().location.column, 1u) << e.first().message;  // the unclosed '(define'
+  }
+  // Only at the very start: elsewhere its bytes are not PDDL.
+  EXPECT_THROW(parse_domain(std::string(kShopDomain) + bom, "bom.pddl"), ParseError);
+}
+
 TEST(Malformed, TypeRedeclaredWithANewParentGetsBothParents) {
   // IPC 2006 Storage declares `area - object` and later `area - surface`.
   const std::string text =
