@@ -47,6 +47,9 @@ if(LOOKAHEAD_BUILD_ROBOT)
   # splitting_test checks the splitter's internal steps (robot/src/perception/*.hpp).
   if(TARGET test_robot_perception)
     target_include_directories(test_robot_perception PRIVATE ${PROJECT_SOURCE_DIR}/robot/src/perception)
+    # The perception tests score frames pixel by pixel in their own code: unoptimised and
+    # under the sanitizers that took ten times as long as the frames' perception itself.
+    target_compile_options(test_robot_perception PRIVATE -O2)
   endif()
   lookahead_add_test_suite(executor DIR ${CMAKE_CURRENT_SOURCE_DIR}/executor LINKS lookahead_executor)
   # The tests of bad input also run the programs (tests/program_runner.hpp).
