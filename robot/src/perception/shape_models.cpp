@@ -95,23 +95,30 @@ ModelFit fit_apple(const PartMeasure& m, const PlaneFrame& frame, const ShapeMod
   }
   Eigen::Vector2d c(percentile(xs, 0.5), percentile(ys, 0.5));
   if (c.norm() > 1e-6) c += 0.5 * r * c.normalized();  // the visible side faces the camera
+  // In the plane's orthonormal frame a point is (foot, height above the plane) and the centre
+  // is (c, r), so the residuals need no change of frame per iteration.
+  std::vector<Eigen::Vector3d> local;
+  local.reserve(m.points.size());
+  for (const auto& p : m.points) {
+    const Eigen::Vector3d d = p - frame.origin;
+    local.emplace_back(d.dot(frame.e1), d.dot(frame.e2), d.dot(frame.normal));
+  }
   double rms = 0;
   for (int iteration = 0; iteration < 12; ++iteration) {
     Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
     Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
-    const Eigen::Vector3d centre = frame.point(c, r);
+    const Eigen::Vector3d centre(c.x(), c.y(), r);
     double sum = 0;
-    for (const auto& p : m.points) {
-      const Eigen::Vector3d d = p - centre;
+    for (const auto& q : local) {
+      const Eigen::Vector3d d = q - centre;
       const double norm = std::max(d.norm(), 1e-9);
       const double residual = norm - r;
-      const Eigen::Vector3d u = d / norm;
-      const Eigen::Vector3d j(-u.dot(frame.e1), -u.dot(frame.e2), -u.dot(frame.normal) - 1.0);
+      const Eigen::Vector3d j = -d / norm - Eigen::Vector3d::UnitZ();
       jtj += j * j.transpose();
       jtr += j * residual;
       sum += residual * residual;
     }
-    rms = std::sqrt(sum / double(m.points.size()));
+    rms = std::sqrt(sum / double(local.size()));
     const Eigen::Vector3d step = jtj.ldlt().solve(-jtr);
     c += step.head<2>();
     r = std::clamp(r + step.z(), 0.01, 0.1);

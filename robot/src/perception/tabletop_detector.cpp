@@ -77,76 +77,107 @@ std::vector<int> piece_counts(const PartMeasure& m, const ShapeModelOptions& opt
 
 // k-segments clustering: each piece is a straight segment (centroid, principal direction,
 // extent); pixels go to the nearest segment. Fruit lying crossed or at different angles are
-// separated along their own axes rather than at the middle of the blob. Returns the sum of the
-// squared pixel distances to their segments (infinite when a segment lost its pixels).
+// separated along their own axes rather than at the middle of the blob.
 struct Segment {
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero(), direction = Eigen::Vector2d::UnitX();
-  double low = 0, high = 0;
+  double cx = 0, cy = 0, ux = 1, uy = 0, low = 0, high = 0;
+  double squared_distance(double x, double y) const {
+    const double dx = x - cx, dy = y - cy;
+    const double t = std::clamp(dx * ux + dy * uy, low, high);
+    const double ex = dx - t * ux, ey = dy - t * uy;
+    return ex * ex + ey * ey;
+  }
 };
 
-// Each label's segment from its pixels, in three passes over all of them (centres, scatter,
-// extents); false when a label has fewer than three pixels.
-bool fit_segments(const std::vector<cv::Point>& pixels, const cv::Mat& labels,
-                  std::vector<Segment>& segments) {
+// A blob's pixels, a grid subsample of them that the segments are fitted to (a few hundred
+// pixels place a fruit's axis as well as thousands), and the direction of its principal axis.
+struct BlobPixels {
+  std::vector<cv::Point> pixels;
+  std::vector<double> x, y;  // the subsample
+  double major = 0;
+  static constexpr double kSampleTarget = 1000;
+  explicit BlobPixels(const cv::Mat& mask) {
+    cv::findNonZero(mask, pixels);
+    const cv::Moments moments = cv::moments(mask, true);
+    major = 0.5 * std::atan2(2.0 * moments.mu11, moments.mu20 - moments.mu02);
+    const int stride = std::max(1, int(std::lround(std::sqrt(double(pixels.size()) / kSampleTarget))));
+    for (const cv::Point& p : pixels) {
+      if (p.x % stride != 0 || p.y % stride != 0) continue;
+      x.push_back(p.x);
+      y.push_back(p.y);
+    }
+  }
+};
+
+// Each label's segment from the subsample's labels, in two passes (moments, then extents);
+// false when a label has fewer than three pixels.
+bool fit_segments(const BlobPixels& blob, const std::vector<int>& labels, std::vector<Segment>& segments) {
   const std::size_t k = segments.size();
-  std::vector<Eigen::Vector2d> sum(k, Eigen::Vector2d::Zero());
-  std::vector<int> n(k, 0);
-  for (std::size_t i = 0; i < pixels.size(); ++i) {
-    const auto j = std::size_t(labels.at<int>(int(i)));
-    sum[j] += Eigen::Vector2d(pixels[i].x, pixels[i].y);
-    ++n[j];
-  }
-  std::vector<Eigen::Matrix2d> scatter(k, Eigen::Matrix2d::Zero());
-  for (std::size_t j = 0; j < k; ++j) {
-    if (n[j] < 3) return false;
-    segments[j].centre = sum[j] / n[j];
-    segments[j].low = segments[j].high = 0;
-  }
-  for (std::size_t i = 0; i < pixels.size(); ++i) {
-    const auto j = std::size_t(labels.at<int>(int(i)));
-    const Eigen::Vector2d d = Eigen::Vector2d(pixels[i].x, pixels[i].y) - segments[j].centre;
-    scatter[j] += d * d.transpose();
+  struct Moments {
+    double n = 0, x = 0, y = 0, xx = 0, xy = 0, yy = 0;
+  };
+  std::vector<Moments> sums(k);
+  for (std::size_t i = 0; i < blob.x.size(); ++i) {
+    Moments& m = sums[std::size_t(labels[i])];
+    const double x = blob.x[i], y = blob.y[i];
+    m.n += 1;
+    m.x += x;
+    m.y += y;
+    m.xx += x * x;
+    m.xy += x * y;
+    m.yy += y * y;
   }
   for (std::size_t j = 0; j < k; ++j) {
-    segments[j].direction =
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter[j]).eigenvectors().col(1);
+    const Moments& m = sums[j];
+    if (m.n < 3) return false;
+    Segment& s = segments[j];
+    s.cx = m.x / m.n;
+    s.cy = m.y / m.n;
+    Eigen::Matrix2d scatter;
+    scatter << m.xx - m.n * s.cx * s.cx, m.xy - m.n * s.cx * s.cy, m.xy - m.n * s.cx * s.cy,
+        m.yy - m.n * s.cy * s.cy;
+    const Eigen::Vector2d u = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(1);
+    s.ux = u.x();
+    s.uy = u.y();
+    s.low = s.high = 0;
   }
-  for (std::size_t i = 0; i < pixels.size(); ++i) {
-    Segment& s = segments[std::size_t(labels.at<int>(int(i)))];
-    const double t = (Eigen::Vector2d(pixels[i].x, pixels[i].y) - s.centre).dot(s.direction);
+  for (std::size_t i = 0; i < blob.x.size(); ++i) {
+    Segment& s = segments[std::size_t(labels[i])];
+    const double t = (blob.x[i] - s.cx) * s.ux + (blob.y[i] - s.cy) * s.uy;
     s.low = std::min(s.low, t);
     s.high = std::max(s.high, t);
   }
   return true;
 }
 
-double refine_as_segments(const std::vector<cv::Point>& pixels, int k, cv::Mat& labels) {
+int nearest_segment(const std::vector<Segment>& segments, double x, double y, double& distance) {
+  int nearest = 0;
+  distance = segments[0].squared_distance(x, y);
+  for (std::size_t j = 1; j < segments.size(); ++j) {
+    const double d = segments[j].squared_distance(x, y);
+    if (d < distance) {
+      distance = d;
+      nearest = int(j);
+    }
+  }
+  return nearest;
+}
+
+// Lloyd's iterations on the subsample from `labels` (the subsample's); the segments, or none
+// when one lost its pixels.
+std::vector<Segment> refine_as_segments(const BlobPixels& blob, int k, std::vector<int>& labels) {
   std::vector<Segment> segments(static_cast<std::size_t>(k));
-  double objective = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < 8; ++iteration) {
-    if (!fit_segments(pixels, labels, segments)) return std::numeric_limits<double>::infinity();
-    objective = 0;
+    if (!fit_segments(blob, labels, segments)) return {};
     bool changed = false;
-    for (std::size_t i = 0; i < pixels.size(); ++i) {
-      const Eigen::Vector2d p(pixels[i].x, pixels[i].y);
-      double best = 1e18;
-      int nearest = 0;
-      for (int j = 0; j < k; ++j) {
-        const Segment& s = segments[std::size_t(j)];
-        const double t = std::clamp((p - s.centre).dot(s.direction), s.low, s.high);
-        const double d = (p - s.centre - t * s.direction).squaredNorm();
-        if (d < best) {
-          best = d;
-          nearest = j;
-        }
-      }
-      changed |= labels.at<int>(int(i)) != nearest;
-      labels.at<int>(int(i)) = nearest;
-      objective += best;
+    for (std::size_t i = 0; i < blob.x.size(); ++i) {
+      double distance = 0;
+      const int nearest = nearest_segment(segments, blob.x[i], blob.y[i], distance);
+      changed |= labels[i] != nearest;
+      labels[i] = nearest;
     }
     if (!changed) break;  // converged: the segments would come out the same
   }
-  return objective;
+  return segments;
 }
 
 // The directions a blob's cut may start from: its principal axis in the image and turns of it
@@ -155,47 +186,41 @@ constexpr int kCutStarts = 6;
 constexpr std::array<int, kCutStarts> kStartOrder = {0, 3, 1, 5, 2, 4};
 constexpr double kPerfectFit = 1.0 - 1e-6;
 
-// A blob's pixels and the direction of its principal axis in the image, shared by its cuts.
-struct BlobPixels {
-  std::vector<cv::Point> pixels;
-  double major = 0;
-  explicit BlobPixels(const cv::Mat& mask) {
-    cv::findNonZero(mask, pixels);
-    const cv::Moments moments = cv::moments(mask, true);
-    major = 0.5 * std::atan2(2.0 * moments.mu11, moments.mu20 - moments.mu02);
-  }
-};
-
-// One blob cut into k pieces: k-means on the pixels' coordinate along start direction `start`,
-// refined as k segments. Fruit end to end, side by side or at an angle each need another start;
-// the caller keeps the start whose pieces fit their models best. Returns the pieces (none when
-// a segment lost its pixels) and the segments' squared pixel distances.
+// One blob cut into k pieces: k-means on the subsample's coordinate along start direction
+// `start`, refined as k segments, and every pixel given to its nearest segment. Fruit end to
+// end, side by side or at an angle each need another start; the caller keeps the start whose
+// pieces fit their models best. Returns the pieces (none when a segment lost its pixels) and
+// the pixels' squared distances to their segments.
 std::pair<std::vector<TabletopPart>, double> split_part(const TabletopPart& part,
                                                         const BlobPixels& blob, int count,
                                                         int start, std::vector<int>& labels_out) {
-  const std::vector<cv::Point>& pixels = blob.pixels;
-  if (int(pixels.size()) < 2 * count) return {};
+  if (int(blob.x.size()) < 3 * count) return {};
   const double angle = blob.major + start * std::numbers::pi / kCutStarts;
-  std::vector<float> coordinate(pixels.size());
+  const double cos_a = std::cos(angle), sin_a = std::sin(angle);
+  std::vector<float> coordinate(blob.x.size());
+  for (std::size_t i = 0; i < blob.x.size(); ++i) coordinate[i] = float(cos_a * blob.x[i] + sin_a * blob.y[i]);
+  std::vector<int> labels = detail::kmeans_1d(coordinate, count);
+  const std::vector<Segment> segments = refine_as_segments(blob, count, labels);
+  if (segments.empty()) return {};
+  const std::vector<cv::Point>& pixels = blob.pixels;
+  labels_out.resize(pixels.size());
+  std::vector<int> pixels_in_piece(std::size_t(count), 0);
+  double objective = 0;
   for (std::size_t i = 0; i < pixels.size(); ++i) {
-    coordinate[i] = float(std::cos(angle) * pixels[i].x + std::sin(angle) * pixels[i].y);
+    double distance = 0;
+    labels_out[i] = nearest_segment(segments, pixels[i].x, pixels[i].y, distance);
+    ++pixels_in_piece[std::size_t(labels_out[i])];
+    objective += distance;
   }
-  cv::Mat labels(detail::kmeans_1d(coordinate, count), true);
-  const double objective = refine_as_segments(pixels, count, labels);
-  if (!std::isfinite(objective)) return {};
-  labels_out.assign(labels.begin<int>(), labels.end<int>());
   std::vector<TabletopPart> pieces;
   for (int j = 0; j < count; ++j) {
+    if (pixels_in_piece[std::size_t(j)] == 0) continue;
     cv::Mat mask = cv::Mat::zeros(part.mask.size(), CV_8UC1);
-    int pixels_in_piece = 0;
     for (std::size_t i = 0; i < pixels.size(); ++i) {
-      if (labels.at<int>(int(i)) != j) continue;
-      mask.at<std::uint8_t>(pixels[i]) = 255;
-      ++pixels_in_piece;
+      if (labels_out[i] == j) mask.at<std::uint8_t>(pixels[i]) = 255;
     }
-    if (pixels_in_piece == 0) continue;
     const cv::Rect inner = cv::boundingRect(mask);
-    pieces.push_back(TabletopPart{inner + part.box.tl(), mask(inner).clone(), pixels_in_piece});
+    pieces.push_back(TabletopPart{inner + part.box.tl(), mask(inner).clone(), pixels_in_piece[std::size_t(j)]});
   }
   return {std::move(pieces), objective};
 }
