@@ -82,27 +82,12 @@ PartMeasure measure_part(const TabletopPart& part, const cv::Mat& depth, const c
   return m;
 }
 
-// Sphere resting on the plane: unknowns (foot x, foot y, radius), centre = foot + r * normal.
-ModelFit fit_apple(const PartMeasure& m, const PlaneFrame& frame, const ShapeModelOptions& options) {
-  ModelFit fit;
-  fit.object_class = ObjectClass::apple;
-  if (m.points.size() < 10) return fit;
-  double r = std::clamp(m.top_m / 2.0, 0.01, 0.1);
-  std::vector<double> xs, ys;
-  for (const auto& q : m.foot) {
-    xs.push_back(q.x());
-    ys.push_back(q.y());
-  }
-  Eigen::Vector2d c(percentile(xs, 0.5), percentile(ys, 0.5));
-  if (c.norm() > 1e-6) c += 0.5 * r * c.normalized();  // the visible side faces the camera
-  // In the plane's orthonormal frame a point is (foot, height above the plane) and the centre
-  // is (c, r), so the residuals need no change of frame per iteration.
-  std::vector<Eigen::Vector3d> local;
-  local.reserve(m.points.size());
-  for (const auto& p : m.points) {
-    const Eigen::Vector3d d = p - frame.origin;
-    local.emplace_back(d.dot(frame.e1), d.dot(frame.e2), d.dot(frame.normal));
-  }
+namespace {
+
+// Gauss-Newton for a sphere of radius r whose centre is r above the plane at foot c, over
+// points in the plane's orthonormal frame (foot, height), so the residuals need no change of
+// frame per iteration. Returns the residuals' RMS.
+double fit_sphere_on_plane(const std::vector<Eigen::Vector3d>& local, Eigen::Vector2d& c, double& r) {
   double rms = 0;
   for (int iteration = 0; iteration < 12; ++iteration) {
     Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
@@ -124,17 +109,43 @@ ModelFit fit_apple(const PartMeasure& m, const PlaneFrame& frame, const ShapeMod
     r = std::clamp(r + step.z(), 0.01, 0.1);
     if (step.norm() < 1e-5) break;
   }
+  return rms;
+}
+
+}  // namespace
+
+// Sphere resting on the plane: unknowns (foot x, foot y, radius), centre = foot + r * normal.
+ModelFit fit_apple(const PartMeasure& m, const PlaneFrame& frame, const ShapeModelOptions& options) {
+  ModelFit fit;
+  fit.object_class = ObjectClass::apple;
+  if (m.points.size() < 10) return fit;
+  const double lo = options.apple_radius_min_m, hi = options.apple_radius_max_m;
+  // The top must be a sphere's and the footprint no wider than one, whatever the fit gives.
+  const double measured_score = range_score(m.top_m / 2.0, lo, hi, options.tolerance) *
+                                range_score(m.length_m, 0.0, 2.0 * hi * 1.2, options.tolerance);
+  const auto& s = m.colours;
+  fit.colour_score = colour_score(s[1] + s[2] + s[3], options);
+  if (measured_score == 0 || fit.colour_score == 0) return fit;  // not an apple at any fit
+  double r = std::clamp(m.top_m / 2.0, 0.01, 0.1);
+  std::vector<double> xs, ys;
+  for (const auto& q : m.foot) {
+    xs.push_back(q.x());
+    ys.push_back(q.y());
+  }
+  Eigen::Vector2d c(percentile(xs, 0.5), percentile(ys, 0.5));
+  if (c.norm() > 1e-6) c += 0.5 * r * c.normalized();  // the visible side faces the camera
+  std::vector<Eigen::Vector3d> local;
+  local.reserve(m.points.size());
+  for (const auto& p : m.points) {
+    const Eigen::Vector3d d = p - frame.origin;
+    local.emplace_back(d.dot(frame.e1), d.dot(frame.e2), d.dot(frame.normal));
+  }
+  const double rms = fit_sphere_on_plane(local, c, r);
   fit.centre_camera = frame.point(c, r);
   fit.size_m = r;
   const double noise = 0.006 + 2.0 * kinect_depth_sigma(m.median_depth_m);
   const double residual_score = 1.0 / (1.0 + (rms / noise) * (rms / noise));
-  const double lo = options.apple_radius_min_m, hi = options.apple_radius_max_m;
-  // The top and the fitted radius must both be a sphere's; the footprint no wider than one.
-  fit.shape_score = range_score(r, lo, hi, options.tolerance) *
-                    range_score(m.top_m / 2.0, lo, hi, options.tolerance) *
-                    range_score(m.length_m, 0.0, 2.0 * hi * 1.2, options.tolerance) * residual_score;
-  const auto& s = m.colours;
-  fit.colour_score = colour_score(s[1] + s[2] + s[3], options);
+  fit.shape_score = range_score(r, lo, hi, options.tolerance) * measured_score * residual_score;
   return fit;
 }
 
