@@ -56,21 +56,21 @@ cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& heig
       m[u] = h[u] > low[d[u]] && h[u] < options_.max_height_m ? 255 : 0;
     }
   }
+  // A pair of pixels both off the mask (most of the table) has nothing to cut.
   for (int v = 0; v < depth.rows; ++v) {
     const auto* d = depth.ptr<std::uint16_t>(v);
-    const auto* below = v + 1 < depth.rows ? depth.ptr<std::uint16_t>(v + 1) : nullptr;
+    const bool last = v + 1 == depth.rows;
+    const auto* below = last ? nullptr : depth.ptr<std::uint16_t>(v + 1);
+    auto* m = mask.ptr<std::uint8_t>(v);
+    auto* m_below = last ? nullptr : mask.ptr<std::uint8_t>(v + 1);
     for (int u = 0; u < depth.cols; ++u) {
       if (d[u] == 0) continue;
-      auto cut = [&](int uu, int vv, int other) {
+      auto cut = [&](std::uint8_t& other_mask, int other) {
         if (other == 0 || std::abs(int(d[u]) - other) <= limit[d[u]]) return;
-        if (other > d[u]) {
-          mask.at<std::uint8_t>(vv, uu) = 0;
-        } else {
-          mask.at<std::uint8_t>(v, u) = 0;
-        }
+        (other > d[u] ? other_mask : m[u]) = 0;
       };
-      if (u + 1 < depth.cols) cut(u + 1, v, d[u + 1]);
-      if (below) cut(u, v + 1, below[u]);
+      if (u + 1 < depth.cols && (m[u] | m[u + 1]) != 0) cut(m[u + 1], d[u + 1]);
+      if (!last && (m[u] | m_below[u]) != 0) cut(m_below[u], below[u]);
     }
   }
   return mask;
