@@ -293,59 +293,68 @@ Detection make_detection(const ModelFit& fit, const cv::Rect& box, const cv::Mat
 
 }  // namespace
 
-std::vector<TabletopDetector::Candidate> TabletopDetector::fit_parts(
-    const RgbdFrame& frame, const TabletopSegmentation& segmentation, const cv::Mat& colour_classes) const {
+// One part as it is, or cut into the pieces that fit their models best. A cut is kept when
+// its pieces fit better than the whole did; of cuts that fit equally well, the one into fewer
+// pieces, then the one whose segments fit the pixels closest.
+std::vector<TabletopDetector::Candidate> TabletopDetector::fit_part(
+    const TabletopPart& part, const RgbdFrame& frame, const TabletopSegmentation& segmentation,
+    const cv::Mat& colour_classes) const {
   const PlaneFrame plane(segmentation.plane);
   const DepthGeometry& geometry = segmenter_.geometry();
-  std::vector<Candidate> candidates;
-  for (const TabletopPart& part : segmentation.parts) {
-    PartMeasure measure = measure_part(part, frame.depth, segmentation.height, colour_classes, geometry,
-                                       plane, options_.models);
-    const ModelFit fit = best_fit(measure, plane, options_.models);
-    // A split is kept when its pieces fit their models better than the whole did; of cuts that
-    // fit equally well, the one into fewer pieces, then the one whose segments fit the pixels
-    // closest.
-    std::vector<Candidate> best;
-    double best_score = fit.confidence(), best_objective = 0;
-    const std::vector<int> counts = piece_counts(measure, options_.models);
-    const std::optional<BlobPixels> blob =
-        counts.empty() ? std::nullopt : std::optional<BlobPixels>(BlobPixels(part.mask));
-    for (const int count : counts) {
-      if (best_score >= kPerfectFit) break;  // no cut into more pieces can beat it
-      std::vector<std::vector<int>> tried;  // starts that converge to one cut are fitted once
-      for (std::size_t order = 0; order < kStartOrder.size(); ++order) {
-        // Along and across the blob first; the turned starts only when neither fits perfectly.
-        if (order == 2 && best_score >= kPerfectFit) break;
-        const int start = kStartOrder[order];
-        std::vector<int> labels;
-        auto [cut, objective] = split_part(part, *blob, count, start, labels);
-        if (std::find(tried.begin(), tried.end(), labels) != tried.end()) continue;
-        tried.push_back(std::move(labels));
-        std::vector<Candidate> pieces;
-        for (TabletopPart& piece : cut) {
-          PartMeasure m = measure_part(piece, frame.depth, segmentation.height, colour_classes,
-                                       geometry, plane, options_.models);
-          const ModelFit f = best_fit(m, plane, options_.models);
-          pieces.push_back(Candidate{std::move(piece), std::move(m), f});
-        }
-        if (pieces.size() < 2) continue;
-        refit_bananas_cut_at_an_end(pieces, plane, options_.models);
-        double sum = 0;
-        for (const Candidate& piece : pieces) sum += piece.fit.confidence();
-        const double score = sum / double(pieces.size());
-        const bool tie = std::abs(score - best_score) < 1e-6 && best.size() == pieces.size();
-        if ((score > best_score + 1e-6) || (tie && objective < best_objective)) {
-          best_score = score;
-          best_objective = objective;
-          best = std::move(pieces);
-        }
+  PartMeasure measure = measure_part(part, frame.depth, segmentation.height, colour_classes, geometry,
+                                     plane, options_.models);
+  const ModelFit fit = best_fit(measure, plane, options_.models);
+  std::vector<Candidate> best;
+  double best_score = fit.confidence(), best_objective = 0;
+  const std::vector<int> counts = piece_counts(measure, options_.models);
+  const std::optional<BlobPixels> blob =
+      counts.empty() ? std::nullopt : std::optional<BlobPixels>(BlobPixels(part.mask));
+  for (const int count : counts) {
+    if (best_score >= kPerfectFit) break;  // no cut into more pieces can beat it
+    std::vector<std::vector<int>> tried;  // starts that converge to one cut are fitted once
+    for (std::size_t order = 0; order < kStartOrder.size(); ++order) {
+      // Along and across the blob first; the turned starts only when neither fits perfectly.
+      if (order == 2 && best_score >= kPerfectFit) break;
+      std::vector<int> labels;
+      auto [cut, objective] = split_part(part, *blob, count, kStartOrder[order], labels);
+      if (std::find(tried.begin(), tried.end(), labels) != tried.end()) continue;
+      tried.push_back(std::move(labels));
+      std::vector<Candidate> pieces;
+      for (TabletopPart& piece : cut) {
+        PartMeasure m = measure_part(piece, frame.depth, segmentation.height, colour_classes, geometry,
+                                     plane, options_.models);
+        const ModelFit f = best_fit(m, plane, options_.models);
+        pieces.push_back(Candidate{std::move(piece), std::move(m), f});
+      }
+      if (pieces.size() < 2) continue;
+      refit_bananas_cut_at_an_end(pieces, plane, options_.models);
+      double sum = 0;
+      for (const Candidate& piece : pieces) sum += piece.fit.confidence();
+      const double score = sum / double(pieces.size());
+      const bool tie = std::abs(score - best_score) < 1e-6 && best.size() == pieces.size();
+      if ((score > best_score + 1e-6) || (tie && objective < best_objective)) {
+        best_score = score;
+        best_objective = objective;
+        best = std::move(pieces);
       }
     }
-    if (!best.empty()) {
-      for (Candidate& piece : best) candidates.push_back(std::move(piece));
-      continue;
+  }
+  if (best.empty()) best.push_back(Candidate{part, std::move(measure), fit});
+  return best;
+}
+
+// The parts are fitted in parallel (each on its own; the order of the result is the parts').
+std::vector<TabletopDetector::Candidate> TabletopDetector::fit_parts(
+    const RgbdFrame& frame, const TabletopSegmentation& segmentation, const cv::Mat& colour_classes) const {
+  std::vector<std::vector<Candidate>> per_part(segmentation.parts.size());
+  cv::parallel_for_(cv::Range(0, int(per_part.size())), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) {
+      per_part[std::size_t(i)] = fit_part(segmentation.parts[std::size_t(i)], frame, segmentation, colour_classes);
     }
-    candidates.push_back(Candidate{part, std::move(measure), fit});
+  });
+  std::vector<Candidate> candidates;
+  for (std::vector<Candidate>& pieces : per_part) {
+    for (Candidate& piece : pieces) candidates.push_back(std::move(piece));
   }
   return candidates;
 }

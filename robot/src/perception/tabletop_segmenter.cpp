@@ -91,21 +91,32 @@ TabletopSegmentation TabletopSegmenter::segment(const RgbdFrame& frame) const {
   split.step_m = options_.split_step_m;
   split.min_part_pixels = options_.min_part_pixels;
   split.min_colour_share = options_.min_colour_share;
-  cv::Mat part_labels;
+  // The blobs are split in parallel (each on its own; the parts keep the labels' order).
+  std::vector<int> blobs;
   for (int label = 1; label < count; ++label) {
-    if (stats.at<int>(label, cv::CC_STAT_AREA) < options_.min_pixels) continue;
-    const cv::Rect box(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
-                       stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
-    const cv::Mat blob = labels(box) == label;
-    const cv::Mat colour_class = have_colour ? fruit_colour_classes(frame.colour(box)) : cv::Mat();
-    const int parts = split_blob(blob, out.height(box), colour_class, split, part_labels);
-    for (int k = 1; k <= parts; ++k) {
-      const cv::Mat part = part_labels == k;
-      const int pixels = cv::countNonZero(part);
-      if (pixels < options_.min_pixels) continue;
-      const cv::Rect inner = cv::boundingRect(part);
-      out.parts.push_back(TabletopPart{inner + box.tl(), part(inner).clone(), pixels});
+    if (stats.at<int>(label, cv::CC_STAT_AREA) >= options_.min_pixels) blobs.push_back(label);
+  }
+  std::vector<std::vector<TabletopPart>> parts(blobs.size());
+  cv::parallel_for_(cv::Range(0, int(blobs.size())), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) {
+      const int label = blobs[std::size_t(i)];
+      const cv::Rect box(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
+                         stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
+      const cv::Mat blob = labels(box) == label;
+      const cv::Mat colour_class = have_colour ? fruit_colour_classes(frame.colour(box)) : cv::Mat();
+      cv::Mat part_labels;
+      const int pieces = split_blob(blob, out.height(box), colour_class, split, part_labels);
+      for (int k = 1; k <= pieces; ++k) {
+        const cv::Mat part = part_labels == k;
+        const int pixels = cv::countNonZero(part);
+        if (pixels < options_.min_pixels) continue;
+        const cv::Rect inner = cv::boundingRect(part);
+        parts[std::size_t(i)].push_back(TabletopPart{inner + box.tl(), part(inner).clone(), pixels});
+      }
     }
+  });
+  for (std::vector<TabletopPart>& blob_parts : parts) {
+    for (TabletopPart& part : blob_parts) out.parts.push_back(std::move(part));
   }
   return out;
 }

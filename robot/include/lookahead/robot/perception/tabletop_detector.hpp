@@ -60,6 +60,8 @@ class TabletopDetector : public Detector {
   struct Candidate;
   std::vector<Candidate> fit_parts(const RgbdFrame& frame, const TabletopSegmentation& segmentation,
                                    const cv::Mat& colour_classes) const;
+  std::vector<Candidate> fit_part(const TabletopPart& part, const RgbdFrame& frame,
+                                  const TabletopSegmentation& segmentation, const cv::Mat& colour_classes) const;
   void join_pieces_behind(std::vector<Candidate>& candidates, const RgbdFrame& frame,
                           const TabletopSegmentation& segmentation, const cv::Mat& colour_classes) const;
   TabletopSegmenter segmenter_;
