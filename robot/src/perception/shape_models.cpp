@@ -42,7 +42,7 @@ PartMeasure measure_part(const TabletopPart& part, const cv::Mat& depth, const c
                          const PlaneFrame& frame, const ShapeModelOptions& options) {
   PartMeasure m;
   const double unit = geometry.calibration().depth_unit_m;
-  const int stride = std::max(1, int(std::sqrt(double(part.pixels) / options.max_fit_points)));
+  const int stride = std::max(1, int(std::lround(std::sqrt(double(part.pixels) / options.max_fit_points))));
   std::vector<double> depths;
   for (int v = 0; v < part.box.height; v += stride) {
     const auto* mask = part.mask.ptr<std::uint8_t>(v);
