@@ -162,12 +162,12 @@ int nearest_segment(const std::vector<Segment>& segments, double x, double y, do
   return nearest;
 }
 
-// Lloyd's iterations on the subsample from `labels` (the subsample's); the segments, or none
-// when one lost its pixels.
-std::vector<Segment> refine_as_segments(const BlobPixels& blob, int k, std::vector<int>& labels) {
+// Lloyd's iterations on the subsample from `labels` (the subsample's); false when a segment
+// lost its pixels.
+bool refine_as_segments(const BlobPixels& blob, int k, std::vector<int>& labels) {
   std::vector<Segment> segments(static_cast<std::size_t>(k));
   for (int iteration = 0; iteration < 8; ++iteration) {
-    if (!fit_segments(blob, labels, segments)) return {};
+    if (!fit_segments(blob, labels, segments)) return false;
     bool changed = false;
     for (std::size_t i = 0; i < blob.x.size(); ++i) {
       double distance = 0;
@@ -177,7 +177,7 @@ std::vector<Segment> refine_as_segments(const BlobPixels& blob, int k, std::vect
     }
     if (!changed) break;  // converged: the segments would come out the same
   }
-  return segments;
+  return true;
 }
 
 // The directions a blob's cut may start from: its principal axis in the image and turns of it
@@ -186,30 +186,35 @@ constexpr int kCutStarts = 6;
 constexpr std::array<int, kCutStarts> kStartOrder = {0, 3, 1, 5, 2, 4};
 constexpr double kPerfectFit = 1.0 - 1e-6;
 
-// One blob cut into k pieces: k-means on the subsample's coordinate along start direction
-// `start`, refined as k segments, and every pixel given to its nearest segment. Fruit end to
-// end, side by side or at an angle each need another start; the caller keeps the start whose
-// pieces fit their models best. Returns the pieces (none when a segment lost its pixels) and
-// the pixels' squared distances to their segments.
-std::pair<std::vector<TabletopPart>, double> split_part(const TabletopPart& part,
-                                                        const BlobPixels& blob, int count,
-                                                        int start, std::vector<int>& labels_out) {
+// One blob's subsample cut into k pieces: k-means on the coordinate along start direction
+// `start`, refined as k segments. Fruit end to end, side by side or at an angle each need
+// another start; the caller keeps the start whose pieces fit their models best. Returns the
+// subsample's labels, none when a segment lost its pixels.
+std::vector<int> cut_subsample(const BlobPixels& blob, int count, int start) {
   if (int(blob.x.size()) < 3 * count) return {};
   const double angle = blob.major + start * std::numbers::pi / kCutStarts;
   const double cos_a = std::cos(angle), sin_a = std::sin(angle);
   std::vector<float> coordinate(blob.x.size());
   for (std::size_t i = 0; i < blob.x.size(); ++i) coordinate[i] = float(cos_a * blob.x[i] + sin_a * blob.y[i]);
   std::vector<int> labels = detail::kmeans_1d(coordinate, count);
-  const std::vector<Segment> segments = refine_as_segments(blob, count, labels);
-  if (segments.empty()) return {};
+  if (!refine_as_segments(blob, count, labels)) return {};
+  return labels;
+}
+
+// The pieces of a cut: every pixel of the blob goes to the nearest segment of its subsample's
+// labels. Returns the pieces and the pixels' squared distances to their segments.
+std::pair<std::vector<TabletopPart>, double> cut_pieces(const TabletopPart& part, const BlobPixels& blob,
+                                                        const std::vector<int>& sample_labels, int count) {
+  std::vector<Segment> segments(static_cast<std::size_t>(count));
+  if (!fit_segments(blob, sample_labels, segments)) return {};
   const std::vector<cv::Point>& pixels = blob.pixels;
-  labels_out.resize(pixels.size());
+  std::vector<int> labels(pixels.size());
   std::vector<int> pixels_in_piece(std::size_t(count), 0);
   double objective = 0;
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     double distance = 0;
-    labels_out[i] = nearest_segment(segments, pixels[i].x, pixels[i].y, distance);
-    ++pixels_in_piece[std::size_t(labels_out[i])];
+    labels[i] = nearest_segment(segments, pixels[i].x, pixels[i].y, distance);
+    ++pixels_in_piece[std::size_t(labels[i])];
     objective += distance;
   }
   std::vector<TabletopPart> pieces;
@@ -217,7 +222,7 @@ std::pair<std::vector<TabletopPart>, double> split_part(const TabletopPart& part
     if (pixels_in_piece[std::size_t(j)] == 0) continue;
     cv::Mat mask = cv::Mat::zeros(part.mask.size(), CV_8UC1);
     for (std::size_t i = 0; i < pixels.size(); ++i) {
-      if (labels_out[i] == j) mask.at<std::uint8_t>(pixels[i]) = 255;
+      if (labels[i] == j) mask.at<std::uint8_t>(pixels[i]) = 255;
     }
     const cv::Rect inner = cv::boundingRect(mask);
     pieces.push_back(TabletopPart{inner + part.box.tl(), mask(inner).clone(), pixels_in_piece[std::size_t(j)]});
@@ -315,9 +320,9 @@ std::vector<TabletopDetector::Candidate> TabletopDetector::fit_part(
     for (std::size_t order = 0; order < kStartOrder.size(); ++order) {
       // Along and across the blob first; the turned starts only when neither fits perfectly.
       if (order == 2 && best_score >= kPerfectFit) break;
-      std::vector<int> labels;
-      auto [cut, objective] = split_part(part, *blob, count, kStartOrder[order], labels);
-      if (std::find(tried.begin(), tried.end(), labels) != tried.end()) continue;
+      std::vector<int> labels = cut_subsample(*blob, count, kStartOrder[order]);
+      if (labels.empty() || std::find(tried.begin(), tried.end(), labels) != tried.end()) continue;
+      auto [cut, objective] = cut_pieces(part, *blob, labels, count);
       tried.push_back(std::move(labels));
       std::vector<Candidate> pieces;
       for (TabletopPart& piece : cut) {
