@@ -1,6 +1,7 @@
 #include "height_levels.hpp"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 
 namespace lookahead::robot::perception::detail {
@@ -86,6 +87,8 @@ struct PixelsByLevel {
       : end(thresholds.size(), 0) {
     std::vector<Pixel> unsorted;
     std::vector<std::size_t> group;
+    unsorted.reserve(std::size_t(cv::countNonZero(mask)));
+    group.reserve(unsorted.capacity());
     for (int v = 0; v < mask.rows; ++v) {
       const auto* m = mask.ptr<std::uint8_t>(v);
       const float* h = height.ptr<float>(v);
@@ -121,19 +124,19 @@ std::vector<bool> levels_with_two_tops(const cv::Mat& mask, const cv::Mat& heigh
   for (const std::size_t k : by_level) thresholds.push_back(static_cast<float>(levels[k]));
   const PixelsByLevel sorted(mask, height, thresholds);
 
-  TopForest forest(mask.rows * width, test.min_area);
+  // The forest has a border of pixels that are never added, so every pixel has 8 neighbours.
+  const int stride = width + 2;
+  const std::array<int, 8> neighbours = {-stride - 1, -stride, -stride + 1, -1, 1, stride - 1, stride, stride + 1};
+  TopForest forest((mask.rows + 2) * stride, test.min_area);
   std::vector<bool> two_tops(levels.size(), false);
   std::size_t next = 0;
   for (std::size_t p = 0; p < by_level.size(); ++p) {
     for (; next < sorted.end[p]; ++next) {
       const auto& pixel = sorted.pixels[next];
-      const int index = pixel.v * width + pixel.u;
+      const int index = (pixel.v + 1) * stride + pixel.u + 1;
       forest.add(index, double(pixel.height));
-      for (int y = std::max(0, pixel.v - 1); y <= std::min(mask.rows - 1, pixel.v + 1); ++y) {
-        for (int x = std::max(0, pixel.u - 1); x <= std::min(width - 1, pixel.u + 1); ++x) {
-          const int neighbour = y * width + x;
-          if (neighbour != index && forest.added(neighbour)) forest.unite(index, neighbour);
-        }
+      for (const int offset : neighbours) {
+        if (forest.added(index + offset)) forest.unite(index, index + offset);
       }
     }
     two_tops[by_level[p]] = forest.prominent_tops(levels[by_level[p]], test.prominence_m) >= 2;
