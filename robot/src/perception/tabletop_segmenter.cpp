@@ -1,6 +1,7 @@
 // Tabletop segmentation: support plane, height map, components, splitting.
 #include "lookahead/robot/perception/tabletop_segmenter.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -36,7 +37,7 @@ cv::Mat TabletopSegmenter::height_map(const cv::Mat& depth, const SupportPlane& 
 // Pixels above the plane by more than the noise, below max_height, minus the farther pixel of
 // every neighbour pair whose depths jump (silhouettes between objects at different distances).
 // Both thresholds depend on the raw depth value only, so they are tabulated once a frame.
-cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& height) const {
+cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& height, cv::Rect& extent) const {
   const double unit = geometry_.calibration().depth_unit_m;
   double deepest = 0;
   cv::minMaxLoc(depth, nullptr, &deepest);
@@ -56,14 +57,17 @@ cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& heig
       m[u] = h[u] > low[d[u]] && h[u] < options_.max_height_m ? 255 : 0;
     }
   }
-  // A pair of pixels both off the mask (most of the table) has nothing to cut.
-  for (int v = 0; v < depth.rows; ++v) {
+  // A pair of pixels both off the mask (most of the table) has nothing to cut: only pairs with
+  // a pixel in the extent of the mask are looked at.
+  extent = cv::boundingRect(mask);
+  const int u_end = std::min(depth.cols, extent.x + extent.width);
+  for (int v = std::max(0, extent.y - 1); v < std::min(depth.rows, extent.y + extent.height); ++v) {
     const auto* d = depth.ptr<std::uint16_t>(v);
     const bool last = v + 1 == depth.rows;
     const auto* below = last ? nullptr : depth.ptr<std::uint16_t>(v + 1);
     auto* m = mask.ptr<std::uint8_t>(v);
     auto* m_below = last ? nullptr : mask.ptr<std::uint8_t>(v + 1);
-    for (int u = 0; u < depth.cols; ++u) {
+    for (int u = std::max(0, extent.x - 1); u < u_end; ++u) {
       if (d[u] == 0) continue;
       auto cut = [&](std::uint8_t& other_mask, int other) {
         if (other == 0 || std::abs(int(d[u]) - other) <= limit[d[u]]) return;
@@ -81,9 +85,12 @@ TabletopSegmentation TabletopSegmenter::segment(const RgbdFrame& frame) const {
   out.plane = fit_support_plane(frame.depth, geometry_, options_.plane);
   if (!out.plane.found) return out;
   out.height = height_map(frame.depth, out.plane);
-  const cv::Mat mask = object_mask(frame.depth, out.height);
+  cv::Rect extent;
+  const cv::Mat mask = object_mask(frame.depth, out.height, extent);
+  if (extent.area() == 0) return out;  // nothing stands on the plane
+  // Components are labelled inside the mask's extent only (the table around it has none).
   cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 4, CV_32S);
+  const int count = cv::connectedComponentsWithStats(mask(extent), labels, stats, centroids, 4, CV_32S);
   const bool have_colour = !frame.colour.empty() && frame.colour.size() == frame.depth.size() &&
                            frame.colour.type() == CV_8UC3;
   SplitOptions split;
@@ -100,9 +107,10 @@ TabletopSegmentation TabletopSegmenter::segment(const RgbdFrame& frame) const {
   cv::parallel_for_(cv::Range(0, int(blobs.size())), [&](const cv::Range& range) {
     for (int i = range.start; i < range.end; ++i) {
       const int label = blobs[std::size_t(i)];
-      const cv::Rect box(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
-                         stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
-      const cv::Mat blob = labels(box) == label;
+      const cv::Rect local(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
+                           stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
+      const cv::Rect box = local + extent.tl();
+      const cv::Mat blob = labels(local) == label;
       const cv::Mat colour_class = have_colour ? fruit_colour_classes(frame.colour(box)) : cv::Mat();
       cv::Mat part_labels;
       const int pieces = split_blob(blob, out.height(box), colour_class, split, part_labels);

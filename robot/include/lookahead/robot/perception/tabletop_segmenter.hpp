@@ -65,7 +65,8 @@ class TabletopSegmenter {
   cv::Mat height_map(const cv::Mat& depth, const SupportPlane& plane) const;
 
  private:
-  cv::Mat object_mask(const cv::Mat& depth, const cv::Mat& height) const;
+  // `extent`: a rectangle that holds every pixel of the mask.
+  cv::Mat object_mask(const cv::Mat& depth, const cv::Mat& height, cv::Rect& extent) const;
   DepthGeometry geometry_;
   TabletopOptions options_;
 };
