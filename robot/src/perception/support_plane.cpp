@@ -21,6 +21,28 @@ struct Sample {
   std::vector<double> tolerance;  // inlier distance per point
 };
 
+// Every 8th point of a sample in flat arrays: the hypotheses are scored on these.
+struct ScoringPoints {
+  static constexpr std::size_t kEvery = 8;
+  std::vector<double> x, y, z, tolerance;
+  explicit ScoringPoints(const Sample& sample) {
+    for (std::size_t k = 0; k < sample.points.size(); k += kEvery) {
+      x.push_back(sample.points[k].x());
+      y.push_back(sample.points[k].y());
+      z.push_back(sample.points[k].z());
+      tolerance.push_back(sample.tolerance[k]);
+    }
+  }
+  int inliers(const Eigen::Vector3d& normal, double offset) const {
+    const double nx = normal.x(), ny = normal.y(), nz = normal.z();
+    double count = 0;  // a double sum, so that the loop vectorises
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      count += std::abs(nx * x[k] + ny * y[k] + nz * z[k] + offset) <= tolerance[k] ? 1.0 : 0.0;
+    }
+    return int(count);
+  }
+};
+
 Sample subsample(const cv::Mat& depth, const DepthGeometry& geometry,
                  const SupportPlaneOptions& options) {
   Sample sample;
@@ -46,10 +68,9 @@ Eigen::Vector3d up_direction(const RgbdCalibration& calibration) {
   return rotation.transpose() * Eigen::Vector3d::UnitZ();
 }
 
-int count_inliers(const Sample& sample, const Eigen::Vector3d& normal, double offset,
-                  std::size_t every = 1) {
+int count_inliers(const Sample& sample, const Eigen::Vector3d& normal, double offset) {
   int inliers = 0;
-  for (std::size_t k = 0; k < sample.points.size(); k += every) {
+  for (std::size_t k = 0; k < sample.points.size(); ++k) {
     inliers += std::abs(normal.dot(sample.points[k]) + offset) <= sample.tolerance[k];
   }
   return inliers;
@@ -101,6 +122,7 @@ SupportPlane fit_support_plane(const cv::Mat& depth, const DepthGeometry& geomet
   const Eigen::Vector3d up = up_direction(geometry.calibration());
   std::mt19937 rng(options.seed);
   std::uniform_int_distribution<std::size_t> pick(0, sample.points.size() - 1);
+  const ScoringPoints scoring(sample);
   for (int h = 0; h < options.hypotheses; ++h) {
     const Eigen::Vector3d& a = sample.points[pick(rng)];
     const Eigen::Vector3d& b = sample.points[pick(rng)];
@@ -113,14 +135,14 @@ SupportPlane fit_support_plane(const cv::Mat& depth, const DepthGeometry& geomet
     if (normal.dot(up) < options.min_up_cosine) continue;
     const double offset = -normal.dot(a);
     // Hypotheses are scored on every 8th point; the winner is refined on all of them.
-    const int inliers = count_inliers(sample, normal, offset, 8);
+    const int inliers = scoring.inliers(normal, offset);
     if (inliers > best.inliers) {
       best.normal = normal;
       best.offset = offset;
       best.inliers = inliers;
     }
   }
-  if (best.inliers * 8 < options.min_inlier_share * double(sample.points.size())) return best;
+  if (best.inliers * int(ScoringPoints::kEvery) < options.min_inlier_share * double(sample.points.size())) return best;
   refine(sample, best);
   best.found = best.normal.dot(up) >= options.min_up_cosine;
   return best;
