@@ -412,15 +412,7 @@ TabletopAnalysis TabletopDetector::analyse(const RgbdFrame& frame) const {
     return analysis;
   }
   analysis.used_depth = true;
-  const bool have_colour = !frame.colour.empty() && frame.colour.size() == frame.depth.size();
-  // Colour classes only where there are parts (the rest of the frame is table).
-  cv::Mat classes;
-  if (have_colour) {
-    cv::Rect region;
-    for (const TabletopPart& part : analysis.segmentation.parts) region |= part.box;
-    classes = cv::Mat::zeros(frame.colour.size(), CV_8UC1);
-    if (region.area() > 0) fruit_colour_classes(frame.colour(region)).copyTo(classes(region));
-  }
+  const cv::Mat& classes = analysis.segmentation.colour_classes;
   std::vector<Candidate> candidates = fit_parts(frame, analysis.segmentation, classes);
   join_pieces_behind(candidates, frame, analysis.segmentation, classes);
   std::vector<const Candidate*> walls;

@@ -93,6 +93,10 @@ TabletopSegmentation TabletopSegmenter::segment(const RgbdFrame& frame) const {
   const int count = cv::connectedComponentsWithStats(mask(extent), labels, stats, centroids, 4, CV_32S);
   const bool have_colour = !frame.colour.empty() && frame.colour.size() == frame.depth.size() &&
                            frame.colour.type() == CV_8UC3;
+  if (have_colour) {
+    out.colour_classes = cv::Mat::zeros(frame.colour.size(), CV_8UC1);
+    fruit_colour_classes(frame.colour(extent)).copyTo(out.colour_classes(extent));
+  }
   SplitOptions split;
   split.prominence_m = options_.split_prominence_m;
   split.step_m = options_.split_step_m;
@@ -111,7 +115,7 @@ TabletopSegmentation TabletopSegmenter::segment(const RgbdFrame& frame) const {
                            stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
       const cv::Rect box = local + extent.tl();
       const cv::Mat blob = labels(local) == label;
-      const cv::Mat colour_class = have_colour ? fruit_colour_classes(frame.colour(box)) : cv::Mat();
+      const cv::Mat colour_class = have_colour ? out.colour_classes(box) : cv::Mat();
       cv::Mat part_labels;
       const int pieces = split_blob(blob, out.height(box), colour_class, split, part_labels);
       for (int k = 1; k <= pieces; ++k) {

@@ -49,6 +49,9 @@ struct TabletopSegmentation {
   SupportPlane plane;
   cv::Mat height;  // CV_32FC1, full frame: height above the plane (m), NaN without depth
   std::vector<TabletopPart> parts;
+  // CV_8UC1, full frame: the FruitColour of every pixel where objects stand (other elsewhere);
+  // empty when the frame has no registered BGR colour image.
+  cv::Mat colour_classes;
 };
 
 class TabletopSegmenter {
