@@ -62,6 +62,8 @@ void add_counts(std::vector<int>& counts, double estimate) {
 std::vector<int> piece_counts(const PartMeasure& m, const ShapeModelOptions& options) {
   std::vector<int> counts;
   const double yellow = m.colours[3], apple = m.colours[1] + m.colours[2];
+  // No piece of a part without fruit colours (a basket's wall) can score as fruit.
+  if (yellow + apple == 0) return counts;
   if (yellow >= apple) {
     const double one = options.banana_length_max_m + options.banana_thickness_max_m;
     if (m.length_m > one) add_counts(counts, m.length_m / (0.8 * one));
