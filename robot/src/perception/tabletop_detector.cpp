@@ -88,6 +88,7 @@ struct Segment {
     const double ex = dx - t * ux, ey = dy - t * uy;
     return ex * ex + ey * ey;
   }
+  bool operator==(const Segment&) const = default;
 };
 
 // A blob's pixels, a grid subsample of them that the segments are fitted to (a few hundred
@@ -164,12 +165,12 @@ int nearest_segment(const std::vector<Segment>& segments, double x, double y, do
   return nearest;
 }
 
-// Lloyd's iterations on the subsample from `labels` (the subsample's); false when a segment
-// lost its pixels.
-bool refine_as_segments(const BlobPixels& blob, int k, std::vector<int>& labels) {
+// Lloyd's iterations on the subsample from `labels` (the subsample's). Returns the segments
+// the final labels were assigned to, none when a segment lost its pixels.
+std::vector<Segment> refine_as_segments(const BlobPixels& blob, int k, std::vector<int>& labels) {
   std::vector<Segment> segments(static_cast<std::size_t>(k));
   for (int iteration = 0; iteration < 8; ++iteration) {
-    if (!fit_segments(blob, labels, segments)) return false;
+    if (!fit_segments(blob, labels, segments)) return {};
     bool changed = false;
     for (std::size_t i = 0; i < blob.x.size(); ++i) {
       double distance = 0;
@@ -179,7 +180,7 @@ bool refine_as_segments(const BlobPixels& blob, int k, std::vector<int>& labels)
     }
     if (!changed) break;  // converged: the segments would come out the same
   }
-  return true;
+  return segments;
 }
 
 // The directions a blob's cut may start from: its principal axis in the image and turns of it
@@ -191,27 +192,25 @@ constexpr double kPerfectFit = 1.0 - 1e-6;
 // One blob's subsample cut into k pieces: k-means on the coordinate along start direction
 // `start`, refined as k segments. Fruit end to end, side by side or at an angle each need
 // another start; the caller keeps the start whose pieces fit their models best. Returns the
-// subsample's labels, none when a segment lost its pixels.
-std::vector<int> cut_subsample(const BlobPixels& blob, int count, int start) {
+// segments, none when one lost its pixels.
+std::vector<Segment> cut_subsample(const BlobPixels& blob, int count, int start) {
   if (int(blob.x.size()) < 3 * count) return {};
   const double angle = blob.major + start * std::numbers::pi / kCutStarts;
   const double cos_a = std::cos(angle), sin_a = std::sin(angle);
   std::vector<float> coordinate(blob.x.size());
   for (std::size_t i = 0; i < blob.x.size(); ++i) coordinate[i] = float(cos_a * blob.x[i] + sin_a * blob.y[i]);
   std::vector<int> labels = detail::kmeans_1d(coordinate, count);
-  if (!refine_as_segments(blob, count, labels)) return {};
-  return labels;
+  return refine_as_segments(blob, count, labels);
 }
 
-// The pieces of a cut: every pixel of the blob goes to the nearest segment of its subsample's
-// labels. Returns the pieces and the pixels' squared distances to their segments.
+// The pieces of a cut: every pixel of the blob goes to its nearest segment. Returns the pieces
+// and the pixels' squared distances to their segments.
 std::pair<std::vector<TabletopPart>, double> cut_pieces(const TabletopPart& part, const BlobPixels& blob,
-                                                        const std::vector<int>& sample_labels, int count) {
-  std::vector<Segment> segments(static_cast<std::size_t>(count));
-  if (!fit_segments(blob, sample_labels, segments)) return {};
+                                                        const std::vector<Segment>& segments) {
   const std::vector<cv::Point>& pixels = blob.pixels;
+  const std::size_t count = segments.size();
   std::vector<int> labels(pixels.size());
-  std::vector<int> pixels_in_piece(std::size_t(count), 0);
+  std::vector<int> pixels_in_piece(count, 0);
   double objective = 0;
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     double distance = 0;
@@ -220,14 +219,14 @@ std::pair<std::vector<TabletopPart>, double> cut_pieces(const TabletopPart& part
     objective += distance;
   }
   std::vector<TabletopPart> pieces;
-  for (int j = 0; j < count; ++j) {
-    if (pixels_in_piece[std::size_t(j)] == 0) continue;
+  for (std::size_t j = 0; j < count; ++j) {
+    if (pixels_in_piece[j] == 0) continue;
     cv::Mat mask = cv::Mat::zeros(part.mask.size(), CV_8UC1);
     for (std::size_t i = 0; i < pixels.size(); ++i) {
-      if (labels[i] == j) mask.at<std::uint8_t>(pixels[i]) = 255;
+      if (labels[i] == int(j)) mask.at<std::uint8_t>(pixels[i]) = 255;
     }
     const cv::Rect inner = cv::boundingRect(mask);
-    pieces.push_back(TabletopPart{inner + part.box.tl(), mask(inner).clone(), pixels_in_piece[std::size_t(j)]});
+    pieces.push_back(TabletopPart{inner + part.box.tl(), mask(inner).clone(), pixels_in_piece[j]});
   }
   return {std::move(pieces), objective};
 }
@@ -318,14 +317,14 @@ std::vector<TabletopDetector::Candidate> TabletopDetector::fit_part(
       counts.empty() ? std::nullopt : std::optional<BlobPixels>(BlobPixels(part.mask));
   for (const int count : counts) {
     if (best_score >= kPerfectFit) break;  // no cut into more pieces can beat it
-    std::vector<std::vector<int>> tried;  // starts that converge to one cut are fitted once
+    std::vector<std::vector<Segment>> tried;  // starts that converge to one cut are fitted once
     for (std::size_t order = 0; order < kStartOrder.size(); ++order) {
       // Along and across the blob first; the turned starts only when neither fits perfectly.
       if (order == 2 && best_score >= kPerfectFit) break;
-      std::vector<int> labels = cut_subsample(*blob, count, kStartOrder[order]);
-      if (labels.empty() || std::find(tried.begin(), tried.end(), labels) != tried.end()) continue;
-      auto [cut, objective] = cut_pieces(part, *blob, labels, count);
-      tried.push_back(std::move(labels));
+      std::vector<Segment> segments = cut_subsample(*blob, count, kStartOrder[order]);
+      if (segments.empty() || std::find(tried.begin(), tried.end(), segments) != tried.end()) continue;
+      auto [cut, objective] = cut_pieces(part, *blob, segments);
+      tried.push_back(std::move(segments));
       std::vector<Candidate> pieces;
       for (TabletopPart& piece : cut) {
         PartMeasure m = measure_part(piece, frame.depth, segmentation.height, colour_classes, geometry,
