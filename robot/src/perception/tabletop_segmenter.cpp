@@ -53,7 +53,8 @@ cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& heig
     const float* h = height.ptr<float>(v);
     auto* m = mask.ptr<std::uint8_t>(v);
     for (int u = 0; u < depth.cols; ++u) {
-      if (d[u] == 0) continue;
+      // Every threshold is at least min_height_m: the table (and NaN, no reading) stops here.
+      if (!(h[u] > options_.min_height_m) || d[u] == 0) continue;
       m[u] = h[u] > low[d[u]] && h[u] < options_.max_height_m ? 255 : 0;
     }
   }
