@@ -10,11 +10,11 @@
 
 #include <random>
 
-#include "lookahead/executor/planner_adapter.hpp"
-#include "lookahead/executor/scenario.hpp"
-#include "lookahead/executor/table_stack_binding.hpp"
+#include "lookahead/executor/core/scenario.hpp"
+#include "lookahead/executor/core/table_stack_binding.hpp"
+#include "lookahead/executor/planning/planner_adapter.hpp"
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
-#include "lookahead/executor/sim_world.hpp"
+#include "lookahead/executor/sim/sim_world.hpp"
 #endif
 
 namespace lookahead::executor {

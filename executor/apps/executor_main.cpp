@@ -23,15 +23,15 @@
 
 #include <boost/program_options.hpp>
 
-#include "lookahead/executor/binding.hpp"
-#include "lookahead/executor/layout.hpp"
-#include "lookahead/executor/planner_adapter.hpp"
-#include "lookahead/executor/table_stack_binding.hpp"
+#include "lookahead/executor/core/binding.hpp"
+#include "lookahead/executor/core/layout.hpp"
+#include "lookahead/executor/core/table_stack_binding.hpp"
+#include "lookahead/executor/planning/planner_adapter.hpp"
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
-#include "lookahead/executor/manual_world.hpp"
+#include "lookahead/executor/sim/manual_world.hpp"
 #endif
-#include "lookahead/executor/reporting.hpp"
-#include "lookahead/executor/scenario_runner.hpp"
+#include "lookahead/executor/core/reporting.hpp"
+#include "lookahead/executor/planning/scenario_runner.hpp"
 #include "lookahead/grammar/diagnostics.hpp"
 #include "lookahead/support/data_directory.hpp"
 #include "lookahead/support/option_values.hpp"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/sweep.hpp"
+#include "lookahead/executor/planning/sweep.hpp"
 
 namespace po = boost::program_options;
 using namespace lookahead::executor;

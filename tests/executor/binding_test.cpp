@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "lookahead/executor/table_stack_binding.hpp"
+#include "lookahead/executor/core/table_stack_binding.hpp"
 
 namespace lookahead::executor {
 namespace {

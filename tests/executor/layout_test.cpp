@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "lookahead/executor/layout.hpp"
-#include "lookahead/executor/scenario.hpp"
+#include "lookahead/executor/core/layout.hpp"
+#include "lookahead/executor/core/scenario.hpp"
 
 namespace lookahead::executor {
 namespace {

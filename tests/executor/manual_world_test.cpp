@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <sstream>
 
-#include "lookahead/executor/planner_adapter.hpp"
-#include "lookahead/executor/run_lookahead.hpp"
-#include "lookahead/executor/table_stack_binding.hpp"
+#include "lookahead/executor/core/run_lookahead.hpp"
+#include "lookahead/executor/core/table_stack_binding.hpp"
+#include "lookahead/executor/planning/planner_adapter.hpp"
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
-#include "lookahead/executor/manual_world.hpp"
+#include "lookahead/executor/sim/manual_world.hpp"
 #include "lookahead/robot/perception/camera.hpp"
 #include "lookahead/robot/perception/frame.hpp"
 #include "lookahead/robot/perception/renderer.hpp"

@@ -6,10 +6,10 @@
 
 #include <set>
 
-#include "lookahead/executor/fake_world.hpp"
-#include "lookahead/executor/planner_adapter.hpp"
-#include "lookahead/executor/scenario.hpp"
-#include "lookahead/executor/table_stack_binding.hpp"
+#include "lookahead/executor/core/fake_world.hpp"
+#include "lookahead/executor/core/scenario.hpp"
+#include "lookahead/executor/core/table_stack_binding.hpp"
+#include "lookahead/executor/planning/planner_adapter.hpp"
 
 namespace lookahead::executor {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "lookahead/executor/scenario_runner.hpp"
+#include "lookahead/executor/planning/scenario_runner.hpp"
 
 namespace lookahead::executor {
 namespace {

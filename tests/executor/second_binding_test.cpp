@@ -9,8 +9,8 @@
 #include <fstream>
 #include <map>
 
-#include "lookahead/executor/planner_adapter.hpp"
-#include "lookahead/executor/run_lookahead.hpp"
+#include "lookahead/executor/core/run_lookahead.hpp"
+#include "lookahead/executor/planning/planner_adapter.hpp"
 
 namespace lookahead::executor {
 namespace {

@@ -7,10 +7,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "lookahead/executor/scenario.hpp"
+#include "lookahead/executor/core/scenario.hpp"
 #include "../sanitized_run.hpp"
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
-#include "lookahead/executor/sim_scene.hpp"
+#include "lookahead/executor/sim/sim_scene.hpp"
 #include "lookahead/robot/perception/localiser.hpp"
 #include "lookahead/robot/perception/renderer.hpp"
 #include "lookahead/robot/perception/tabletop_detector.hpp"

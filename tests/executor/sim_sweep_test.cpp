@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "lookahead/executor/sweep.hpp"
+#include "lookahead/executor/planning/sweep.hpp"
 #include "../sanitized_run.hpp"
 
 namespace lookahead::executor {

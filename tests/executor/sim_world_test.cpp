@@ -9,10 +9,10 @@
 #include <future>
 #include <limits>
 
-#include "lookahead/executor/scenario_runner.hpp"
-#include "lookahead/executor/table_stack_binding.hpp"
+#include "lookahead/executor/core/table_stack_binding.hpp"
+#include "lookahead/executor/planning/scenario_runner.hpp"
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
-#include "lookahead/executor/sim_world.hpp"
+#include "lookahead/executor/sim/sim_world.hpp"
 #endif
 
 namespace lookahead::executor {

@@ -1,7 +1,7 @@
 // Plan, cursor, expectation and failure streaks of the run-lookahead loop.
-#include "lookahead/executor/execution_monitor.hpp"
+#include "lookahead/executor/core/execution_monitor.hpp"
 
-#include "lookahead/executor/run_lookahead.hpp"
+#include "lookahead/executor/core/run_lookahead.hpp"
 
 namespace lookahead::executor {
 

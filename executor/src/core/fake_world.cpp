@@ -1,4 +1,4 @@
-#include "lookahead/executor/fake_world.hpp"
+#include "lookahead/executor/core/fake_world.hpp"
 
 #include <cmath>
 #include <sstream>

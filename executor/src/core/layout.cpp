@@ -1,5 +1,5 @@
 // The scenario layouts with a pair of touching fruit (issue 13).
-#include "lookahead/executor/layout.hpp"
+#include "lookahead/executor/core/layout.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,9 +1,9 @@
-#include "lookahead/executor/observation.hpp"
+#include "lookahead/executor/core/observation.hpp"
 
 #include <cmath>
 
-#include "lookahead/executor/skills.hpp"
-#include "lookahead/executor/task_planner.hpp"
+#include "lookahead/executor/core/skills.hpp"
+#include "lookahead/executor/core/task_planner.hpp"
 
 namespace lookahead::executor {
 

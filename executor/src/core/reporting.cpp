@@ -1,4 +1,4 @@
-#include "lookahead/executor/reporting.hpp"
+#include "lookahead/executor/core/reporting.hpp"
 
 #include <cstdio>
 #include <sstream>

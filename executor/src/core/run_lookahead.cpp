@@ -1,10 +1,10 @@
-#include "lookahead/executor/run_lookahead.hpp"
+#include "lookahead/executor/core/run_lookahead.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <optional>
 
-#include "lookahead/executor/execution_monitor.hpp"
+#include "lookahead/executor/core/execution_monitor.hpp"
 
 namespace lookahead::executor {
 

@@ -1,4 +1,4 @@
-#include "lookahead/executor/scenario.hpp"
+#include "lookahead/executor/core/scenario.hpp"
 
 #include <algorithm>
 #include <array>

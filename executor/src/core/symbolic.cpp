@@ -1,4 +1,4 @@
-#include "lookahead/executor/symbolic.hpp"
+#include "lookahead/executor/core/symbolic.hpp"
 
 #include <algorithm>
 #include <sstream>

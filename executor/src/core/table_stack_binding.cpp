@@ -1,4 +1,4 @@
-#include "lookahead/executor/table_stack_binding.hpp"
+#include "lookahead/executor/core/table_stack_binding.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "lookahead/executor/table_world.hpp"
+#include "lookahead/executor/core/table_world.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
-#include "lookahead/executor/skills.hpp"
+#include "lookahead/executor/core/skills.hpp"
 #include "lookahead/support/data_directory.hpp"
 
 namespace lookahead::executor {

@@ -1,4 +1,4 @@
-#include "lookahead/executor/planner_adapter.hpp"
+#include "lookahead/executor/planning/planner_adapter.hpp"
 
 #include <chrono>
 #include <stdexcept>

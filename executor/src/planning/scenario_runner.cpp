@@ -1,13 +1,13 @@
-#include "lookahead/executor/scenario_runner.hpp"
+#include "lookahead/executor/planning/scenario_runner.hpp"
 
 #include <filesystem>
 #include <memory>
 
-#include "lookahead/executor/fake_world.hpp"
-#include "lookahead/executor/planner_adapter.hpp"
-#include "lookahead/executor/table_stack_binding.hpp"
+#include "lookahead/executor/core/fake_world.hpp"
+#include "lookahead/executor/core/table_stack_binding.hpp"
+#include "lookahead/executor/planning/planner_adapter.hpp"
 #if LOOKAHEAD_EXECUTOR_HAVE_SIM
-#include "lookahead/executor/sim_world.hpp"
+#include "lookahead/executor/sim/sim_world.hpp"
 #endif
 
 namespace lookahead::executor {

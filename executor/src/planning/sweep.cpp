@@ -1,5 +1,5 @@
 // Sweeps of scenario runs and their summary table.
-#include "lookahead/executor/sweep.hpp"
+#include "lookahead/executor/planning/sweep.hpp"
 
 #include <chrono>
 #include <future>

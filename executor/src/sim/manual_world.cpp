@@ -1,4 +1,4 @@
-#include "lookahead/executor/manual_world.hpp"
+#include "lookahead/executor/sim/manual_world.hpp"
 
 #include <algorithm>
 #include <chrono>

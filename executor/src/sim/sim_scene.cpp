@@ -1,5 +1,5 @@
 // The simulated camera's scene of a table world.
-#include "lookahead/executor/sim_scene.hpp"
+#include "lookahead/executor/sim/sim_scene.hpp"
 
 namespace lookahead::executor {
 

@@ -1,5 +1,5 @@
-#include "lookahead/executor/sim_world.hpp"
-#include "lookahead/executor/sim_scene.hpp"
+#include "lookahead/executor/sim/sim_world.hpp"
+#include "lookahead/executor/sim/sim_scene.hpp"
 
 #include <algorithm>
 #include <chrono>

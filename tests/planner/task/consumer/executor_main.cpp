@@ -2,7 +2,7 @@
 // library; DATA_DIR is the installed <prefix>/share/lookahead. Exit code as `executor run`.
 #include <iostream>
 
-#include "lookahead/executor/scenario_runner.hpp"
+#include "lookahead/executor/planning/scenario_runner.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -25,10 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/layout.hpp"
-#include "lookahead/executor/run_lookahead.hpp"
-#include "lookahead/executor/symbolic.hpp"
-#include "lookahead/executor/table_world.hpp"
+#include "lookahead/executor/core/layout.hpp"
+#include "lookahead/executor/core/run_lookahead.hpp"
+#include "lookahead/executor/core/symbolic.hpp"
+#include "lookahead/executor/core/table_world.hpp"
 
 namespace lookahead::executor {
 

@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-#include "lookahead/executor/table_world.hpp"
+#include "lookahead/executor/core/table_world.hpp"
 #include "lookahead/robot/perception/scene.hpp"
 
 namespace lookahead::executor {

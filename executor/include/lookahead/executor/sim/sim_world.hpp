@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/observation.hpp"
-#include "lookahead/executor/skills.hpp"
-#include "lookahead/executor/table_world.hpp"
+#include "lookahead/executor/core/observation.hpp"
+#include "lookahead/executor/core/skills.hpp"
+#include "lookahead/executor/core/table_world.hpp"
 
 namespace lookahead::executor {
 

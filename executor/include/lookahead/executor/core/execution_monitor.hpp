@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/binding.hpp"
-#include "lookahead/executor/skills.hpp"
-#include "lookahead/executor/task_planner.hpp"
+#include "lookahead/executor/core/binding.hpp"
+#include "lookahead/executor/core/skills.hpp"
+#include "lookahead/executor/core/task_planner.hpp"
 
 namespace lookahead::executor {
 

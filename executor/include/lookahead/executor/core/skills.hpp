@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/observation.hpp"
+#include "lookahead/executor/core/observation.hpp"
 
 namespace lookahead::executor {
 

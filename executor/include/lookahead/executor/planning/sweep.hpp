@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/scenario_runner.hpp"
+#include "lookahead/executor/planning/scenario_runner.hpp"
 
 namespace lookahead::executor {
 

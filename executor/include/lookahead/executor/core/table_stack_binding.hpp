@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/binding.hpp"
+#include "lookahead/executor/core/binding.hpp"
 
 namespace lookahead::executor {
 

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/observation.hpp"
-#include "lookahead/executor/skills.hpp"
-#include "lookahead/executor/symbolic.hpp"
+#include "lookahead/executor/core/observation.hpp"
+#include "lookahead/executor/core/skills.hpp"
+#include "lookahead/executor/core/symbolic.hpp"
 
 namespace lookahead::executor {
 

@@ -14,7 +14,7 @@
 
 #include <string>
 
-#include "lookahead/executor/task_planner.hpp"
+#include "lookahead/executor/core/task_planner.hpp"
 #include "lookahead/grammar/ast.hpp"
 #include "lookahead/planner/search.hpp"
 

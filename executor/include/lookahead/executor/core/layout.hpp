@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/skills.hpp"
-#include "lookahead/executor/table_world.hpp"
+#include "lookahead/executor/core/skills.hpp"
+#include "lookahead/executor/core/table_world.hpp"
 
 namespace lookahead::executor {
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/run_lookahead.hpp"
+#include "lookahead/executor/core/run_lookahead.hpp"
 
 namespace lookahead::executor {
 

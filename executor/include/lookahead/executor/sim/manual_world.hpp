@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/observation.hpp"
-#include "lookahead/executor/skills.hpp"
+#include "lookahead/executor/core/observation.hpp"
+#include "lookahead/executor/core/skills.hpp"
 
 namespace lookahead::executor {
 

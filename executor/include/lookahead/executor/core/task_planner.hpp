@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/symbolic.hpp"
+#include "lookahead/executor/core/symbolic.hpp"
 
 namespace lookahead::executor {
 

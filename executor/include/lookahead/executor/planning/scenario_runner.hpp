@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "lookahead/executor/run_lookahead.hpp"
-#include "lookahead/executor/scenario.hpp"
-#include "lookahead/executor/table_world.hpp"
+#include "lookahead/executor/core/run_lookahead.hpp"
+#include "lookahead/executor/core/scenario.hpp"
+#include "lookahead/executor/core/table_world.hpp"
 #include "lookahead/planner/search.hpp"
 
 namespace lookahead::executor {
