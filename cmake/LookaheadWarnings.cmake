@@ -12,6 +12,11 @@ if(LOOKAHEAD_SANITIZE)
   target_compile_options(lookahead_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(lookahead_options INTERFACE -fsanitize=address,undefined)
+  # UBSan's checks swell Eigen's one-line expression functions past clang's inlining threshold,
+  # and left out of line they made Eigen-heavy code (rendering, fitting) 2-3x slower than
+  # the sanitizers alone cost. Eigen honours this override of its inlining macro.
+  target_compile_definitions(lookahead_options INTERFACE
+    "EIGEN_STRONG_INLINE=__attribute__((always_inline)) inline")
 endif()
 # Installed with the support component (LookaheadInstall.cmake) as Lookahead::options: the
 # static libraries link it privately, so consumers see only its link options (sanitizers).

@@ -10,6 +10,7 @@
 
 #include "lookahead/robot/perception/errors.hpp"
 #include "lookahead/robot/perception/registration.hpp"
+#include "normal_noise.hpp"
 
 namespace lookahead::robot::perception {
 
@@ -371,8 +372,9 @@ void render_colour(const World& world, const CameraRays& rays, const Eigen::Isom
   std::vector<Footprint> footprints;
   for (const Shape& shape : world.shapes) footprints.push_back(footprint(shape, pose));
   const Eigen::Vector3d light = sensor.light_direction.normalized();
-  std::normal_distribution<double> noise(0.0, std::max(sensor.colour_noise_sigma, 1e-9));
-  const bool noisy = sensor.colour_noise_sigma > 0;
+  NormalNoise noise(rng);
+  const double sigma = sensor.colour_noise_sigma;
+  const bool noisy = sigma > 0;
   colour.create(rays.height, rays.width, CV_8UC3);
   const Eigen::Matrix3d rotation = pose.linear();
   for (int v = 0; v < rays.height; ++v) {
@@ -391,7 +393,7 @@ void render_colour(const World& world, const CameraRays& rays, const Eigen::Isom
       }
       cv::Vec3b pixel;
       for (int c = 0; c < 3; ++c) {
-        const double value = albedo[c] * shade + (noisy ? noise(rng) : 0.0);
+        const double value = albedo[c] * shade + (noisy ? sigma * noise() : 0.0);
         pixel[c] = cv::saturate_cast<std::uint8_t>(value);
       }
       row[u] = pixel;
@@ -437,7 +439,7 @@ RenderedFrame render(const Scene& scene, const RgbdCalibration& calibration, con
   if (calibration.registered) colour.create(depth_camera.height, depth_camera.width, CV_8UC3);
   const Eigen::Vector3d projector = pose * sensor.projector_offset;
   const Eigen::Vector3d light = sensor.light_direction.normalized();
-  std::normal_distribution<double> unit_noise(0.0, 1.0);
+  NormalNoise unit_noise(rng);
   const Eigen::Matrix3d rotation = pose.linear();
   std::vector<std::uint8_t> seen(n_objects);
   for (int v = 0; v < depth_camera.height; ++v) {
@@ -465,7 +467,7 @@ RenderedFrame render(const Scene& scene, const RgbdCalibration& calibration, con
         cv::Vec3b pixel;
         for (int c = 0; c < 3; ++c) {
           pixel[c] = cv::saturate_cast<std::uint8_t>(albedo[c] * shade +
-                                                     sensor.colour_noise_sigma * unit_noise(rng));
+                                                     sensor.colour_noise_sigma * unit_noise());
         }
         colour.at<cv::Vec3b>(v, u) = pixel;
       }
@@ -480,7 +482,7 @@ RenderedFrame render(const Scene& scene, const RgbdCalibration& calibration, con
       }
       if (sensor.depth_noise) {
         const double sigma = 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4);
-        z += sigma * unit_noise(rng);
+        z += sigma * unit_noise();
       }
       const double units = std::round(z / calibration.depth_unit_m);
       if (units >= 1 && units <= 65535) depth.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(units);

@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <random>
 
 #include "lookahead/robot/perception/errors.hpp"
 #include "lookahead/robot/perception/renderer.hpp"
+#include "normal_noise.hpp"
 #include "test_util.hpp"
 
 using namespace lookahead::robot::perception;
@@ -160,6 +162,36 @@ TEST(Renderer, DeterministicPerSeed) {
   const Scene same = make_random_scene({}, rng_again);
   ASSERT_EQ(same.objects.size(), scene.objects.size());
   EXPECT_TRUE(same.camera_to_robot.isApprox(scene.camera_to_robot));
+}
+
+TEST(Renderer, NoiseIsStandardNormal) {
+  std::mt19937 engine(11);
+  NormalNoise noise(engine);
+  const int n = 200000;
+  double sum = 0, squares = 0, beyond_two = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = noise();
+    sum += x;
+    squares += x * x;
+    beyond_two += std::abs(x) > 2;
+  }
+  const double mean = sum / n, variance = squares / n - mean * mean;
+  EXPECT_NEAR(mean, 0.0, 0.01);
+  EXPECT_NEAR(variance, 1.0, 0.015);
+  EXPECT_NEAR(beyond_two / n, 0.0455, 0.002);  // two-sided tail of N(0, 1) beyond 2 sigma
+}
+
+// With libstdc++ the renderer's noise is the very sequence std::normal_distribution draws, so
+// a seed renders the frames it rendered before the renderer had its own sampler.
+TEST(Renderer, NoiseMatchesLibstdcxxNormalDistribution) {
+#if defined(__GLIBCXX__)
+  std::mt19937 ours_engine(5), std_engine(5);
+  NormalNoise ours(ours_engine);
+  std::normal_distribution<double> reference(0.0, 1.0);
+  for (int i = 0; i < 100000; ++i) ASSERT_EQ(ours(), reference(std_engine)) << "deviate " << i;
+#else
+  GTEST_SKIP() << "the reference sequence is libstdc++'s";
+#endif
 }
 
 TEST(Renderer, RandomScenesRespectOptions) {
