@@ -4,7 +4,8 @@
 # undefined sanitizers, coverage on our libraries) and runs each for N seconds (first
 # argument, default 20) from its committed seed corpus (tests/fuzz/corpus/<target>/ plus the
 # project's own files of that kind). Fails on any crash, leak, timeout, out-of-memory input or
-# broken property. A second argument limits the run to the targets named in it ("grammar plan").
+# broken property. Targets run side by side, one per core (LOOKAHEAD_JOBS). A second argument
+# limits the run to the targets named in it ("grammar plan").
 set -euo pipefail
 seconds="${1:-20}"
 only="${2:-}"
@@ -49,21 +50,40 @@ max_len() {
   esac
 }
 
-for target in "${targets[@]}"; do
+# fuzz_one TARGET: N seconds of libFuzzer on TARGET; non-zero on a crash, a leak, a timeout (-timeout
+# seconds for one input) or an out-of-memory input.
+fuzz_one() {
+  local target="$1" seeds corpus artifacts dict=()
   seeds="$(seed_dirs "$target")"
   corpus="$build/fuzz-corpus/$target"
   artifacts="$build/fuzz-artifacts/$target"
   mkdir -p "$corpus" "$artifacts"
-  dict=()
   [ "$target" = grammar ] && dict=(-dict="$root/tests/fuzz/pddl.dict")
   echo "fuzz_$target: $(ls "$seeds" | wc -l) seed files, ${seconds}s"
-  # libFuzzer exits non-zero on a crash, a leak, a timeout (-timeout seconds for one input) or
-  # an out-of-memory input; set -e turns that into this script's failure.
   ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}" \
     "$build/bin/fuzz_$target" -max_total_time="$seconds" -max_len="$(max_len "$target")" \
     -timeout=10 -rss_limit_mb=2048 "${dict[@]}" -print_final_stats=1 \
     -artifact_prefix="$artifacts/" "$corpus" "$seeds" 2>"$build/fuzz-$target.log" ||
-    { tail -n 60 "$build/fuzz-$target.log"; echo "fuzz_$target: FAILED (artifacts in $artifacts)"; exit 1; }
+    { tail -n 60 "$build/fuzz-$target.log"; echo "fuzz_$target: FAILED (artifacts in $artifacts)"; return 1; }
   grep -E "^stat::number_of_executed_units|^#[0-9]+.*DONE" "$build/fuzz-$target.log" | tail -n 2 || true
   echo "fuzz_$target: no crash, leak or timeout in ${seconds}s"
+}
+
+# libFuzzer runs one process on one core: the targets run side by side, one per core, and
+# each one's report is printed, in target order, when all have finished.
+jobs="${LOOKAHEAD_JOBS:-$(nproc)}"
+failed=0 running=0
+for target in "${targets[@]}"; do
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || failed=1
+    running=$((running - 1))
+  fi
+  fuzz_one "$target" >"$build/fuzz-$target.summary" 2>&1 &
+  running=$((running + 1))
 done
+while [ "$running" -gt 0 ]; do
+  wait -n || failed=1
+  running=$((running - 1))
+done
+for target in "${targets[@]}"; do cat "$build/fuzz-$target.summary"; done
+exit "$failed"
