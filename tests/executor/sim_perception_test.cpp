@@ -124,12 +124,12 @@ TEST(SimPerception, PairLayoutsSurvey) {
     const Layout layout = parse_layout(layout_name);
     if (layout == Layout::spread) continue;
     int fruit = 0, strict = 0, graspable = 0, false_fruit = 0, frames = 0, complete = 0;
-    // Under the sanitizers, the first two scenarios on a plain and a wooden top.
+    // Under the sanitizers, the first scenario on a plain top (seed 1), the second on a wooden one.
     const std::vector<std::string> names = scenario_names();
     for (std::size_t n = 0; n < names.size(); ++n) {
       const std::string& name = names[n];
       for (std::uint32_t seed = 1; seed <= 4; ++seed) {
-        if (test_support::sanitized_run() && (n >= 2 || seed > 2)) continue;
+        if (test_support::sanitized_run() && (n >= 2 || seed != 1 + n)) continue;
         const Scenario scenario = make_scenario(name, seed, layout);
         const TableWorld world = build_world(scenario);
         const FrameScore s = score_frame(world, scenario.wooden_table, seed * 1000u + 1u);
