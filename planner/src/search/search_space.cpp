@@ -29,33 +29,28 @@ StateView SearchSpace::basic_facts(const std::uint64_t* bits) {
   return StateView(basic_.data());
 }
 
-// The successors keep their derived facts (heuristics and the goal test read them); the
-// registry is given their basic facts.
-void SearchSpace::stage_with_axioms(const FactState& state, const std::vector<OperatorId>& ops,
-                                    const OperatorEffects& effects) {
+template <class RegistryKey>
+void SearchSpace::stage_batch(const FactState& state, const std::vector<OperatorId>& ops,
+                              const OperatorEffects& effects, RegistryKey registry_key) {
   batch_.resize(ops.size() * stride_);
   registry_.clear_staged();
   for (std::size_t i = 0; i < ops.size(); ++i) {
     std::uint64_t* bits = batch_.data() + i * stride_;
     std::copy_n(state.bits(), stride_, bits);
     effects.apply(ops[i], bits);
-    registry_.stage(basic_facts(bits).bits());
+    registry_.stage(registry_key(bits));
   }
 }
 
+// With axioms the successors keep their derived facts (heuristics and the goal test read
+// them) and the registry is given their basic facts.
 void SearchSpace::stage_successors(const FactState& state, const std::vector<OperatorId>& ops,
                                    const OperatorEffects& effects) {
   if (axioms_) [[unlikely]] {
-    stage_with_axioms(state, ops, effects);
-    return;
-  }
-  batch_.resize(ops.size() * stride_);
-  registry_.clear_staged();
-  for (std::size_t i = 0; i < ops.size(); ++i) {
-    std::uint64_t* bits = batch_.data() + i * stride_;
-    std::copy_n(state.bits(), stride_, bits);
-    effects.apply(ops[i], bits);
-    registry_.stage(bits);
+    stage_batch(state, ops, effects,
+                [this](const std::uint64_t* bits) { return basic_facts(bits).bits(); });
+  } else {
+    stage_batch(state, ops, effects, [](const std::uint64_t* bits) { return bits; });
   }
 }
 

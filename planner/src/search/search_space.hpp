@@ -126,8 +126,10 @@ class SearchSpace {
   std::pair<StateId, bool> insert_bits(const std::uint64_t* bits);
   // Axiom tasks: a copy of `bits` without the derived facts, in basic_.
   StateView basic_facts(const std::uint64_t* bits);
-  void stage_with_axioms(const FactState& state, const std::vector<OperatorId>& ops,
-                         const OperatorEffects& effects);
+  // Builds the batch; `registry_key(bits)` gives the words the registry stages for a successor.
+  template <class RegistryKey>
+  void stage_batch(const FactState& state, const std::vector<OperatorId>& ops,
+                   const OperatorEffects& effects, RegistryKey registry_key);
 
   std::vector<std::uint64_t> derived_mask_;       // per word; empty without axioms
   std::vector<std::uint64_t> basic_;              // scratch of basic_facts
