@@ -50,8 +50,8 @@ max_len() {
   esac
 }
 
-# fuzz_one TARGET: N seconds of libFuzzer on TARGET; non-zero on a crash, a leak, a timeout (-timeout
-# seconds for one input) or an out-of-memory input.
+# fuzz_one TARGET: N seconds of libFuzzer on TARGET; non-zero on a crash, a leak, a timeout
+# (-timeout seconds for one input) or an out-of-memory input.
 fuzz_one() {
   local target="$1" seeds corpus artifacts dict=()
   seeds="$(seed_dirs "$target")"

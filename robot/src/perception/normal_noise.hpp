@@ -7,7 +7,6 @@
 // call in builds that do not fold it (clang with sanitizers).
 
 #include <cmath>
-#include <cstdint>
 #include <random>
 
 namespace lookahead::robot::perception {

@@ -181,18 +181,27 @@ TEST(Renderer, NoiseIsStandardNormal) {
   EXPECT_NEAR(beyond_two / n, 0.0455, 0.002);  // two-sided tail of N(0, 1) beyond 2 sigma
 }
 
-// With libstdc++ the renderer's noise is the very sequence std::normal_distribution draws, so
-// a seed renders the frames it rendered before the renderer had its own sampler.
-TEST(Renderer, NoiseMatchesLibstdcxxNormalDistribution) {
+// A seed gives the same deviates with any standard library: the first ones of seed 5, exact.
+TEST(Renderer, NoiseIsTheRecordedSequence) {
+  const double recorded[] = {0x1.b986b0584b603p-4,  -0x1.f5f1d900e5362p-6, -0x1.98ffbbb7817cp-3,
+                             -0x1.96270eb4013a4p-1, -0x1.9e07fe090fffp-3,  -0x1.1a7a337d42e69p+1,
+                             0x1.11f63953e44cdp+0,  0x1.0055c0daf7ea7p-1};
+  std::mt19937 engine(5);
+  NormalNoise noise(engine);
+  for (double expected : recorded) EXPECT_EQ(noise(), expected);
+}
+
 #if defined(__GLIBCXX__)
+// The recorded deviates are those std::normal_distribution<double> draws with libstdc++ (which
+// every build of this project uses), so a seed renders the frames it rendered before the
+// renderer had its own sampler.
+TEST(Renderer, NoiseMatchesLibstdcxxNormalDistribution) {
   std::mt19937 ours_engine(5), std_engine(5);
   NormalNoise ours(ours_engine);
   std::normal_distribution<double> reference(0.0, 1.0);
   for (int i = 0; i < 100000; ++i) ASSERT_EQ(ours(), reference(std_engine)) << "deviate " << i;
-#else
-  GTEST_SKIP() << "the reference sequence is libstdc++'s";
-#endif
 }
+#endif
 
 TEST(Renderer, RandomScenesRespectOptions) {
   std::mt19937 rng(11);
