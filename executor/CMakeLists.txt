@@ -20,7 +20,7 @@ foreach(component kinematics dynamixel perception)
 endforeach()
 if(executor_have_robot)
   lookahead_add_library(lookahead_executor_sim SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/sim
-    PUBLIC_LINKS ${executor_sim_links})
+    PUBLIC_LINKS ${executor_sim_links} PRIVATE_LINKS lookahead_support)
 endif()
 
 if(TARGET lookahead_planner AND TARGET lookahead_executor_core)
@@ -29,7 +29,7 @@ if(TARGET lookahead_planner AND TARGET lookahead_executor_core)
     list(APPEND executor_links lookahead_executor_sim)
   endif()
   lookahead_add_library(lookahead_executor SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/planning
-    PUBLIC_LINKS ${executor_links})
+    PUBLIC_LINKS ${executor_links} PRIVATE_LINKS lookahead_support)
   if(TARGET lookahead_executor)
     if(TARGET lookahead_executor_sim)
       target_compile_definitions(lookahead_executor PUBLIC LOOKAHEAD_EXECUTOR_HAVE_SIM=1)

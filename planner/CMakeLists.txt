@@ -6,7 +6,7 @@ lookahead_add_library(lookahead_planner_search SOURCES_DIR ${CMAKE_CURRENT_SOURC
   PUBLIC_LINKS Threads::Threads)
 if(TARGET lookahead_planner_search AND TARGET lookahead_grammar)
   lookahead_add_library(lookahead_planner SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/task
-    PUBLIC_LINKS lookahead_planner_search lookahead_grammar)
+    PUBLIC_LINKS lookahead_planner_search lookahead_grammar PRIVATE_LINKS lookahead_support)
 endif()
 file(GLOB planner_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
 lookahead_add_program(planner SOURCES ${planner_app_sources}

@@ -9,6 +9,10 @@ if(TARGET lookahead_robot_kinematics)
 endif()
 lookahead_add_library(lookahead_robot_dynamixel SOURCES_DIR ${robot_src}/dynamixel
   PUBLIC_LINKS Threads::Threads PRIVATE_LINKS lookahead_support util nlohmann_json::nlohmann_json)
+# <asm/termbits.h> (termios2, for any baud rate) and glibc's <termios.h> cannot meet in one
+# translation unit, so this file stays out of unity builds.
+set_source_files_properties(${robot_src}/dynamixel/line_settings.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 lookahead_add_library(lookahead_robot_perception SOURCES_DIR ${robot_src}/perception
   PUBLIC_LINKS Eigen3::Eigen ${OpenCV_LIBS} PRIVATE_LINKS lookahead_support nlohmann_json::nlohmann_json)
 if(TARGET lookahead_robot_perception)

@@ -12,9 +12,12 @@ jobs="${LOOKAHEAD_JOBS:-$(nproc)}"
 if [ -f "$build/CMakeCache.txt" ] && ! grep -q '^CMAKE_CXX_COMPILER:.*clang++-14' "$build/CMakeCache.txt"; then
   rm -rf "$build/CMakeCache.txt" "$build/CMakeFiles"
 fi
+# A unity build (each target's sources compiled a few at a time as one file) takes a third less
+# time here: the instrumented -O3 compile of the same Eigen, OpenCV and gtest code is shared. The
+# release build (build.sh) keeps one file per unit, so a missing include still fails there.
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Release \
-  -DLOOKAHEAD_SANITIZE=ON -DLOOKAHEAD_BUILD_FUZZERS=ON -DLOOKAHEAD_WERROR=OFF \
-  -DLOOKAHEAD_BUILD_BENCHMARKS=OFF -DLOOKAHEAD_BUILD_PYTHON=OFF \
+  -DCMAKE_UNITY_BUILD=ON -DLOOKAHEAD_SANITIZE=ON -DLOOKAHEAD_BUILD_FUZZERS=ON \
+  -DLOOKAHEAD_WERROR=OFF -DLOOKAHEAD_BUILD_BENCHMARKS=OFF -DLOOKAHEAD_BUILD_PYTHON=OFF \
   ${LOOKAHEAD_SANITIZE_CMAKE_ARGS:-} >/dev/null
 if [ "$#" -gt 0 ]; then
   cmake --build "$build" -j "$jobs" --target "$@"

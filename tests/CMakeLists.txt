@@ -36,13 +36,18 @@ lookahead_add_test_suite(planner_task DIR ${CMAKE_CURRENT_SOURCE_DIR}/planner/ta
 if(TARGET test_planner_task)
   # invariants_test checks the synthesis' internal steps (planner/src/task/invariants.hpp).
   target_include_directories(test_planner_task PRIVATE ${PROJECT_SOURCE_DIR}/planner/src/task)
+  # install_test checks the installed robot stack and Python package only where this build
+  # makes them (the Python target is defined after this folder, hence the generator expression).
+  target_compile_definitions(test_planner_task PRIVATE
+    LOOKAHEAD_TEST_HAVE_ROBOT=$<TARGET_EXISTS:lookahead_executor>
+    LOOKAHEAD_TEST_HAVE_PYTHON=$<TARGET_EXISTS:lookahead_python>)
 endif()
 lookahead_add_test_suite(planner_end_to_end DIR ${CMAKE_CURRENT_SOURCE_DIR}/planner/end_to_end
   LINKS lookahead_planner)
 if(LOOKAHEAD_BUILD_ROBOT)
   foreach(component kinematics dynamixel perception)
     lookahead_add_test_suite(robot_${component} DIR ${CMAKE_CURRENT_SOURCE_DIR}/robot/${component}
-      LINKS lookahead_robot_${component})
+      LINKS lookahead_robot_${component} lookahead_support)
   endforeach()
   # splitting_test checks the splitter's internal steps (robot/src/perception/*.hpp).
   if(TARGET test_robot_perception)

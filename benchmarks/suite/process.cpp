@@ -19,15 +19,15 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "lookahead/support/stopwatch.hpp"
+
 namespace lookahead::suite {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using lookahead::support::seconds_since;
 
 // Reads a whole small /proc file with plain syscalls (no iostream per sample).
 bool read_small_file(const char* path, char* buffer, std::size_t size) {

@@ -23,6 +23,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "commands.hpp"
 #include "lookahead/executor/core/binding.hpp"
 #include "lookahead/executor/core/layout.hpp"
 #include "lookahead/executor/core/table_stack_binding.hpp"
@@ -41,11 +42,10 @@
 namespace po = boost::program_options;
 using namespace lookahead::executor;
 
-int sweep_command(const std::vector<std::string>& arguments);  // sweep_command.cpp
-
 namespace {
 
-constexpr int kUsageError = 2;  // Fast Downward: a bad command line (argparse)
+using lookahead::executor::app::kUsageError;
+using lookahead::executor::app::sweep_command;
 constexpr int kDataError = 31;
 constexpr int kOutputError = 32;
 constexpr int kWorldError = 40;

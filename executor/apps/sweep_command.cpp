@@ -4,14 +4,13 @@
 #include <string>
 #include <vector>
 
+#include "commands.hpp"
 #include "lookahead/executor/planning/sweep.hpp"
 
 namespace po = boost::program_options;
 using namespace lookahead::executor;
 
-namespace {
-constexpr int kUsageError = 2;  // a bad command line, as Fast Downward's driver (argparse)
-}  // namespace
+namespace lookahead::executor::app {
 
 int sweep_command(const std::vector<std::string>& arguments) {
   std::string scenarios, seeds, world, layout;
@@ -82,3 +81,5 @@ int sweep_command(const std::vector<std::string>& arguments) {
   }
   return 0;
 }
+
+}  // namespace lookahead::executor::app

@@ -23,20 +23,18 @@
 #include "lookahead/robot/dynamixel/pty_simulator.hpp"
 #include "lookahead/robot/dynamixel/serial_port.hpp"
 #include "lookahead/support/option_values.hpp"
+#include "usage_error.hpp"
 
 namespace po = boost::program_options;
 namespace dxl = lookahead::robot::dynamixel;
 
 namespace {
 
+using lookahead::robot::app::kExitUsage;
+using lookahead::robot::app::UsageError;
 constexpr int kExitNoAnswer = 1;
-constexpr int kExitUsage = 2;  // Fast Downward: a bad command line
 constexpr int kExitConfig = 31;
 constexpr int kExitDevice = 32;
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 long parse_integer(const std::string& text, const std::string& what, long lo, long hi) {
   try {

@@ -16,19 +16,17 @@
 #include "lookahead/robot/kinematics/ik_benchmark.hpp"
 #include "lookahead/robot/kinematics/ik_solver.hpp"
 #include "lookahead/support/option_values.hpp"
+#include "usage_error.hpp"
 
 namespace po = boost::program_options;
 namespace kin = lookahead::robot::kinematics;
 
 namespace {
 
+using lookahead::robot::app::kExitUsage;
+using lookahead::robot::app::UsageError;
 constexpr int kExitNotSolved = 12;
-constexpr int kExitUsage = 2;
 constexpr int kExitModel = 31;
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 std::vector<double> parse_list(const std::string& text, const std::string& what) {
   std::vector<double> values;

@@ -25,13 +25,14 @@
 #include "lookahead/robot/perception/tabletop_detector.hpp"
 #include "lookahead/robot/perception/yolo_detector.hpp"
 #include "lookahead/support/output_file.hpp"
+#include "usage_error.hpp"
 
 namespace po = boost::program_options;
 namespace perception = lookahead::robot::perception;
 
 namespace {
 
-constexpr int kExitUsage = 2;
+using lookahead::robot::app::kExitUsage;
 constexpr int kExitInput = 31;
 constexpr int kExitUnsupported = 34;
 

@@ -5,10 +5,11 @@
 #include "command_registry.hpp"
 #include "lookahead/support/output_file.hpp"
 #include "lookahead/support/version.hpp"
+#include "usage_error.hpp"
 
 namespace {
 
-constexpr int kExitUsage = 2;
+using lookahead::robot::app::kExitUsage;
 constexpr int kExitError = 1;
 
 const char* kExitCodeTable =

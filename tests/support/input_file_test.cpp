@@ -7,15 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../temporary_directory.hpp"
+
 namespace lookahead::support {
 namespace {
-
-std::string temporary_directory() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "support-test-XXXXXX").string();
-  std::vector<char> name(pattern.begin(), pattern.end());
-  name.push_back('\0');
-  return ::mkdtemp(name.data());
-}
 
 InputFileProblem problem_of(const std::string& path, const InputLimits& limits = {}) {
   try {
@@ -29,7 +24,7 @@ InputFileProblem problem_of(const std::string& path, const InputLimits& limits =
 }
 
 TEST(InputFile, ReadsARegularFileWhole) {
-  std::string dir = temporary_directory();
+  std::string dir = testing::make_temporary_directory("support-test");
   std::string path = dir + "/a.txt";
   std::ofstream(path) << "(define (domain d))\n";
   EXPECT_EQ(read_input_file(path), "(define (domain d))\n");
@@ -38,7 +33,7 @@ TEST(InputFile, ReadsARegularFileWhole) {
 
 TEST(InputFile, RefusesDevicesDirectoriesAndFifosWithoutReading) {
   EXPECT_EQ(problem_of("/dev/zero"), InputFileProblem::NotRegular);
-  std::string dir = temporary_directory();
+  std::string dir = testing::make_temporary_directory("support-test");
   EXPECT_EQ(problem_of(dir), InputFileProblem::NotRegular);
   std::string fifo = dir + "/fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
@@ -51,7 +46,7 @@ TEST(InputFile, MissingFileIsNotFound) {
 }
 
 TEST(InputFile, CapsTheSize) {
-  std::string dir = temporary_directory();
+  std::string dir = testing::make_temporary_directory("support-test");
   std::string path = dir + "/big.txt";
   std::ofstream(path) << std::string(1000, 'x');
   EXPECT_EQ(problem_of(path, InputLimits{999}), InputFileProblem::TooLarge);

@@ -7,15 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "../temporary_directory.hpp"
+
 namespace lookahead::support {
 namespace {
-
-std::string temporary_directory() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "support-out-XXXXXX").string();
-  std::vector<char> name(pattern.begin(), pattern.end());
-  name.push_back('\0');
-  return ::mkdtemp(name.data());
-}
 
 std::string contents(const std::string& path) {
   std::ifstream in(path);
@@ -25,7 +20,7 @@ std::string contents(const std::string& path) {
 }
 
 TEST(OutputFile, WritesAndReplacesAtomicallyLeavingNoTemporary) {
-  std::string dir = temporary_directory();
+  std::string dir = testing::make_temporary_directory("support-out");
   std::string path = dir + "/sas_plan";
   write_output_file(path, "old\n");
   write_output_file(path, "(move a b)\n; cost = 1 (unit cost)\n");
@@ -48,7 +43,7 @@ TEST(OutputFile, MissingDirectoryIsAnErrorNamingTheFile) {
 }
 
 TEST(OutputFile, ADirectoryIsNotReplaced) {
-  std::string dir = temporary_directory();
+  std::string dir = testing::make_temporary_directory("support-out");
   EXPECT_THROW(write_output_file(dir, "x"), OutputFileError);
   EXPECT_TRUE(std::filesystem::is_directory(dir));
   std::filesystem::remove_all(dir);

@@ -5,15 +5,6 @@
 
 namespace lookahead::executor {
 
-namespace {
-std::string format_point(const Point3& p) {
-  std::ostringstream out;
-  out.precision(3);
-  out << std::fixed << "(" << p.x << ", " << p.y << ", " << p.z << ")";
-  return out.str();
-}
-}  // namespace
-
 FakeWorld::FakeWorld(TableWorld& world, FakeWorldOptions options)
     : world_(world), options_(options), rng_(options.seed) {}
 

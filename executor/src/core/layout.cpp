@@ -12,12 +12,12 @@ constexpr double kPi = 3.14159265358979323846;
 // The renderer's banana tube radius (robot::perception::Scene::add_banana).
 constexpr double kBananaTube = 0.018;
 
-struct Entry {
+struct LayoutEntry {
   Layout layout;
   const char* name;
 };
 
-constexpr Entry kLayouts[] = {
+constexpr LayoutEntry kLayouts[] = {
     {Layout::spread, "spread"},
     {Layout::touching, "touching"},
     {Layout::bananas_side_by_side, "bananas-side-by-side"},

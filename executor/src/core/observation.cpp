@@ -1,6 +1,7 @@
 #include "lookahead/executor/core/observation.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "lookahead/executor/core/skills.hpp"
 #include "lookahead/executor/core/task_planner.hpp"
@@ -14,6 +15,13 @@ double distance(const Point3& a, const Point3& b) {
 
 double planar_distance(const Point3& a, const Point3& b) {
   return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+std::string format_point(const Point3& p) {
+  std::ostringstream out;
+  out.precision(3);
+  out << std::fixed << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+  return out.str();
 }
 
 const char* to_string(SkillStatus status) {

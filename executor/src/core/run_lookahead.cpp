@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "lookahead/executor/core/execution_monitor.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace lookahead::executor {
 
@@ -50,9 +51,7 @@ int exit_code(RunStatus status) {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using lookahead::support::seconds_since;
 
 std::string list_names(const std::vector<ExcludedObject>& excluded) {
   std::string text;

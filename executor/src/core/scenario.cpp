@@ -9,12 +9,12 @@ namespace lookahead::executor {
 
 namespace {
 
-struct Entry {
+struct ScenarioEntry {
   const char* name;
   const char* description;
 };
 
-constexpr Entry kScenarios[] = {
+constexpr ScenarioEntry kScenarios[] = {
     {"basic", "3-4 apples and bananas on the table, no disturbance"},
     {"moved", "a fruit on the table is moved mid-plan: its position changes, the plan is kept"},
     {"added", "a fruit is added to the table mid-plan: replan"},

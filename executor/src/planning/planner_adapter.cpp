@@ -5,14 +5,13 @@
 
 #include "lookahead/grammar/parser.hpp"
 #include "lookahead/planner/planner.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace lookahead::executor {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using lookahead::support::seconds_since;
 
 PlanningStatus status_of(const planner::SolveResult& solved) {
   switch (solved.status) {

@@ -10,21 +10,14 @@
 #include "lookahead/robot/perception/color_detector.hpp"
 #include "lookahead/robot/perception/frame.hpp"
 #include "lookahead/robot/perception/localiser.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace lookahead::executor {
 
 namespace per = robot::perception;
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-std::string format_point(const Point3& p) {
-  std::ostringstream out;
-  out.precision(3);
-  out << std::fixed << "(" << p.x << ", " << p.y << ", " << p.z << ")";
-  return out.str();
-}
+using lookahead::support::seconds_since;
 }  // namespace
 
 struct ManualWorld::Impl {

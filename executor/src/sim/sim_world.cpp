@@ -21,10 +21,11 @@
 #include "lookahead/robot/kinematics/forward_kinematics.hpp"
 #include "lookahead/robot/kinematics/ik_solver.hpp"
 #include "lookahead/robot/kinematics/safe_motion.hpp"
-#include "lookahead/robot/perception/tabletop_detector.hpp"
 #include "lookahead/robot/perception/localiser.hpp"
 #include "lookahead/robot/perception/renderer.hpp"
 #include "lookahead/robot/perception/scene.hpp"
+#include "lookahead/robot/perception/tabletop_detector.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace lookahead::executor {
 
@@ -36,22 +37,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using lookahead::support::seconds_since;
 
 Eigen::Vector3d to_eigen(const Point3& p) {
   return {p.x, p.y, p.z};
 }
 Point3 to_point(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
-}
-
-std::string format_point(const Point3& p) {
-  std::ostringstream out;
-  out.precision(3);
-  out << std::fixed << "(" << p.x << ", " << p.y << ", " << p.z << ")";
-  return out.str();
 }
 
 // Where the finger stalls on a fruit of this class (joint angle, rad).

@@ -13,8 +13,6 @@ namespace lookahead::planner::detail {
 
 namespace {
 
-constexpr std::int64_t kBoost = 1000;
-
 template <class Ordering>
 class EagerSearch final : public SearchEngine {
  public:
@@ -90,7 +88,7 @@ class EagerSearch final : public SearchEngine {
     open_.push(g, ctx_.space.node(child).h, preferred, child);
     if (h < best_h_) {
       best_h_ = h;
-      if (evaluator_.uses_preferred()) open_.boost_preferred(kBoost);
+      if (evaluator_.uses_preferred()) open_.boost_preferred(kPreferredBoost);
     }
     ctx_.report_h(h);
   }

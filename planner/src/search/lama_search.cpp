@@ -19,12 +19,6 @@ namespace lookahead::planner::detail {
 
 namespace {
 
-constexpr std::int64_t kBoost = 1000;
-struct Pending {
-  StateId parent;
-  OperatorId op;
-};
-
 GroundTask plus_one_costs(const GroundTask& task) {
   GroundTask t = task;
   for (GroundOperator& op : t.operators) op.cost += 1;
@@ -34,7 +28,7 @@ GroundTask plus_one_costs(const GroundTask& task) {
 // The four lists: FF, FF preferred, landmarks, landmarks preferred.
 class LamaOpenLists {
  public:
-  void push(Cost ff_key, Cost lm_key, bool preferred, const Pending& p) {
+  void push(Cost ff_key, Cost lm_key, bool preferred, const PendingSuccessor& p) {
     lists_[0].push(ff_key, 0, p);
     lists_[2].push(lm_key, 0, p);
     if (preferred) {
@@ -46,10 +40,12 @@ class LamaOpenLists {
     return std::all_of(std::begin(lists_), std::end(lists_), [](const auto& l) { return l.empty(); });
   }
   void boost_preferred() {
-    rule_.boost(1, kBoost);
-    rule_.boost(3, kBoost);
+    rule_.boost(1, kPreferredBoost);
+    rule_.boost(3, kPreferredBoost);
   }
-  Pending pop() { return lists_[rule_.pick([this](std::size_t i) { return !lists_[i].empty(); })].pop(); }
+  PendingSuccessor pop() {
+    return lists_[rule_.pick([this](std::size_t i) { return !lists_[i].empty(); })].pop();
+  }
   std::size_t memory_bytes() const {
     std::size_t b = 0;
     for (const auto& l : lists_) b += l.memory_bytes();
@@ -57,7 +53,7 @@ class LamaOpenLists {
   }
 
  private:
-  BucketOpenList<Pending> lists_[4];
+  BucketOpenList<PendingSuccessor> lists_[4];
   AlternationRule<4> rule_;
 };
 
@@ -132,13 +128,14 @@ class LamaFirstSearch final : public SearchEngine {
     landmarks_.preferred(accepted(current_), state_, ops_, preferred_);
     marks_.assign(preferred_);
     for (OperatorId op : ops_)
-      open_.push(ff_h_[current_], lm_h_[current_], marks_.contains(op), Pending{current_, op});
+      open_.push(ff_h_[current_], lm_h_[current_], marks_.contains(op),
+                 PendingSuccessor{current_, op});
   }
 
   bool fetch_next() {
     SearchSpace& space = ctx_.space;
     while (!open_.empty()) {
-      const Pending p = open_.pop();
+      const PendingSuccessor p = open_.pop();
       space.unpack(p.parent, succ_);
       ctx_.effects.apply(p.op, succ_.bits());
       ++ctx_.stats.generated;

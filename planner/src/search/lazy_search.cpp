@@ -22,12 +22,6 @@ namespace lookahead::planner::detail {
 
 namespace {
 
-constexpr std::int64_t kBoost = 1000;
-struct Pending {
-  StateId parent;
-  OperatorId op;
-};
-
 // The regular and preferred lists, ordered by the policy, and optionally the type-based one
 // (never picked when empty, so without type-based exploration this is the two-list
 // alternation).
@@ -37,7 +31,7 @@ class LazyOpenLists {
   LazyOpenLists(Ordering ordering, bool types, std::uint32_t seed)
       : ordering_(ordering), use_types_(types), types_(seed) {}
   // parent_h orders the pair; g is the successor's path cost (its type with parent_h).
-  void push(Cost parent_h, Cost g, bool preferred, const Pending& p) {
+  void push(Cost parent_h, Cost g, bool preferred, const PendingSuccessor& p) {
     const OrderKeys k = ordering_(g, parent_h);
     lists_[0].push(k.primary, k.secondary, p);
     if (preferred) lists_[1].push(k.primary, k.secondary, p);
@@ -45,7 +39,7 @@ class LazyOpenLists {
   }
   bool empty() const { return lists_[0].empty() && lists_[1].empty() && types_.empty(); }
   void boost_preferred(std::int64_t amount) { rule_.boost(1, amount); }
-  Pending pop() {
+  PendingSuccessor pop() {
     const std::size_t pick = rule_.pick([this](std::size_t i) { return !list_empty(i); });
     return pick == 2 ? types_.pop() : lists_[pick].pop();
   }
@@ -58,8 +52,8 @@ class LazyOpenLists {
 
   Ordering ordering_;
   bool use_types_;
-  BucketOpenList<Pending> lists_[2];
-  TypeBasedOpenList<Pending> types_;
+  BucketOpenList<PendingSuccessor> lists_[2];
+  TypeBasedOpenList<PendingSuccessor> types_;
   AlternationRule<3> rule_;
 };
 
@@ -107,14 +101,14 @@ class LazyGreedySearch final : public SearchEngine {
     const Cost key = node.h;
     for (OperatorId op : ops_)
       open_.push(key, Cost{node.g} + ctx_.effects.cost(op),
-                 use_preferred && preferred_marks_.contains(op), Pending{current_, op});
+                 use_preferred && preferred_marks_.contains(op), PendingSuccessor{current_, op});
   }
 
   // Pops pairs until one leads to a new state that is not a dead end; false when none is left.
   bool fetch_next() {
     SearchSpace& space = ctx_.space;
     while (!open_.empty()) {
-      const Pending p = open_.pop();
+      const PendingSuccessor p = open_.pop();
       space.unpack(p.parent, succ_);
       ctx_.effects.apply(p.op, succ_.bits());
       ++ctx_.stats.generated;
@@ -128,7 +122,7 @@ class LazyGreedySearch final : public SearchEngine {
       space.open(id, p.parent, p.op, Cost{space.node(p.parent).g} + ctx_.effects.cost(p.op), h);
       if (h < best_h_) {
         best_h_ = h;
-        if (evaluator_.uses_preferred()) open_.boost_preferred(kBoost);
+        if (evaluator_.uses_preferred()) open_.boost_preferred(kPreferredBoost);
       }
       ctx_.report_h(h);
       current_ = id;

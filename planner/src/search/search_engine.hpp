@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -20,6 +21,15 @@
 #include "search_space.hpp"
 
 namespace lookahead::planner::detail {
+
+// Fast Downward's boost of the preferred-operator lists when a search makes progress.
+constexpr std::int64_t kPreferredBoost = 1000;
+
+// A lazy search's open-list entry: the successor is generated only when it is popped.
+struct PendingSuccessor {
+  StateId parent;
+  OperatorId op;
+};
 
 class SearchContext {
  public:

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "lookahead/planner/planner.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace lookahead::planner {
 
@@ -10,9 +11,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using lookahead::support::seconds_since;
 
 void append(std::vector<grammar::Diagnostic>& to, const std::vector<grammar::Diagnostic>& from) {
   to.insert(to.end(), from.begin(), from.end());

@@ -8,6 +8,7 @@
 #include <new>
 
 #include "lookahead/planner/lifted_task.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace lookahead::planner {
 
@@ -15,9 +16,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using lookahead::support::seconds_since;
 
 std::string lower(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),

@@ -8,6 +8,7 @@
 
 #include "lookahead/robot/dynamixel/errors.hpp"
 #include "lookahead/robot/dynamixel/serial_port.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace lookahead::robot::dynamixel {
 
@@ -30,9 +31,7 @@ std::uint16_t le16(const Bytes& bytes, std::size_t offset) {
   return static_cast<std::uint16_t>(bytes.at(offset) | (bytes.at(offset + 1) << 8));
 }
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using lookahead::support::seconds_since;
 
 bool is_fatal(ErrorKind kind) {
   return kind == ErrorKind::Timeout || kind == ErrorKind::CorruptReply ||

@@ -18,13 +18,13 @@ using adl_test::load;
 using adl_test::Problem;
 using adl_test::solve_with;
 
-const Problem kProblems[] = {
-    {"briefcase", "p01", 8}, {"briefcase", "p02", 9}, {"miconic", "p01", 8},
+const Problem kAdlProblems[] = {
+    {"briefcase", "p01", 8}, {"briefcase", "p02", 9},  {"miconic", "p01", 8},
     {"miconic", "p02", 9},   {"keys-doors", "p01", 8}, {"keys-doors", "p02", 5},
 };
 
 TEST(AdlDomains, EveryConfigurationSolvesWithValidPlans) {
-  for (const Problem& p : kProblems) {
+  for (const Problem& p : kAdlProblems) {
     SCOPED_TRACE(p.domain + " " + p.problem);
     const PlanningProblem problem = load(p);
     for (auto [algorithm, heuristic, preferred] :
@@ -42,7 +42,7 @@ TEST(AdlDomains, EveryConfigurationSolvesWithValidPlans) {
 }
 
 TEST(AdlDomains, OptimalSearchesAgreeOnTheKnownLengths) {
-  for (const Problem& p : kProblems) {
+  for (const Problem& p : kAdlProblems) {
     SCOPED_TRACE(p.domain + " " + p.problem);
     const PlanningProblem problem = load(p);
     for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::BreadthFirst, HeuristicKind::Blind},
@@ -74,7 +74,7 @@ TEST(AdlDomains, LargerProblemsSolveWithValidPlans) {
 }
 
 TEST(AdlDomains, LandmarkHeuristicsAreRefusedAsUnsupported) {
-  const PlanningProblem problem = load(kProblems[2]);  // miconic: conditional effects
+  const PlanningProblem problem = load(kAdlProblems[2]);  // miconic: conditional effects
   for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::AStar, HeuristicKind::LmCut},
                                       std::pair{SearchAlgorithm::LamaFirst, HeuristicKind::FF}}) {
     try {
@@ -89,7 +89,7 @@ TEST(AdlDomains, LandmarkHeuristicsAreRefusedAsUnsupported) {
 }
 
 TEST(AdlDomains, AnImpliedLmCutBecomesHmax) {
-  for (const Problem& p : kProblems) {
+  for (const Problem& p : kAdlProblems) {
     SCOPED_TRACE(p.domain + " " + p.problem);
     SolveOptions options;
     options.search.algorithm = SearchAlgorithm::AStar;

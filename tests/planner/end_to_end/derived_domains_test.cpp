@@ -19,13 +19,13 @@ using adl_test::load;
 using adl_test::Problem;
 using adl_test::solve_with;
 
-const Problem kProblems[] = {
+const Problem kDerivedProblems[] = {
     {"blocks-derived", "p01", 6}, {"blocks-derived", "p02", 6}, {"power-flow", "p01", 3},
     {"power-flow", "p02", 3},     {"irrigation", "p01", 3},     {"irrigation", "p02", 4},
 };
 
 TEST(DerivedDomains, TheDefaultConfigurationSolvesWithValidPlans) {
-  for (const Problem& p : kProblems) {
+  for (const Problem& p : kDerivedProblems) {
     SCOPED_TRACE(p.domain + " " + p.problem);
     const PlanningProblem problem = load(p);
     const SolveResult result = solve(problem);
@@ -37,7 +37,7 @@ TEST(DerivedDomains, TheDefaultConfigurationSolvesWithValidPlans) {
 }
 
 TEST(DerivedDomains, EveryConfigurationSolvesWithValidPlans) {
-  for (const Problem& p : kProblems) {
+  for (const Problem& p : kDerivedProblems) {
     SCOPED_TRACE(p.domain + " " + p.problem);
     const PlanningProblem problem = load(p);
     for (auto [algorithm, heuristic, preferred] :
@@ -62,7 +62,7 @@ TEST(DerivedDomains, EveryConfigurationSolvesWithValidPlans) {
 }
 
 TEST(DerivedDomains, OptimalSearchesAgreeOnTheKnownLengths) {
-  for (const Problem& p : kProblems) {
+  for (const Problem& p : kDerivedProblems) {
     SCOPED_TRACE(p.domain + " " + p.problem);
     const PlanningProblem problem = load(p);
     for (auto [algorithm, heuristic] :
@@ -79,7 +79,7 @@ TEST(DerivedDomains, OptimalSearchesAgreeOnTheKnownLengths) {
 }
 
 TEST(DerivedDomains, APlanViolatingADerivedPreconditionIsRejected) {
-  const PlanningProblem blocks = load(kProblems[0]);  // c on b on a
+  const PlanningProblem blocks = load(kDerivedProblems[0]);  // c on b on a
   ValidationResult result = validate(blocks, {PlanStep{"unstack", {"b", "a"}}});
   EXPECT_FALSE(result.valid);
   EXPECT_EQ(result.failed_step, 0u);
@@ -90,7 +90,7 @@ TEST(DerivedDomains, APlanViolatingADerivedPreconditionIsRejected) {
   EXPECT_NE(result.message.find("goal not satisfied"), std::string::npos) << result.message;
   // power-flow p02: a faulty line is fed, so the network is dangerous and nothing may close
   // (a negated derived precondition) until the faulty line is cut off.
-  const PlanningProblem power = load(kProblems[3]);
+  const PlanningProblem power = load(kDerivedProblems[3]);
   result = validate(power, {PlanStep{"close", {"w5"}}});
   EXPECT_FALSE(result.valid);
   EXPECT_NE(result.message.find("(not (dangerous)) is false"), std::string::npos) << result.message;
@@ -100,7 +100,7 @@ TEST(DerivedDomains, APlanViolatingADerivedPreconditionIsRejected) {
 }
 
 TEST(DerivedDomains, LandmarkHeuristicsAreRefusedAtTheFirstAxiom) {
-  const PlanningProblem problem = load(kProblems[2]);
+  const PlanningProblem problem = load(kDerivedProblems[2]);
   for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::AStar, HeuristicKind::LmCut},
                                       std::pair{SearchAlgorithm::LamaFirst, HeuristicKind::FF}}) {
     try {
@@ -116,7 +116,7 @@ TEST(DerivedDomains, LandmarkHeuristicsAreRefusedAtTheFirstAxiom) {
 }
 
 TEST(DerivedDomains, AnImpliedLmCutBecomesHmax) {
-  for (const Problem& p : kProblems) {
+  for (const Problem& p : kDerivedProblems) {
     SCOPED_TRACE(p.domain + " " + p.problem);
     SolveOptions options;
     options.search.algorithm = SearchAlgorithm::AStar;

@@ -30,18 +30,18 @@ std::string read(const fs::path& path) {
   return text.str();
 }
 
-struct Case {
+struct ExtraCase {
   std::string folder;
   std::string domain;  // file in the folder
   std::string problem;
   std::size_t min_steps;  // the problems are made to need at least this many steps
 };
 
-void PrintTo(const Case& c, std::ostream* os) {
+void PrintTo(const ExtraCase& c, std::ostream* os) {
   *os << c.folder << "/" << c.problem;
 }
 
-std::vector<Case> cases() {
+std::vector<ExtraCase> extra_cases() {
   return {
       {"barman", "domain.pddl", "p03.pddl", 30},
       {"childsnack", "domain.pddl", "p03.pddl", 30},
@@ -61,10 +61,10 @@ std::vector<Case> cases() {
   };
 }
 
-class IpcExtra : public ::testing::TestWithParam<Case> {};
+class IpcExtra : public ::testing::TestWithParam<ExtraCase> {};
 
 TEST_P(IpcExtra, DefaultConfigurationSolvesAndThePlanValidates) {
-  const Case& c = GetParam();
+  const ExtraCase& c = GetParam();
   const PlanningProblem problem =
       load_files((kExtra / c.folder / c.domain).string(), (kExtra / c.folder / c.problem).string());
   EXPECT_TRUE(problem.warnings.empty()) << problem.warnings.front().message;
@@ -79,18 +79,18 @@ TEST_P(IpcExtra, DefaultConfigurationSolvesAndThePlanValidates) {
   EXPECT_EQ(validation.cost, result.plan.cost);
 }
 
-std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+std::string extra_case_name(const ::testing::TestParamInfo<ExtraCase>& info) {
   std::string name = info.param.folder + "_" + info.param.domain + "_" + info.param.problem;
   for (char& ch : name)
     if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Domains, IpcExtra, ::testing::ValuesIn(cases()), case_name);
+INSTANTIATE_TEST_SUITE_P(Domains, IpcExtra, ::testing::ValuesIn(extra_cases()), extra_case_name);
 
 TEST(IpcExtraFolder, EveryDomainFolderIsTestedAndListedInTheReadme) {
   std::set<std::string> tested;
-  for (const Case& c : cases()) tested.insert(c.folder);
+  for (const ExtraCase& c : extra_cases()) tested.insert(c.folder);
   const std::string readme = read(kExtra / "README.md");
   std::size_t folders = 0;
   for (const auto& entry : fs::directory_iterator(kExtra)) {

@@ -35,7 +35,7 @@ const char* kDomain = R"(
     :effect (forall (?s - room) (lit ?s))))
 )";
 
-const char* kProblem = R"(
+const char* kAdlProblem = R"(
 (define (problem rooms-1) (:domain rooms)
   (:objects r1 r2 - room b1 - box h1 - heavy)
   (:init (robot hall) (open r1) (at b1 hall) (marked b1) (at h1 r2))
@@ -55,7 +55,7 @@ std::size_t count(const LiftedTask& task, const std::string& name) {
 }
 
 TEST(AdlTranslation, DisjunctionsSplitAndUniversalsExpandOverTypedObjects) {
-  const PlanningProblem problem = load_strings(kDomain, kProblem);
+  const PlanningProblem problem = load_strings(kDomain, kAdlProblem);
   const LiftedTask task = translate(problem.domain, problem.problem);
   // (or (open ?to) (= ?to hall)): two schemas; the universal over heavy boxes is h1 only.
   ASSERT_EQ(count(task, "walk"), 2u);
@@ -76,7 +76,7 @@ TEST(AdlTranslation, DisjunctionsSplitAndUniversalsExpandOverTypedObjects) {
 }
 
 TEST(AdlTranslation, ExistentialsBecomeHiddenParameters) {
-  const PlanningProblem problem = load_strings(kDomain, kProblem);
+  const PlanningProblem problem = load_strings(kDomain, kAdlProblem);
   const LiftedTask task = translate(problem.domain, problem.problem);
   const LiftedSchema& sweep = *schema(task, "sweep");
   EXPECT_EQ(sweep.arity, 1u);
@@ -86,7 +86,7 @@ TEST(AdlTranslation, ExistentialsBecomeHiddenParameters) {
 }
 
 TEST(AdlTranslation, NestedForallWhenEffectsStayConditional) {
-  const PlanningProblem problem = load_strings(kDomain, kProblem);
+  const PlanningProblem problem = load_strings(kDomain, kAdlProblem);
   const LiftedTask task = translate(problem.domain, problem.problem);
   const LiftedSchema& sweep = *schema(task, "sweep");
   ASSERT_EQ(sweep.add_effects.size(), 1u);  // (clean ?r)
@@ -107,7 +107,7 @@ TEST(AdlTranslation, NestedForallWhenEffectsStayConditional) {
 }
 
 TEST(AdlGrounding, ConditionalEffectsAreGroundedByReachabilityAndMergedWhenUnconditional) {
-  const PlanningProblem problem = load_strings(kDomain, kProblem);
+  const PlanningProblem problem = load_strings(kDomain, kAdlProblem);
   const GroundTask task = ground(translate(problem.domain, problem.problem)).task.value();
   EXPECT_FALSE(task.has_conditional_effects() && !task.mutex_groups.empty());
   const GroundOperator* light = nullptr;
@@ -139,7 +139,7 @@ TEST(AdlGrounding, ConditionalEffectsAreGroundedByReachabilityAndMergedWhenUncon
 }
 
 TEST(AdlGrounding, SolvesAndTheValidatorReadsConditionalEffects) {
-  const PlanningProblem problem = load_strings(kDomain, kProblem);
+  const PlanningProblem problem = load_strings(kDomain, kAdlProblem);
   SolveOptions options;
   options.search.algorithm = SearchAlgorithm::BreadthFirst;
   const SolveResult result = solve(problem, options);
@@ -188,8 +188,9 @@ TEST(AdlGrounding, ExistentialsOverStaticFactsGroundEachActionOnce) {
 TEST(AdlTranslation, TooLargePreconditionsBecomeDerivedPredicates) {
   std::string objects;
   for (int i = 0; i < 7; ++i) objects += " r" + std::to_string(i + 3);
-  const std::string problem_text = std::string(kProblem).replace(
-      std::string(kProblem).find("r1 r2 - room"), 12, "r1 r2" + objects + " - room");
+  const std::string problem_text = std::string(kAdlProblem)
+                                       .replace(std::string(kAdlProblem).find("r1 r2 - room"), 12,
+                                                "r1 r2" + objects + " - room");
   std::string wide = std::string(kDomain).replace(
       std::string(kDomain).find("(imply (clean ?r) (open ?r))"), 28,
       "(forall (?s - room) (or (open ?s) (clean ?s) (= ?s hall)))");
@@ -227,8 +228,9 @@ TEST(AdlTranslation, TooLargePreconditionsBecomeDerivedPredicates) {
 }
 
 TEST(AdlTranslation, DisjunctiveGoalsBecomeGoalSchemasLeftOutOfPlans) {
-  const std::string either = std::string(kProblem).replace(
-      std::string(kProblem).find("(:goal (and"), 11, "(:goal (or");
+  const std::string either =
+      std::string(kAdlProblem)
+          .replace(std::string(kAdlProblem).find("(:goal (and"), 11, "(:goal (or");
   const PlanningProblem problem = load_strings(kDomain, either);
   const LiftedTask task = translate(problem.domain, problem.problem);
   // (or (robot r1) (forall (?b - box) (not (marked ?b)))): two disjuncts.

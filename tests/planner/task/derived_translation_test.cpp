@@ -14,7 +14,7 @@
 namespace lookahead::planner {
 namespace {
 
-std::string domain_with(const std::string& rules) {
+std::string domain_with_rules(const std::string& rules) {
   return "(define (domain d)\n"
          "  (:requirements :adl :derived-predicates)\n"
          "  (:predicates (edge ?x ?y) (start ?x) (reach ?x) (cut ?x) (alone ?x) (ok) (bad ?x))\n"
@@ -28,12 +28,12 @@ const char* kRules =
     "  (:derived (alone ?x) (and (not (reach ?x)) (not (start ?x))))\n"
     "  (:derived (ok) (forall (?x) (not (alone ?x))))\n";
 
-const char* kProblem =
+const char* kDerivedProblem =
     "(define (problem p) (:domain d) (:objects a b c)\n"
     "  (:init (start a) (edge a b) (edge b c) (edge c a))\n"
     "  (:goal (and (alone c) (not (ok)))))\n";
 
-LiftedTask translated(const std::string& domain, const std::string& problem = kProblem) {
+LiftedTask translated(const std::string& domain, const std::string& problem = kDerivedProblem) {
   const PlanningProblem loaded = load_strings(domain, problem);
   return translate(loaded.domain, loaded.problem);
 }
@@ -43,7 +43,7 @@ std::uint32_t stratum(const LiftedTask& task, const std::string& name) {
 }
 
 TEST(DerivedTranslation, BodiesAreSplitIntoRulesWithExistentialParameters) {
-  const LiftedTask task = translated(domain_with(kRules));
+  const LiftedTask task = translated(domain_with_rules(kRules));
   const auto reach = static_cast<PredicateId>(task.find_predicate("reach"));
   std::vector<const LiftedAxiom*> rules;
   for (const auto& axiom : task.axioms) {
@@ -65,7 +65,7 @@ TEST(DerivedTranslation, BodiesAreSplitIntoRulesWithExistentialParameters) {
 }
 
 TEST(DerivedTranslation, StrataFollowNegationAndAxiomsAreSortedByThem) {
-  const LiftedTask task = translated(domain_with(kRules));
+  const LiftedTask task = translated(domain_with_rules(kRules));
   EXPECT_EQ(stratum(task, "reach"), 0u);
   EXPECT_EQ(stratum(task, "alone"), 1u);  // (not (reach ?x))
   EXPECT_EQ(stratum(task, "ok"), 2u);     // (not (alone ?x))
@@ -81,7 +81,7 @@ TEST(DerivedTranslation, ACycleThroughNegationIsASemanticErrorNamingThePredicate
       "  (:derived (alone ?x) (not (reach ?x)))\n"
       "  (:derived (bad ?x) (and (alone ?x) (cut ?x)))\n";
   try {
-    translated(domain_with(rules));
+    translated(domain_with_rules(rules));
     FAIL() << "no error";
   } catch (const grammar::ParseError& error) {
     EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Semantic);
@@ -94,7 +94,7 @@ TEST(DerivedTranslation, ACycleThroughNegationIsASemanticErrorNamingThePredicate
   }
   // A predicate negating itself directly.
   try {
-    translated(domain_with("  (:derived (ok) (not (ok)))\n"));
+    translated(domain_with_rules("  (:derived (ok) (not (ok)))\n"));
     FAIL() << "no error";
   } catch (const grammar::ParseError& error) {
     EXPECT_NE(error.first().message.find("'ok'"), std::string::npos) << error.first().message;
@@ -103,13 +103,13 @@ TEST(DerivedTranslation, ACycleThroughNegationIsASemanticErrorNamingThePredicate
 
 TEST(DerivedTranslation, PositiveCyclesAreOneStratum) {
   const LiftedTask task =
-      translated(domain_with("  (:derived (reach ?x) (or (start ?x) (bad ?x)))\n"
-                             "  (:derived (bad ?x) (and (reach ?x) (cut ?x)))\n"));
+      translated(domain_with_rules("  (:derived (reach ?x) (or (start ?x) (bad ?x)))\n"
+                                   "  (:derived (bad ?x) (and (reach ?x) (cut ?x)))\n"));
   EXPECT_EQ(stratum(task, "reach"), stratum(task, "bad"));
 }
 
 TEST(DerivedGrounding, GroundAxiomsDefineFactsOutsideTheStoredState) {
-  const PlanningProblem problem = load_strings(domain_with(kRules), kProblem);
+  const PlanningProblem problem = load_strings(domain_with_rules(kRules), kDerivedProblem);
   const GroundingResult grounded = ground(translate(problem.domain, problem.problem));
   ASSERT_TRUE(grounded.task);
   const GroundTask& task = *grounded.task;
@@ -139,13 +139,13 @@ TEST(DerivedGrounding, GroundAxiomsDefineFactsOutsideTheStoredState) {
 TEST(DerivedGrounding, SolvesAndTheValidatorDerivesOnEveryState) {
   // Initially every object is reachable from a, so nothing is alone and (ok) holds: del, which
   // needs (not (ok)), never applies and the search proves the task unsolvable.
-  const PlanningProblem problem = load_strings(domain_with(kRules), kProblem);
+  const PlanningProblem problem = load_strings(domain_with_rules(kRules), kDerivedProblem);
   const SolveResult result = solve(problem);
   EXPECT_EQ(result.status, SearchStatus::Unsolvable);
   // Without the (not (ok)) precondition one cut suffices (del a b or del b c leaves c alone).
-  std::string domain = domain_with(kRules);
+  std::string domain = domain_with_rules(kRules);
   domain.replace(domain.find(" (not (ok))"), std::string(" (not (ok))").size(), "");
-  const PlanningProblem relaxed = load_strings(domain, kProblem);
+  const PlanningProblem relaxed = load_strings(domain, kDerivedProblem);
   SolveOptions options;
   options.search.algorithm = SearchAlgorithm::BreadthFirst;
   const SolveResult solved = solve(relaxed, options);

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <string>
 
+#include "../../project_paths.hpp"
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
 
@@ -15,17 +16,19 @@ namespace {
 
 namespace fs = std::filesystem;
 using grammar::DiagnosticKind;
-const fs::path kPddl = fs::path(LOOKAHEAD_SOURCE_DIR) / "pddl";
+using lookahead::testing::kPddlDir;
 
-const char* kProblem = "(define (problem p) (:domain d) (:objects o) (:init (q o)) (:goal (p o)))";
+const char* kUnsupportedProblem =
+    "(define (problem p) (:domain d) (:objects o) (:init (q o)) (:goal (p o)))";
 
-std::string domain_with(const std::string& action) {
+std::string domain_with_action(const std::string& action) {
   return "(define (domain d)\n  (:requirements :adl)\n  (:predicates (p ?x) (q ?x))\n  " + action +
          ")\n";
 }
 
 // The kind of the error that loading and translating the texts raises.
-DiagnosticKind kind_of(const std::string& domain, const std::string& problem = kProblem) {
+DiagnosticKind kind_of(const std::string& domain,
+                       const std::string& problem = kUnsupportedProblem) {
   try {
     const PlanningProblem loaded = load_strings(domain, problem);
     translate(loaded.domain, loaded.problem);
@@ -38,14 +41,17 @@ DiagnosticKind kind_of(const std::string& domain, const std::string& problem = k
 
 TEST(DiagnosticKinds, AreSetWhereTheErrorIsRaised) {
   EXPECT_EQ(kind_of("(define (domain d) (:predicates (p ?x))"), DiagnosticKind::Syntax);
-  EXPECT_EQ(kind_of(domain_with("(:action a :parameters (?x) :precondition (r ?x) :effect (p ?x))")),
+  EXPECT_EQ(kind_of(domain_with_action(
+                "(:action a :parameters (?x) :precondition (r ?x) :effect (p ?x))")),
             DiagnosticKind::Semantic);
   // Unsupported in the grammar (no rule for :durative-action) and in the translation (a
   // numeric effect); a derived predicate defined through its own negation is Semantic.
-  EXPECT_EQ(kind_of(domain_with("(:durative-action a :parameters (?x) :duration (= ?duration 1)"
-                                " :condition (at start (q ?x)) :effect (at end (p ?x)))")),
-            DiagnosticKind::Unsupported);
-  EXPECT_EQ(kind_of(domain_with("(:derived (p ?x) (not (p ?x)))")), DiagnosticKind::Semantic);
+  EXPECT_EQ(
+      kind_of(domain_with_action("(:durative-action a :parameters (?x) :duration (= ?duration 1)"
+                                 " :condition (at start (q ?x)) :effect (at end (p ?x)))")),
+      DiagnosticKind::Unsupported);
+  EXPECT_EQ(kind_of(domain_with_action("(:derived (p ?x) (not (p ?x)))")),
+            DiagnosticKind::Semantic);
   EXPECT_EQ(kind_of("(define (domain d) (:requirements :adl :numeric-fluents)"
                     " (:predicates (p ?x) (q ?x)) (:functions (fuel))"
                     " (:action a :parameters (?x) :precondition (q ?x)"
@@ -58,8 +64,8 @@ TEST(DiagnosticKinds, AreSetWhereTheErrorIsRaised) {
 }
 
 TEST(DiagnosticKinds, UnreadableFilesAreUnreadableNotSyntax) {
-  for (const std::string& path : {std::string("/no/such/file.pddl"), kPddl.string(),
-                                 std::string("/dev/zero")}) {
+  for (const std::string& path :
+       {std::string("/no/such/file.pddl"), kPddlDir.string(), std::string("/dev/zero")}) {
     SCOPED_TRACE(path);
     try {
       load_files(path, path);
@@ -77,7 +83,7 @@ TEST(DiagnosticKinds, LoadErrorsAndTranslationErrorsRenderWithTheSourceLine) {
       "(define (domain d)\n  (:requirements :adl)\n"
       "  (:constants c1 c2 c3 c4 c5 c6 c7) (:predicates (p ?x) (q ?x))\n"
       "  (:action a :parameters (?x)\n    :effect (when (forall (?y) (or (p ?y) (q ?y))) (p ?x))))\n";
-  const PlanningProblem loaded = load_strings(domain, kProblem, {}, "d.pddl", "p.pddl");
+  const PlanningProblem loaded = load_strings(domain, kUnsupportedProblem, {}, "d.pddl", "p.pddl");
   try {
     translate(loaded.domain, loaded.problem);
     FAIL() << "no error";
@@ -89,7 +95,8 @@ TEST(DiagnosticKinds, LoadErrorsAndTranslationErrorsRenderWithTheSourceLine) {
     EXPECT_NE(text.find("^"), std::string::npos) << text;
   }
   try {
-    load_strings("(define (domain d)\n  (:predicates (p ?x)\n", kProblem, {}, "d.pddl", "p.pddl");
+    load_strings("(define (domain d)\n  (:predicates (p ?x)\n", kUnsupportedProblem, {}, "d.pddl",
+                 "p.pddl");
     FAIL() << "no error";
   } catch (const LoadError& error) {
     const std::string text = error.sources().render(error.diagnostics());
@@ -99,7 +106,7 @@ TEST(DiagnosticKinds, LoadErrorsAndTranslationErrorsRenderWithTheSourceLine) {
 }
 
 TEST(DiagnosticKinds, ADomainAloneTranslates) {
-  const PlanningProblem loaded = load_domain_file((kPddl / "boxes-doors/domain.pddl").string());
+  const PlanningProblem loaded = load_domain_file((kPddlDir / "boxes-doors/domain.pddl").string());
   EXPECT_EQ(loaded.problem.domain_name, loaded.domain.name);
   const LiftedTask task = translate(loaded.domain, loaded.problem);
   EXPECT_EQ(task.schemas.size(), loaded.domain.actions.size());

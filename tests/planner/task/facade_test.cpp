@@ -4,24 +4,25 @@
 
 #include <filesystem>
 
+#include "../../project_paths.hpp"
 #include "lookahead/planner/planner.hpp"
 
 namespace lookahead::planner {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kPddl = fs::path(LOOKAHEAD_SOURCE_DIR) / "pddl";
+using lookahead::testing::kPddlDir;
 
 PlanningProblem islands(const std::string& problem) {
-  return load_files((kPddl / "unsolvable/islands-domain.pddl").string(),
-                    (kPddl / "unsolvable" / problem).string());
+  return load_files((kPddlDir / "unsolvable/islands-domain.pddl").string(),
+                    (kPddlDir / "unsolvable" / problem).string());
 }
 
 std::vector<PlanStep> steps(const std::string& text) { return parse_ipc_plan(text, "<plan>"); }
 
 TEST(Facade, SolvesAndValidatesAFileProblem) {
-  const auto problem = load_files((kPddl / "boxes-doors/domain.pddl").string(),
-                                  (kPddl / "boxes-doors/simple.pddl").string());
+  const auto problem = load_files((kPddlDir / "boxes-doors/domain.pddl").string(),
+                                  (kPddlDir / "boxes-doors/simple.pddl").string());
   EXPECT_GT(problem.parse_seconds, 0.0);
   const SolveResult result = solve(problem);
   ASSERT_EQ(result.status, SearchStatus::Solved);
@@ -39,8 +40,8 @@ TEST(Facade, SolvesAndValidatesAFileProblem) {
 }
 
 TEST(Facade, OptimalSearchOnAProblemBuiltInCode) {
-  const auto domain = load_files((kPddl / "unsolvable/islands-domain.pddl").string(),
-                                 (kPddl / "unsolvable/islands.pddl").string())
+  const auto domain = load_files((kPddlDir / "unsolvable/islands-domain.pddl").string(),
+                                 (kPddlDir / "unsolvable/islands.pddl").string())
                           .domain;
   // A one-way ring a -> b -> c -> d -> a: visiting c and returning to a takes the whole ring.
   const auto problem = make_problem(
@@ -90,8 +91,8 @@ TEST(Facade, OnlyExhaustiveSearchProvesUnsolvability) {
     EXPECT_EQ(result.status, SearchStatus::Unsolvable);
     EXPECT_GT(result.search_statistics.expanded, 0u);
   }
-  const auto pigeons = load_files((kPddl / "unsolvable/pigeons-domain.pddl").string(),
-                                  (kPddl / "unsolvable/pigeons-3-2.pddl").string());
+  const auto pigeons = load_files((kPddlDir / "unsolvable/pigeons-domain.pddl").string(),
+                                  (kPddlDir / "unsolvable/pigeons-3-2.pddl").string());
   EXPECT_EQ(solve(pigeons).status, SearchStatus::Unsolvable);
 }
 
@@ -130,8 +131,8 @@ TEST(Validate, ReportsUnmetGoals) {
 }
 
 TEST(Validate, RejectsUnknownActionsObjectsArityAndTypes) {
-  const auto problem = load_files((kPddl / "unsolvable/pigeons-domain.pddl").string(),
-                                  (kPddl / "unsolvable/pigeons-3-2.pddl").string());
+  const auto problem = load_files((kPddlDir / "unsolvable/pigeons-domain.pddl").string(),
+                                  (kPddlDir / "unsolvable/pigeons-3-2.pddl").string());
   EXPECT_EQ(validate(problem, steps("(fly p1 h1)")).message, "step 1 (fly p1 h1): unknown action 'fly'");
   EXPECT_EQ(validate(problem, steps("(settle p1)")).message,
             "step 1 (settle p1): action 'settle' takes 2 arguments, got 1");

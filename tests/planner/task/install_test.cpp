@@ -107,8 +107,8 @@ class Install : public ::testing::Test {
   }
 
   static fs::path planner_consumer();
-  // False in builds without the robot and executor libraries (LOOKAHEAD_BUILD_ROBOT=OFF).
-  static bool has_robot() { return fs::exists(prefix_ / "bin/executor"); }
+  // Whether this build makes the robot and executor libraries (so the prefix must hold them).
+  static constexpr bool has_robot() { return LOOKAHEAD_TEST_HAVE_ROBOT; }
 
   static fs::path data(const std::string& relative) {
     return prefix_ / "share/lookahead" / relative;
@@ -195,8 +195,8 @@ TEST_F(Install, TheReadmeEmbeddingExamplePlansAndReportsErrors) {
   EXPECT_NE(read(output).find(": error: "), std::string::npos) << read(output);
 }
 
+#if LOOKAHEAD_TEST_HAVE_ROBOT
 TEST_F(Install, ExecutorConsumerLinksTheWholeStack) {
-  if (!has_robot()) GTEST_SKIP() << "this build has no robot and executor libraries";
   const fs::path binary = dir_ / "executor-consumer";
   build_consumer("executor", binary, "");
   const fs::path output = dir_ / "executor-consumer.txt";
@@ -225,7 +225,6 @@ std::string hiding(const fs::path& hidden, const std::string& command) {
 }
 
 TEST_F(Install, InstalledExecutorRunsTheFruitTaskWithoutTheSourceTree) {
-  if (!has_robot()) GTEST_SKIP() << "this build has no robot and executor libraries";
   const fs::path share = prefix_ / "share/lookahead";
   for (const char* file : {"executor/bindings/fruit-stacking.json", "pddl/fruit-stacking/domain.pddl",
                            "robot/urdf/thesis_arm.urdf", "robot/config/thesis_arm.json",
@@ -256,6 +255,9 @@ TEST_F(Install, InstalledExecutorRunsTheFruitTaskWithoutTheSourceTree) {
   EXPECT_NE(read(output).find((dir_ / "nowhere").string()), std::string::npos) << read(output);
 }
 
+#endif  // LOOKAHEAD_TEST_HAVE_ROBOT
+
+#if LOOKAHEAD_TEST_HAVE_PYTHON
 TEST_F(Install, InstalledPythonPackageSolves) {
   fs::path package;
   const fs::path lib = prefix_ / "lib";
@@ -265,7 +267,7 @@ TEST_F(Install, InstalledPythonPackageSolves) {
       package = candidate;
     }
   }
-  if (package.empty()) GTEST_SKIP() << "this build has no Python bindings";
+  ASSERT_FALSE(package.empty()) << "no lookahead package under " << lib;
   const fs::path output = dir_ / "python.txt";
   std::string script = "import lookahead; r = lookahead.solve_files(";
   script += quote(data("pddl/boxes-doors/domain.pddl"));
@@ -283,5 +285,6 @@ TEST_F(Install, InstalledPythonPackageSolves) {
   EXPECT_EQ(read(output).rfind("solved 11 " + (package / "__init__.py").string(), 0), 0u)
       << read(output);
 }
+#endif  // LOOKAHEAD_TEST_HAVE_PYTHON
 
 }  // namespace

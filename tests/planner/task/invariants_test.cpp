@@ -12,6 +12,7 @@
 #include <string>
 #include <unordered_set>
 
+#include "../../project_paths.hpp"
 #include "invariants.hpp"
 #include "lifted_invariants.hpp"
 #include "lookahead/planner/planner.hpp"
@@ -21,7 +22,7 @@ namespace lookahead::planner {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kIpc = fs::path(LOOKAHEAD_SOURCE_DIR) / "benchmarks" / "ipc";
+using lookahead::testing::kIpcDir;
 
 struct Loaded {
   LiftedTask lifted;
@@ -45,8 +46,8 @@ std::vector<GroundAtom> atoms_of(const LiftedTask& lifted, const GroundTask& tas
 }
 
 Loaded load(const std::string& domain, const std::string& problem) {
-  const auto parsed =
-      load_files((kIpc / domain / "domain.pddl").string(), (kIpc / domain / problem).string());
+  const auto parsed = load_files((kIpcDir / domain / "domain.pddl").string(),
+                                 (kIpcDir / domain / problem).string());
   Loaded result;
   result.lifted = translate(parsed.domain, parsed.problem);
   result.task = ground(result.lifted).task.value();
@@ -56,7 +57,7 @@ Loaded load(const std::string& domain, const std::string& problem) {
 
 using NameSet = std::set<std::string>;
 
-FactId fact(const GroundTask& task, const std::string& name) {
+FactId fact_named(const GroundTask& task, const std::string& name) {
   return static_cast<FactId>(std::find(task.fact_names.begin(), task.fact_names.end(), name) -
                              task.fact_names.begin());
 }
@@ -250,9 +251,10 @@ TEST(Invariants, GroundCheckRejectsAGroupTrueTwiceInitially) {
   EXPECT_TRUE(groups.count({"(at b2 r1)", "(at b2 r2)", "(carry b2)"}));
   EXPECT_FALSE(groups.count({"(at b1 r1)", "(at b1 r2)", "(carry b1)"}));
   for (const auto& group : loaded.task.mutex_groups) {
-    EXPECT_FALSE(
-        std::find(group.begin(), group.end(), fact(loaded.task, "(at b1 r1)")) != group.end() &&
-        std::find(group.begin(), group.end(), fact(loaded.task, "(at b1 r2)")) != group.end());
+    EXPECT_FALSE(std::find(group.begin(), group.end(), fact_named(loaded.task, "(at b1 r1)")) !=
+                     group.end() &&
+                 std::find(group.begin(), group.end(), fact_named(loaded.task, "(at b1 r2)")) !=
+                     group.end());
   }
   check_groups_on_reached_states(
       loaded.task, verified_mutex_groups(loaded.lifted, loaded.task, loaded.fact_atoms), 1000);

@@ -7,14 +7,15 @@
 #include <filesystem>
 #include <span>
 
-#include "lookahead/planner/planner.hpp"
+#include "../../project_paths.hpp"
 #include "../../sanitized_run.hpp"
+#include "lookahead/planner/planner.hpp"
 
 namespace lookahead::planner {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kIpc = fs::path(LOOKAHEAD_SOURCE_DIR) / "benchmarks" / "ipc";
+using lookahead::testing::kIpcDir;
 
 // The domain file of a problem: domain.pddl, pNN-domain.pddl or domain_<problem>.
 fs::path domain_of(const fs::path& problem) {
@@ -28,7 +29,7 @@ fs::path domain_of(const fs::path& problem) {
 
 std::vector<fs::path> ipc_problems() {
   std::vector<fs::path> problems;
-  for (const auto& folder : fs::directory_iterator(kIpc)) {
+  for (const auto& folder : fs::directory_iterator(kIpcDir)) {
     if (!folder.is_directory()) continue;
     for (const auto& file : fs::directory_iterator(folder.path())) {
       const std::string name = file.path().filename().string();
@@ -107,8 +108,8 @@ TEST(IpcGrounding, ExactCountsFollowTheDomainStructure) {
   // gripper, n balls, 2 rooms, 2 grippers: facts at-robby 2 + at 2n + free 2 + carry 2n;
   // operators move 4 (from = to included, as in the domain) + pick 4n + drop 4n.
   {
-    const auto problem = load_files((kIpc / "gripper/domain.pddl").string(),
-                                    (kIpc / "gripper/prob01.pddl").string());
+    const auto problem = load_files((kIpcDir / "gripper/domain.pddl").string(),
+                                    (kIpcDir / "gripper/prob01.pddl").string());
     const GroundTask task = ground(problem).task.value();
     const std::size_t n = 4;
     EXPECT_EQ(task.num_facts(), 4 * n + 4);
@@ -130,8 +131,8 @@ TEST(IpcGrounding, ExactCountsFollowTheDomainStructure) {
   // holding n, handempty 1; pick-up n, put-down n, stack n^2, unstack n^2, less stack(x, x)
   // and unstack(x, x), which need two facts of the mutex group {clear x, on * x, holding x}.
   {
-    const auto problem = load_files((kIpc / "blocks/domain.pddl").string(),
-                                    (kIpc / "blocks/probBLOCKS-4-0.pddl").string());
+    const auto problem = load_files((kIpcDir / "blocks/domain.pddl").string(),
+                                    (kIpcDir / "blocks/probBLOCKS-4-0.pddl").string());
     const GroundTask task = ground(problem).task.value();
     const std::size_t n = 4;
     EXPECT_EQ(task.num_facts(), n * n + 3 * n + 1);
@@ -139,8 +140,8 @@ TEST(IpcGrounding, ExactCountsFollowTheDomainStructure) {
   }
   // elevators has action costs from functions: every operator has the cost of its schema.
   {
-    const auto problem = load_files((kIpc / "elevators-opt08-strips/domain.pddl").string(),
-                                    (kIpc / "elevators-opt08-strips/p01.pddl").string());
+    const auto problem = load_files((kIpcDir / "elevators-opt08-strips/domain.pddl").string(),
+                                    (kIpcDir / "elevators-opt08-strips/p01.pddl").string());
     const GroundTask task = ground(problem).task.value();
     EXPECT_TRUE(task.has_action_costs);
     bool some_nonunit = false;

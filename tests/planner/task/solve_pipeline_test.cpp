@@ -6,17 +6,18 @@
 #include <filesystem>
 #include <vector>
 
+#include "../../project_paths.hpp"
 #include "lookahead/planner/planner.hpp"
 
 namespace lookahead::planner {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kPddl = fs::path(LOOKAHEAD_SOURCE_DIR) / "pddl";
+using lookahead::testing::kPddlDir;
 
 PlanningProblem boxes() {
-  return load_files((kPddl / "boxes-doors/domain.pddl").string(),
-                    (kPddl / "boxes-doors/simple.pddl").string());
+  return load_files((kPddlDir / "boxes-doors/domain.pddl").string(),
+                    (kPddlDir / "boxes-doors/simple.pddl").string());
 }
 
 struct Recorder {
@@ -64,8 +65,9 @@ TEST(SolvePipeline, ResultHoldsTheTaskAndThePlanAsIds) {
 }
 
 TEST(SolvePipeline, EveryFactAndOperatorIsStructuredAndNamedFromItsIds) {
-  const SolveResult result = solve(load_files((kPddl / "ipc-extra/zenotravel/domain.pddl").string(),
-                                              (kPddl / "ipc-extra/zenotravel/p01.pddl").string()));
+  const SolveResult result =
+      solve(load_files((kPddlDir / "ipc-extra/zenotravel/domain.pddl").string(),
+                       (kPddlDir / "ipc-extra/zenotravel/p01.pddl").string()));
   ASSERT_EQ(result.status, SearchStatus::Solved);
   const GroundTask& task = *result.task;
   ASSERT_EQ(task.fact_atoms.size(), task.num_facts());
@@ -91,8 +93,8 @@ TEST(SolvePipeline, GroundingVerdictStopsBeforeTheSearch) {
   SolveOptions options;
   options.observer = &recorder.observer;
   const SolveResult result =
-      solve(load_files((kPddl / "unsolvable/islands-domain.pddl").string(),
-                       (kPddl / "unsolvable/islands.pddl").string()),
+      solve(load_files((kPddlDir / "unsolvable/islands-domain.pddl").string(),
+                       (kPddlDir / "unsolvable/islands.pddl").string()),
             options);
   EXPECT_EQ(result.status, SearchStatus::Unsolvable);
   EXPECT_TRUE(result.unsolvable_by_grounding);

@@ -3,6 +3,7 @@
 
 #include <numbers>
 
+#include "../../angles.hpp"
 #include "lookahead/robot/dynamixel/arm_config.hpp"
 #include "lookahead/robot/dynamixel/errors.hpp"
 #include "lookahead/robot/dynamixel/simulator.hpp"
@@ -11,7 +12,7 @@ namespace dxl = lookahead::robot::dynamixel;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using lookahead::testing::kDeg;
 
 std::string config_error(const std::string& json) {
   try {

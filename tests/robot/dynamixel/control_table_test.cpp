@@ -13,7 +13,6 @@ using dxl::Model;
 using dxl::Register;
 
 namespace {
-constexpr double kPi = std::numbers::pi;
 
 dxl::ErrorKind kind_of(const std::function<void()>& f) {
   try {
@@ -89,14 +88,14 @@ TEST(DynamixelControlTable, RangeChecks) {
 }
 
 TEST(DynamixelControlTable, PositionConversions) {
-  EXPECT_NEAR(dxl::ticks_to_radians(Model::MX28, 2048), kPi, 1e-12);
-  EXPECT_NEAR(dxl::centre_radians(Model::MX106), kPi, 1e-12);
-  EXPECT_NEAR(dxl::ticks_to_radians(Model::AX18A, 512), 150.0 / 180.0 * kPi, 1e-12);
-  EXPECT_EQ(dxl::radians_to_ticks(Model::MX64, kPi / 2), 1024);
-  EXPECT_EQ(dxl::radians_to_ticks(Model::AX18A, 150.0 / 180.0 * kPi), 512);
+  EXPECT_NEAR(dxl::ticks_to_radians(Model::MX28, 2048), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(dxl::centre_radians(Model::MX106), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(dxl::ticks_to_radians(Model::AX18A, 512), 150.0 / 180.0 * std::numbers::pi, 1e-12);
+  EXPECT_EQ(dxl::radians_to_ticks(Model::MX64, std::numbers::pi / 2), 1024);
+  EXPECT_EQ(dxl::radians_to_ticks(Model::AX18A, 150.0 / 180.0 * std::numbers::pi), 512);
   EXPECT_EQ(dxl::radians_to_ticks(Model::MX28, dxl::ticks_to_radians(Model::MX28, 4095)), 4095);
   EXPECT_EQ(kind_of([] { dxl::radians_to_ticks(Model::MX28, -0.01); }), dxl::ErrorKind::OutOfRange);
-  EXPECT_EQ(kind_of([] { dxl::radians_to_ticks(Model::AX18A, 300.0 / 180.0 * kPi); }),
+  EXPECT_EQ(kind_of([] { dxl::radians_to_ticks(Model::AX18A, 300.0 / 180.0 * std::numbers::pi); }),
             dxl::ErrorKind::OutOfRange);
   EXPECT_EQ(kind_of([] { dxl::radians_to_ticks(Model::AX18A, std::nan("")); }),
             dxl::ErrorKind::OutOfRange);
@@ -104,15 +103,16 @@ TEST(DynamixelControlTable, PositionConversions) {
 
 TEST(DynamixelControlTable, SpeedLoadAndTorqueConversions) {
   // 300 units of 0.114 rpm = 34.2 rpm (e-manual example).
-  const double rpm34 = 300 * 0.114 * 2 * kPi / 60;
+  const double rpm34 = 300 * 0.114 * 2 * std::numbers::pi / 60;
   EXPECT_EQ(dxl::speed_to_raw(Model::MX106, rpm34), 300);
   EXPECT_NEAR(dxl::raw_to_speed(Model::MX106, 300), rpm34, 1e-12);
   EXPECT_EQ(dxl::speed_to_raw(Model::MX28, 0.0), 0);  // 0 = as fast as possible
   EXPECT_EQ(kind_of([] { dxl::speed_to_raw(Model::MX28, -1.0); }), dxl::ErrorKind::OutOfRange);
   EXPECT_EQ(kind_of([] { dxl::speed_to_raw(Model::MX28, 100.0); }), dxl::ErrorKind::OutOfRange);
-  EXPECT_NEAR(dxl::present_speed_to_radians(Model::AX18A, 300), 300 * 0.111 * 2 * kPi / 60, 1e-12);
-  EXPECT_NEAR(dxl::present_speed_to_radians(Model::AX18A, 1024 + 300), -300 * 0.111 * 2 * kPi / 60,
-              1e-12);
+  EXPECT_NEAR(dxl::present_speed_to_radians(Model::AX18A, 300),
+              300 * 0.111 * 2 * std::numbers::pi / 60, 1e-12);
+  EXPECT_NEAR(dxl::present_speed_to_radians(Model::AX18A, 1024 + 300),
+              -300 * 0.111 * 2 * std::numbers::pi / 60, 1e-12);
   EXPECT_NEAR(dxl::present_load_to_fraction(512), 512 / 1023.0, 1e-12);  // CCW ~50 %
   EXPECT_NEAR(dxl::present_load_to_fraction(1024 + 512), -512 / 1023.0, 1e-12);
   EXPECT_EQ(dxl::present_load_to_fraction(1024), 0.0);

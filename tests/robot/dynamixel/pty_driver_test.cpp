@@ -8,10 +8,12 @@
 #include <numbers>
 #include <thread>
 
+#include "../../angles.hpp"
 #include "lookahead/robot/dynamixel/arm.hpp"
 #include "lookahead/robot/dynamixel/errors.hpp"
 #include "lookahead/robot/dynamixel/pty_simulator.hpp"
 #include "lookahead/robot/dynamixel/serial_port.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace dxl = lookahead::robot::dynamixel;
 using namespace std::chrono_literals;
@@ -19,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using lookahead::testing::kDeg;
 
 dxl::ArmConfig thesis_config() {
   dxl::ArmConfig config =
@@ -30,9 +32,7 @@ dxl::ArmConfig thesis_config() {
   return config;
 }
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using lookahead::support::seconds_since;
 
 template <typename F>
 dxl::DynamixelError error_of(F&& f) {

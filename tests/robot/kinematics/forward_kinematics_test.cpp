@@ -10,8 +10,6 @@
 namespace lookahead::robot::kinematics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 Eigen::VectorXd joints(std::initializer_list<double> values) {
   Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
   Eigen::Index i = 0;
@@ -29,14 +27,16 @@ TEST(ForwardKinematics, Ur5ZeroIsTheDhPose) {
   expected << 1, 0, 0, 0, 0, -1, 0, 1, 0;
   EXPECT_TRUE(tip.linear().isApprox(expected, 1e-12));
   // The base joint turns the whole arm about z.
-  const Eigen::Isometry3d turned = forward_kinematics(arm, joints({kPi / 2, 0, 0, 0, 0, 0}));
+  const Eigen::Isometry3d turned =
+      forward_kinematics(arm, joints({std::numbers::pi / 2, 0, 0, 0, 0, 0}));
   EXPECT_TRUE(turned.translation().isApprox(Eigen::Vector3d(0.19145, -0.81725, -0.005491), 1e-9));
 }
 
 TEST(ForwardKinematics, Ur5ShoulderLiftRaisesTheArm) {
   const ChainModel arm = testing::ur5();
   // shoulder_lift = -pi/2 turns the upper arm (DH x axis, pointing -x at zero) to point up.
-  const Eigen::Isometry3d tip = forward_kinematics(arm, joints({0, -kPi / 2, 0, 0, 0, 0}));
+  const Eigen::Isometry3d tip =
+      forward_kinematics(arm, joints({0, -std::numbers::pi / 2, 0, 0, 0, 0}));
   // Exact: the wrist keeps its zero offsets, rotated by -pi/2 about the lift axis (world -y).
   EXPECT_NEAR(tip.translation().z(), 0.089159 + 0.81725, 1e-9);
   EXPECT_NEAR(tip.translation().x(), -0.09465, 1e-9);
@@ -52,17 +52,18 @@ TEST(ForwardKinematics, ThesisArmPoses) {
   EXPECT_TRUE((tip.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
   // Shoulder forward by 90 degrees: arm horizontal along +x at shoulder height, identity
   // orientation (the thesis' "pointing along x").
-  tip = forward_kinematics(arm, joints({0, kPi / 2, 0, 0, 0}), ws);
+  tip = forward_kinematics(arm, joints({0, std::numbers::pi / 2, 0, 0, 0}), ws);
   EXPECT_TRUE(tip.translation().isApprox(Eigen::Vector3d(0.52, 0, 0.08), 1e-12));
   EXPECT_TRUE(tip.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
   // Waist a quarter turn: the same pose about z.
-  tip = forward_kinematics(arm, joints({kPi / 2, kPi / 2, 0, 0, 0}), ws);
+  tip = forward_kinematics(arm, joints({std::numbers::pi / 2, std::numbers::pi / 2, 0, 0, 0}), ws);
   EXPECT_TRUE(tip.translation().isApprox(Eigen::Vector3d(0, 0.52, 0.08), 1e-12));
   // Upper elbow bent 90 degrees: upper arm up to z = 0.29, the rest horizontal.
-  tip = forward_kinematics(arm, joints({0, 0, kPi / 2, 0, 0}), ws);
+  tip = forward_kinematics(arm, joints({0, 0, std::numbers::pi / 2, 0, 0}), ws);
   EXPECT_TRUE(tip.translation().isApprox(Eigen::Vector3d(0.31, 0, 0.29), 1e-12));
   // The wrist only spins the gripper about its own axis.
-  const Eigen::Isometry3d spun = forward_kinematics(arm, joints({0, 0, kPi / 2, 0, 1.0}), ws);
+  const Eigen::Isometry3d spun =
+      forward_kinematics(arm, joints({0, 0, std::numbers::pi / 2, 0, 1.0}), ws);
   EXPECT_TRUE(spun.translation().isApprox(tip.translation(), 1e-12));
   EXPECT_TRUE((spun.linear().col(0)).isApprox(tip.linear().col(0), 1e-12));
   EXPECT_FALSE(spun.linear().isApprox(tip.linear(), 1e-3));
@@ -74,7 +75,7 @@ TEST(ForwardKinematics, IiwaPoses) {
   EXPECT_TRUE(tip.translation().isApprox(Eigen::Vector3d(0, 0, 1.306), 1e-12));
   EXPECT_TRUE(tip.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
   // Joint 2 (about world +y at zero) by +90 degrees lays the arm along +x at z = 0.36.
-  tip = forward_kinematics(arm, joints({0, kPi / 2, 0, 0, 0, 0, 0}));
+  tip = forward_kinematics(arm, joints({0, std::numbers::pi / 2, 0, 0, 0, 0, 0}));
   EXPECT_TRUE(tip.translation().isApprox(Eigen::Vector3d(0.946, 0, 0.36), 1e-12));
 }
 

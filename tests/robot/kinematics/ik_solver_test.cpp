@@ -12,14 +12,12 @@
 namespace lookahead::robot::kinematics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 Eigen::VectorXd random_joints(const ChainModel& arm, std::mt19937& rng) {
   Eigen::VectorXd q(arm.joint_count());
   for (int i = 0; i < arm.joint_count(); ++i) {
     const ChainJoint& joint = arm.joints()[static_cast<std::size_t>(i)];
-    const double lo = joint.bounded() ? joint.lower : -kPi;
-    const double hi = joint.bounded() ? joint.upper : kPi;
+    const double lo = joint.bounded() ? joint.lower : -std::numbers::pi;
+    const double hi = joint.bounded() ? joint.upper : std::numbers::pi;
     q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
   }
   return q;
@@ -164,17 +162,17 @@ TEST(IkSolver, SeedsOutsideLimitsAreWrappedAndContinuousJointsUnbounded) {
   q << 2.5, 0.6, 0.8, -0.4, 0.3;
   const Eigen::Isometry3d target = forward_kinematics(arm, q);
   Eigen::VectorXd seed = q;
-  seed[0] += 6.0 * kPi;  // the continuous waist, three turns away
+  seed[0] += 6.0 * std::numbers::pi;  // the continuous waist, three turns away
   seed[1] += 2.0;        // beyond the shoulder limit
-  seed[4] -= 2.0 * kPi;  // outside the wrist range by one turn
+  seed[4] -= 2.0 * std::numbers::pi;  // outside the wrist range by one turn
   const IkResult result = solver.solve(seed, target, test_options());
   ASSERT_EQ(result.status, IkStatus::solved);
   EXPECT_TRUE(arm.within_limits(result.joints));
-  EXPECT_GE(result.joints[0], -kPi);
-  EXPECT_LT(result.joints[0], kPi);
+  EXPECT_GE(result.joints[0], -std::numbers::pi);
+  EXPECT_LT(result.joints[0], std::numbers::pi);
   // Starting from the exact answer (up to whole turns and one clamp) it stays close to it.
   Eigen::VectorXd exact_seed = q;
-  exact_seed[0] -= 4.0 * kPi;
+  exact_seed[0] -= 4.0 * std::numbers::pi;
   const IkResult from_exact = solver.solve(exact_seed, target, test_options());
   ASSERT_EQ(from_exact.status, IkStatus::solved);
   EXPECT_EQ(from_exact.attempts, 1);

@@ -11,18 +11,16 @@
 namespace lookahead::robot::kinematics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 TEST(ThesisCoordinates, CylindricalAndCartesian) {
-  const Eigen::Vector3d p = cartesian_from_cylindrical({kPi / 2, 0.3, 0.14});
+  const Eigen::Vector3d p = cartesian_from_cylindrical({std::numbers::pi / 2, 0.3, 0.14});
   EXPECT_NEAR(p.x(), 0.0, 1e-12);
   EXPECT_NEAR(p.y(), 0.3, 1e-12);
   EXPECT_DOUBLE_EQ(p.z(), 0.14);
   const CylindricalPoint c = cylindrical_from_cartesian({-0.2, -0.2, 0.05});
-  EXPECT_NEAR(c.angle, -3.0 * kPi / 4.0, 1e-12);
+  EXPECT_NEAR(c.angle, -3.0 * std::numbers::pi / 4.0, 1e-12);
   EXPECT_NEAR(c.radius, std::sqrt(0.08), 1e-12);
   EXPECT_DOUBLE_EQ(c.height, 0.05);
-  EXPECT_DOUBLE_EQ(cylindrical_from_cartesian({-1.0, 0.0, 0.0}).angle, kPi);
+  EXPECT_DOUBLE_EQ(cylindrical_from_cartesian({-1.0, 0.0, 0.0}).angle, std::numbers::pi);
   EXPECT_DOUBLE_EQ(cylindrical_from_cartesian({0.0, 0.0, 0.4}).radius, 0.0);
   for (double angle : {-3.0, -1.0, 0.0, 0.5, 2.0, 3.1}) {
     const CylindricalPoint back =
@@ -50,13 +48,14 @@ TEST(ThesisCoordinates, CylindricalMatchesTheWaist) {
 
 TEST(ThesisCoordinates, JointDegreesWith180Stretched) {
   EXPECT_DOUBLE_EQ(thesis_degrees_from_joint(0.0), 180.0);
-  EXPECT_DOUBLE_EQ(thesis_degrees_from_joint(-kPi), 0.0);  // folded in on itself
-  EXPECT_NEAR(thesis_degrees_from_joint(kPi / 2), 270.0, 1e-12);
-  EXPECT_NEAR(thesis_degrees_from_joint(kPi / 2 + 2 * kPi), 270.0, 1e-9);  // continuous waist
-  EXPECT_NEAR(thesis_degrees_from_joint(-kPi / 2 - 4 * kPi), 90.0, 1e-9);
+  EXPECT_DOUBLE_EQ(thesis_degrees_from_joint(-std::numbers::pi), 0.0);  // folded in on itself
+  EXPECT_NEAR(thesis_degrees_from_joint(std::numbers::pi / 2), 270.0, 1e-12);
+  EXPECT_NEAR(thesis_degrees_from_joint(std::numbers::pi / 2 + 2 * std::numbers::pi), 270.0,
+              1e-9);  // continuous waist
+  EXPECT_NEAR(thesis_degrees_from_joint(-std::numbers::pi / 2 - 4 * std::numbers::pi), 90.0, 1e-9);
   EXPECT_DOUBLE_EQ(joint_from_thesis_degrees(180.0), 0.0);
-  EXPECT_DOUBLE_EQ(joint_from_thesis_degrees(360.0), kPi);
-  EXPECT_DOUBLE_EQ(joint_from_thesis_degrees(0.0), -kPi);
+  EXPECT_DOUBLE_EQ(joint_from_thesis_degrees(360.0), std::numbers::pi);
+  EXPECT_DOUBLE_EQ(joint_from_thesis_degrees(0.0), -std::numbers::pi);
   EXPECT_THROW(joint_from_thesis_degrees(-1.0), std::out_of_range);
   EXPECT_THROW(joint_from_thesis_degrees(360.5), std::out_of_range);
   EXPECT_THROW(joint_from_thesis_degrees(std::numeric_limits<double>::quiet_NaN()),
@@ -70,10 +69,10 @@ TEST(ThesisCoordinates, JointDegreesWith180Stretched) {
 TEST(ThesisCoordinates, ServoTicks) {
   const ServoScale mx;  // 4096 per turn, stretched at 2048
   EXPECT_EQ(servo_ticks_from_joint(0.0, mx), 2048);
-  EXPECT_EQ(servo_ticks_from_joint(kPi / 2, mx), 3072);
-  EXPECT_EQ(servo_ticks_from_joint(-kPi, mx), 0);
-  EXPECT_THROW(servo_ticks_from_joint(kPi, mx), std::out_of_range);  // 4096 > 4095
-  EXPECT_NEAR(joint_from_servo_ticks(1024, mx), -kPi / 2, 1e-12);
+  EXPECT_EQ(servo_ticks_from_joint(std::numbers::pi / 2, mx), 3072);
+  EXPECT_EQ(servo_ticks_from_joint(-std::numbers::pi, mx), 0);
+  EXPECT_THROW(servo_ticks_from_joint(std::numbers::pi, mx), std::out_of_range);  // 4096 > 4095
+  EXPECT_NEAR(joint_from_servo_ticks(1024, mx), -std::numbers::pi / 2, 1e-12);
   EXPECT_THROW(joint_from_servo_ticks(5000, mx), std::out_of_range);
   // Thesis degrees and ticks agree: 0-360 degrees over 0-4096 ticks.
   EXPECT_NEAR(thesis_degrees_from_joint(joint_from_servo_ticks(1000, mx)), 1000.0 * 360 / 4096,
@@ -84,8 +83,8 @@ TEST(ThesisCoordinates, ServoTicks) {
   ax.max_ticks = 1023;
   ax.direction = -1;
   EXPECT_EQ(servo_ticks_from_joint(0.0, ax), 512);
-  EXPECT_EQ(servo_ticks_from_joint(150.0 * kPi / 180.0, ax), 0);
-  EXPECT_THROW(servo_ticks_from_joint(-151.0 * kPi / 180.0, ax), std::out_of_range);
+  EXPECT_EQ(servo_ticks_from_joint(150.0 * std::numbers::pi / 180.0, ax), 0);
+  EXPECT_THROW(servo_ticks_from_joint(-151.0 * std::numbers::pi / 180.0, ax), std::out_of_range);
   for (std::int32_t ticks : {0, 100, 512, 777, 1023}) {
     EXPECT_EQ(servo_ticks_from_joint(joint_from_servo_ticks(ticks, ax), ax), ticks);
   }

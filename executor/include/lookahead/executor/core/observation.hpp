@@ -18,6 +18,8 @@ struct Point3 {
 };
 double distance(const Point3& a, const Point3& b);
 double planar_distance(const Point3& a, const Point3& b);  // in the table plane (x, y)
+// "(x, y, z)" in millimetre precision, for messages.
+std::string format_point(const Point3& p);
 
 // One object as perception reports it.
 struct ObservedObject {
