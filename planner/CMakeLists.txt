@@ -3,7 +3,7 @@
 # planner/src/task: AST to lifted task, grounding, plan validation, the embedding API.
 # planner/apps: the `planner` program (check, solve, validate).
 lookahead_add_library(lookahead_planner_search SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/search
-  PUBLIC_LINKS Threads::Threads)
+  PUBLIC_LINKS Threads::Threads PRIVATE_LINKS lookahead_support)
 if(TARGET lookahead_planner_search AND TARGET lookahead_grammar)
   lookahead_add_library(lookahead_planner SOURCES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/task
     PUBLIC_LINKS lookahead_planner_search lookahead_grammar PRIVATE_LINKS lookahead_support)

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "lookahead/support/stopwatch.hpp"
+
 namespace lookahead::suite {
 
 namespace {
@@ -61,7 +63,7 @@ std::string Progress::render_line(std::size_t done, std::size_t total, std::size
 }
 
 double Progress::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return support::seconds_since(start_);
 }
 
 void Progress::draw_locked() {

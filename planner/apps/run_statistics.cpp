@@ -7,6 +7,7 @@
 
 #include "exit_codes.hpp"
 #include "lookahead/support/output_file.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace lookahead::planner_cli {
 
@@ -48,7 +49,7 @@ int RunStatistics::finish(const std::string& status, int code, const std::string
 bool RunStatistics::write_locked() {
   if (path_.empty() || written_) return true;
   written_ = true;
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double total = support::seconds_since(start_);
   const auto& grounding = figures_.grounding_statistics;
   const auto& search = figures_.search_statistics;
   const nlohmann::json json = {

@@ -1,7 +1,6 @@
 #include "lookahead/executor/core/fake_world.hpp"
 
 #include <cmath>
-#include <sstream>
 
 namespace lookahead::executor {
 

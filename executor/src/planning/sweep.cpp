@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lookahead/support/stopwatch.hpp"
+
 namespace lookahead::executor {
 
 SweepRun judge_run(const ScenarioRunResult& r, double wall_seconds) {
@@ -62,7 +64,7 @@ std::vector<SweepRun> run_sweep(const SweepOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     try {
       const ScenarioRunResult result = run_scenario(run);
-      return judge_run(result, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      return judge_run(result, support::seconds_since(start));
     } catch (const std::exception& error) {
       SweepRun failed;
       failed.scenario = name;

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "lookahead/robot/perception/camera.hpp"
 #include "lookahead/robot/perception/color_detector.hpp"

@@ -4,6 +4,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "lookahead/support/stopwatch.hpp"
 #include "search_engine.hpp"
 
 namespace lookahead::planner {
@@ -127,8 +128,7 @@ SearchResult search_once(const GroundTask& task, const SearchOptions& options) {
     result.plan.clear();
     result.cost = 0;
   }
-  result.statistics.search_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.statistics.search_seconds = support::seconds_since(start);
   return result;
 }
 
@@ -207,8 +207,7 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
   if (!options.anytime || result.status != SearchStatus::Solved) return result;
   record_plan(result, options);
   improve(task, options, result, start);
-  result.statistics.search_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.statistics.search_seconds = support::seconds_since(start);
   return result;
 }
 

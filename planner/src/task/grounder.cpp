@@ -36,6 +36,7 @@
 #include "invariants.hpp"
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
+#include "lookahead/support/stopwatch.hpp"
 
 namespace lookahead::planner {
 
@@ -884,8 +885,7 @@ GroundingResult ground(const LiftedTask& task) {
   Grounder grounder(task);
   grounder.run();
   GroundingResult result = grounder.build();
-  result.statistics.ground_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.statistics.ground_seconds = support::seconds_since(start);
   return result;
 }
 
