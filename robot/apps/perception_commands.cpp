@@ -96,9 +96,11 @@ int run_perceive(const std::vector<std::string>& args) {
     std::vector<perception::Detection> detections;
     perception::ReportNotes notes;
     notes.robot_frame_known = !calibration.camera_to_robot.isApprox(Eigen::Isometry3d::Identity());
+    notes.camera_to_robot = calibration.camera_to_robot;
     if (detector_name == "tabletop") {
       detections = analysis.detections;
       notes.support_plane_checked = analysis.used_depth;
+      notes.rejected = analysis.rejected;
     } else if (detector_name == "color") {
       perception::ColorDetectorOptions color_options;
       color_options.depth_unit_m = calibration.depth_unit_m;
@@ -111,6 +113,7 @@ int run_perceive(const std::vector<std::string>& args) {
       yolo.confidence_threshold = threshold;
       detections = tabletop.gate_boxes(perception::YoloDetector(yolo).detect(frame), analysis);
       notes.support_plane_checked = analysis.used_depth;
+      notes.rejected = analysis.rejected;
     } else {
       std::cerr << "robot perceive: --detector must be tabletop, color or yolo, not '" << detector_name << "'\n";
       return kExitUsage;

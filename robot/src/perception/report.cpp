@@ -38,10 +38,23 @@ std::string perception_report_json(const std::string& detector_name,
     }
     objects.push_back(object);
   }
+  nlohmann::json rejected = nlohmann::json::array();
+  for (const RejectedObject& r : notes.rejected) {
+    rejected.push_back({{"box", {r.box.x, r.box.y, r.box.width, r.box.height}},
+                        {"pixels", r.pixels},
+                        {"centre_camera", vector_json(r.centre_camera)},
+                        {"centre_robot", vector_json(notes.camera_to_robot * r.centre_camera)},
+                        {"top_m", r.top_m},
+                        {"length_m", r.length_m},
+                        {"width_m", r.width_m},
+                        {"best_class", to_string(r.best_class)},
+                        {"best_confidence", r.best_confidence}});
+  }
   nlohmann::json root = {{"detector", detector_name},
                          {"units", "metres"},
                          {"support_plane_checked", notes.support_plane_checked},
-                         {"objects", objects}};
+                         {"objects", objects},
+                         {"rejected", rejected}};
   if (!notes.support_plane_checked) {
     root["note"] = "objects were not checked against a support plane (colour only): anything of a "
                    "fruit's colour, a table top included, may be reported";

@@ -149,8 +149,14 @@ ModelFit fit_apple(const PartMeasure& m, const PlaneFrame& frame, const ShapeMod
   return fit;
 }
 
+double typical_banana_chord_m(const ShapeModelOptions& options) {
+  const double arc = 0.5 * (options.banana_length_min_m + options.banana_length_max_m);
+  const double bend = options.banana_bend_radius_m;
+  return 2.0 * bend * std::sin(arc / (2.0 * bend));
+}
+
 ModelFit fit_banana(const PartMeasure& m, const PlaneFrame& frame, const ShapeModelOptions& options,
-                    const Eigen::Vector2d* cut_at) {
+                    const Eigen::Vector2d* cut_at, double min_visible_share) {
   ModelFit fit;
   fit.object_class = ObjectClass::banana;
   if (m.points.size() < 10) return fit;
@@ -169,8 +175,10 @@ ModelFit fit_banana(const PartMeasure& m, const PlaneFrame& frame, const ShapeMo
   }
   const double t_lo = percentile(along, 0.02), t_hi = percentile(along, 0.98);
   double middle = (t_lo + t_hi) / 2.0;
-  const double typical = 0.5 * (options.banana_length_min_m + options.banana_length_max_m) + 2.0 * rho;
   if (cut_at != nullptr) {
+    // A typical banana's extent along its chord: the chord of its centre line and the tips,
+    // which taper (half a tube radius beyond the line at each end, not a full one).
+    const double typical = typical_banana_chord_m(options) + rho;
     const double half = 0.5 * typical;
     const double cut = cut_at->dot(a);
     middle = std::abs(t_lo - cut) > std::abs(t_hi - cut) ? t_lo + half : t_hi - half;
@@ -185,11 +193,12 @@ ModelFit fit_banana(const PartMeasure& m, const PlaneFrame& frame, const ShapeMo
   // Extent along the axis: the chord plus the rounded tips; a partly hidden banana is shorter.
   const double chord = std::max(0.0, (t_hi - t_lo) - 2.0 * rho);
   fit.size_m = chord;
-  fit.shape_score =
-      range_score(2.0 * rho, options.banana_thickness_min_m, options.banana_thickness_max_m,
-                  options.tolerance) *
-      range_score(chord, 0.4 * options.banana_length_min_m, options.banana_length_max_m, options.tolerance) *
-      range_score(m.width_m, 0.0, 2.0 * options.banana_thickness_max_m - 0.015, options.tolerance);
+  fit.shape_score = range_score(2.0 * rho, options.banana_thickness_min_m,
+                                options.banana_thickness_max_m, options.tolerance) *
+                    range_score(chord, min_visible_share * options.banana_length_min_m,
+                                options.banana_length_max_m, options.tolerance) *
+                    range_score(m.width_m, 0.5 * options.banana_thickness_min_m,
+                                2.0 * options.banana_thickness_max_m - 0.015, options.tolerance);
   const auto& s = m.colours;
   fit.colour_score = colour_score(s[3] + 0.5 * s[2], options);
   return fit;

@@ -226,7 +226,8 @@ std::pair<std::vector<TabletopPart>, double> cut_pieces(const TabletopPart& part
       if (labels[i] == int(j)) mask.at<std::uint8_t>(pixels[i]) = 255;
     }
     const cv::Rect inner = cv::boundingRect(mask);
-    pieces.push_back(TabletopPart{inner + part.box.tl(), mask(inner).clone(), pixels_in_piece[j]});
+    pieces.push_back(
+        TabletopPart{inner + part.box.tl(), mask(inner).clone(), pixels_in_piece[j], part.blob});
   }
   return {std::move(pieces), objective};
 }
@@ -281,6 +282,19 @@ void refit_bananas_cut_at_an_end(std::vector<Piece>& pieces, const PlaneFrame& p
       pieces[i].fit = fit_banana(own, plane, options, &touch);
     }
   }
+}
+
+Eigen::Vector3d median_point(std::vector<Eigen::Vector3d> points) {
+  if (points.empty()) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d median;
+  for (int axis = 0; axis < 3; ++axis) {
+    auto middle = points.begin() + std::ptrdiff_t(points.size() / 2);
+    std::nth_element(
+        points.begin(), middle, points.end(),
+        [axis](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a[axis] < b[axis]; });
+    median[axis] = (*middle)[axis];
+  }
+  return median;
 }
 
 Detection make_detection(const ModelFit& fit, const cv::Rect& box, const cv::Mat& mask) {
@@ -402,6 +416,141 @@ void TabletopDetector::join_pieces_behind(std::vector<Candidate>& candidates, co
   }
 }
 
+namespace {
+
+// True when a pixel of `a` is 8-adjacent to one of `b`.
+bool touching(const TabletopPart& a, const TabletopPart& b) {
+  const cv::Rect grown(a.box.x - 1, a.box.y - 1, a.box.width + 2, a.box.height + 2);
+  const cv::Rect common = grown & b.box;
+  if (common.area() == 0) return false;
+  cv::Mat a_grown = cv::Mat::zeros(grown.size(), CV_8UC1);
+  a.mask.copyTo(a_grown(cv::Rect(1, 1, a.box.width, a.box.height)));
+  cv::dilate(a_grown, a_grown, cv::Mat());
+  const cv::Mat near_a = a_grown(cv::Rect(common.tl() - grown.tl(), common.size()));
+  const cv::Mat in_b = b.mask(cv::Rect(common.tl() - b.box.tl(), common.size()));
+  return cv::countNonZero(near_a & in_b) > 0;
+}
+
+// A piece may join a fruit of `object_class` if it already fits one of that class or if its
+// colours do not say another fruit (a banana's end behind an apple stays out of the apple).
+template <typename Piece>  // a TabletopDetector::Candidate: measure, fit
+bool may_join(const Piece& piece, ObjectClass object_class) {
+  if (piece.fit.object_class == object_class && piece.fit.confidence() > 0) return true;
+  return (object_class == ObjectClass::banana) == banana_coloured(piece.measure);
+}
+
+// Two apple fits whose spheres would overlap by more than a centimetre: one apple in two pieces.
+bool overlapping_apples(const ModelFit& a, const ModelFit& b) {
+  constexpr double kOverlap = 0.01;
+  return a.object_class == ObjectClass::apple && b.object_class == ObjectClass::apple &&
+         a.confidence() > 0 && b.confidence() > 0 &&
+         (a.centre_camera - b.centre_camera).norm() < a.size_m + b.size_m - kOverlap;
+}
+
+}  // namespace
+
+// The segmenter splits a blob by colour before any model is fitted, so one fruit whose colour
+// straddles two classes (a yellow-green apple, a highlight) can come out as touching pieces.
+// Two touching pieces of one blob become one part again when that part fits one fruit better
+// than the pieces do on average (the test that a cut in fit_part must pass, the other way), or
+// when both fit apples whose spheres would overlap.
+void TabletopDetector::merge_oversplit(std::vector<Candidate>& candidates, const RgbdFrame& frame,
+                                       const TabletopSegmentation& segmentation,
+                                       const cv::Mat& colour_classes) const {
+  const PlaneFrame plane(segmentation.plane);
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    for (std::size_t j = i + 1; j < candidates.size(); ++j) {
+      const Candidate& a = candidates[i];
+      const Candidate& b = candidates[j];
+      if (a.part.blob == 0 || a.part.blob != b.part.blob || !touching(a.part, b.part)) continue;
+      TabletopPart joined = detail::merge_parts(a.part, b.part);
+      PartMeasure m = measure_part(joined, frame.depth, segmentation.height, colour_classes,
+                                   segmenter_.geometry(), plane, options_.models);
+      const ModelFit fit = best_fit(m, plane, options_.models);
+      const double pieces = 0.5 * (a.fit.confidence() + b.fit.confidence());
+      const bool better = fit.confidence() > pieces + 1e-6 || overlapping_apples(a.fit, b.fit);
+      if (fit.confidence() < options_.min_confidence || !better || !may_join(a, fit.object_class) ||
+          !may_join(b, fit.object_class))
+        continue;
+      candidates[i] = Candidate{std::move(joined), std::move(m), fit};
+      candidates.erase(candidates.begin() + std::ptrdiff_t(j));
+      j = i;  // the joined part may take a third piece
+    }
+  }
+}
+
+// A banana-coloured piece shorter than a typical banana, one of whose ends a nearer object hides
+// (the rest of the banana lies behind an apple), is fitted as a banana that continues there:
+// its middle half a typical banana from its free end, not the middle of what is seen. Were the
+// banana all in view, that is off by half its length's difference from a typical one at most;
+// a piece too short to pass for a whole banana becomes one.
+void TabletopDetector::complete_hidden_bananas(std::vector<Candidate>& candidates,
+                                               const RgbdFrame& frame,
+                                               const TabletopSegmentation& segmentation) const {
+  const PlaneFrame plane(segmentation.plane);
+  const DepthGeometry& geometry = segmenter_.geometry();
+  const double unit = geometry.calibration().depth_unit_m;
+  constexpr double kMinVisibleShare = 0.2;
+  const double typical_chord = typical_banana_chord_m(options_.models);
+  for (Candidate& c : candidates) {
+    if (!banana_coloured(c.measure)) continue;
+    const bool detected = c.fit.confidence() >= options_.min_confidence;
+    if (detected && (c.fit.object_class != ObjectClass::banana || c.fit.size_m >= typical_chord))
+      continue;
+    const std::optional<cv::Point> end =
+        detail::hidden_end(c.part, frame.depth, segmentation.height, unit);
+    if (!end) continue;
+    // Where the part ends behind the occluder: its own median depth is close enough to place
+    // the cut's side along the banana's axis.
+    const Eigen::Index i = Eigen::Index(end->y) * geometry.width() + end->x;
+    const double z = c.measure.median_depth_m;
+    const Eigen::Vector3d point(geometry.ray_x()[i] * z, geometry.ray_y()[i] * z, z);
+    const Eigen::Vector2d foot((point - plane.origin).dot(plane.e1),
+                               (point - plane.origin).dot(plane.e2));
+    const ModelFit fit = fit_banana(c.measure, plane, options_.models, &foot, kMinVisibleShare);
+    if (fit.confidence() >= options_.min_confidence) c.fit = fit;
+  }
+}
+
+// Basket walls: tall non-fruit parts within a basket's diameter of the largest one, fitted
+// together. Returns which of `walls` (sorted here, largest first) became part of a basket.
+std::vector<bool> TabletopDetector::add_baskets(std::vector<const Candidate*>& walls,
+                                                const SupportPlane& support,
+                                                std::vector<Detection>& detections) const {
+  std::sort(walls.begin(), walls.end(), [](const Candidate* a, const Candidate* b) {
+    return a->part.pixels > b->part.pixels;
+  });
+  const PlaneFrame plane(support);
+  std::vector<bool> grouped(walls.size(), false), in_basket(walls.size(), false);
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    if (grouped[i]) continue;
+    std::vector<std::size_t> members{i};
+    std::vector<const PartMeasure*> group{&walls[i]->measure};
+    cv::Rect box = walls[i]->part.box;
+    const Eigen::Vector3d seed = walls[i]->measure.points[walls[i]->measure.points.size() / 2];
+    for (std::size_t j = i + 1; j < walls.size(); ++j) {
+      const auto& points = walls[j]->measure.points;
+      if (grouped[j] ||
+          (points[points.size() / 2] - seed).norm() > 2.0 * options_.models.basket_radius_max_m)
+        continue;
+      members.push_back(j);
+      group.push_back(&walls[j]->measure);
+      box |= walls[j]->part.box;
+      grouped[j] = true;
+    }
+    const std::optional<ModelFit> basket = fit_basket(group, plane, options_.models);
+    if (!basket || basket->confidence() < options_.min_confidence) continue;
+    cv::Mat mask = cv::Mat::zeros(box.size(), CV_8UC1);
+    for (std::size_t j : members) {
+      in_basket[j] = true;
+      const TabletopPart& part = walls[j]->part;
+      mask(cv::Rect(part.box.tl() - box.tl(), part.box.size())) |= part.mask;
+    }
+    detections.push_back(make_detection(*basket, box, mask));
+  }
+  return in_basket;
+}
+
 TabletopAnalysis TabletopDetector::analyse(const RgbdFrame& frame) const {
   TabletopAnalysis analysis;
   const bool depth_ok = !frame.depth.empty() && frame.depth.type() == CV_16UC1 &&
@@ -416,46 +565,48 @@ TabletopAnalysis TabletopDetector::analyse(const RgbdFrame& frame) const {
   const cv::Mat& classes = analysis.segmentation.colour_classes;
   std::vector<Candidate> candidates = fit_parts(frame, analysis.segmentation, classes);
   join_pieces_behind(candidates, frame, analysis.segmentation, classes);
-  std::vector<const Candidate*> walls;
+  complete_hidden_bananas(candidates, frame, analysis.segmentation);
+  merge_oversplit(candidates, frame, analysis.segmentation, classes);
+  std::vector<const Candidate*> walls, others;
   for (const Candidate& c : candidates) {
     if (c.fit.confidence() >= options_.min_confidence) {
       analysis.detections.push_back(make_detection(c.fit, c.part.box, c.part.mask));
     } else if (c.measure.top_m >= 0.04 && c.measure.length_m >= 0.08) {
       walls.push_back(&c);
+    } else {
+      others.push_back(&c);
     }
   }
-  // Basket walls: tall non-fruit parts within a basket's diameter of the largest one.
-  std::sort(walls.begin(), walls.end(), [](const Candidate* a, const Candidate* b) {
-    return a->part.pixels > b->part.pixels;
-  });
-  const PlaneFrame plane(analysis.segmentation.plane);
-  std::vector<bool> used(walls.size(), false);
-  for (std::size_t i = 0; i < walls.size(); ++i) {
-    if (used[i]) continue;
-    std::vector<const PartMeasure*> group{&walls[i]->measure};
-    cv::Rect box = walls[i]->part.box;
-    const Eigen::Vector3d seed = walls[i]->measure.points[walls[i]->measure.points.size() / 2];
-    for (std::size_t j = i + 1; j < walls.size(); ++j) {
-      const auto& points = walls[j]->measure.points;
-      if (used[j] || (points[points.size() / 2] - seed).norm() > 2.0 * options_.models.basket_radius_max_m)
-        continue;
-      group.push_back(&walls[j]->measure);
-      box |= walls[j]->part.box;
-      used[j] = true;
-    }
-    const std::optional<ModelFit> basket = fit_basket(group, plane, options_.models);
-    if (!basket || basket->confidence() < options_.min_confidence) continue;
-    cv::Mat mask = cv::Mat::zeros(box.size(), CV_8UC1);
-    for (std::size_t j = i; j < walls.size(); ++j) {
-      if (j != i && !used[j]) continue;
-      const TabletopPart& part = walls[j]->part;
-      if ((part.box & box) == part.box) mask(cv::Rect(part.box.tl() - box.tl(), part.box.size())) |= part.mask;
-    }
-    analysis.detections.push_back(make_detection(*basket, box, mask));
-  }
+  const std::vector<bool> in_basket =
+      add_baskets(walls, analysis.segmentation.plane, analysis.detections);
   std::stable_sort(analysis.detections.begin(), analysis.detections.end(),
                    [](const Detection& a, const Detection& b) { return a.confidence > b.confidence; });
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    if (!in_basket[i]) others.push_back(walls[i]);
+  }
+  analysis.rejected = rejected_objects(others);
   return analysis;
+}
+
+std::vector<RejectedObject> TabletopDetector::rejected_objects(
+    const std::vector<const Candidate*>& parts) {
+  std::vector<RejectedObject> rejected;
+  for (const Candidate* c : parts) {
+    RejectedObject r;
+    r.box = c->part.box;
+    r.pixels = c->part.pixels;
+    r.centre_camera = median_point(c->measure.points);
+    r.top_m = c->measure.top_m;
+    r.length_m = c->measure.length_m;
+    r.width_m = c->measure.width_m;
+    r.best_class = c->fit.object_class;
+    r.best_confidence = c->fit.confidence();
+    rejected.push_back(r);
+  }
+  std::stable_sort(
+      rejected.begin(), rejected.end(),
+      [](const RejectedObject& a, const RejectedObject& b) { return a.pixels > b.pixels; });
+  return rejected;
 }
 
 std::vector<Detection> TabletopDetector::detect(const RgbdFrame& frame) const {

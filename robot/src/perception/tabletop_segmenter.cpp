@@ -124,7 +124,8 @@ TabletopSegmentation TabletopSegmenter::segment(const RgbdFrame& frame) const {
         const int pixels = cv::countNonZero(part);
         if (pixels < options_.min_pixels) continue;
         const cv::Rect inner = cv::boundingRect(part);
-        parts[std::size_t(i)].push_back(TabletopPart{inner + box.tl(), part(inner).clone(), pixels});
+        parts[std::size_t(i)].push_back(
+            TabletopPart{inner + box.tl(), part(inner).clone(), pixels, i + 1});
       }
     }
   });

@@ -123,3 +123,27 @@ TEST(PointCloudFile, ASmallCloudToAFullDeviceIsAnErrorNamingIt) {
     }
   }
 }
+
+// Something on the table that is no fruit (a box the size of a mug) is not an object, but the
+// report says it is there and what was measured on it.
+TEST(PerceiveProgram, AnObjectOnTheTableThatIsNoFruitIsListedAsRejected) {
+  perception_test::TempDir dir("perceive_rejected");
+  perception_test::write_text(dir.file("scene.json"), R"({
+    "camera": {"eye": [0.55, 0.05, 0.5], "target": [0.0, 0.0, 0.0]},
+    "objects": [{"class": "apple", "position": [0.05, -0.08], "radius": 0.04, "colour": [35, 30, 175]}],
+    "occluders": [{"centre": [-0.08, 0.1, 0.05], "size": [0.06, 0.06, 0.1], "colour": [150, 150, 150]}],
+    "seed": 4
+  })");
+  const std::string frame = " --rgb " + dir.file("rgb.png") + " --depth " + dir.file("depth.png");
+  const auto rendered =
+      lookahead::testing::run_program(kRobot + " render --scene " + dir.file("scene.json") + frame);
+  ASSERT_EQ(rendered.exit_code, 0) << rendered.error_output;
+  const nlohmann::json report = perceive(frame);
+  ASSERT_EQ(report["objects"].size(), 1u) << report.dump(2);
+  EXPECT_EQ(report["objects"][0]["class"], "apple");
+  ASSERT_EQ(report["rejected"].size(), 1u) << report.dump(2);
+  const nlohmann::json& box = report["rejected"][0];
+  EXPECT_NEAR(box["top_m"].get<double>(), 0.10, 0.015) << box;
+  EXPECT_LT(box["best_confidence"].get<double>(), 0.5) << box;
+  EXPECT_GT(box["pixels"].get<int>(), 500) << box;
+}

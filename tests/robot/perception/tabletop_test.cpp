@@ -12,6 +12,8 @@
 #include "lookahead/robot/perception/renderer.hpp"
 #include "lookahead/robot/perception/tabletop_detector.hpp"
 
+#include "fruit_matching.hpp"
+
 namespace lookahead::robot::perception {
 namespace {
 
@@ -47,53 +49,27 @@ std::string describe_parts(const TabletopDetector& detector, const RenderedFrame
   return out.str();
 }
 
-struct Found {
-  int matched = 0, false_fruit = 0;
-  std::string report;
-};
-
-// Every scene fruit must be found once, its centre within 2 cm across the viewing ray and
-// 3 cm along it; every other fruit detection is false.
-Found check_fruit(const Scene& scene, const TabletopDetector& detector, const RenderedFrame& rendered) {
+// Every scene fruit found once within the bounds, and no false fruit.
+perception_test::FruitMatch check_fruit(const Scene& scene, const TabletopDetector& detector,
+                                        const RenderedFrame& rendered) {
   const std::vector<Detection> detections = detector.detect(rendered.frame);
   const Localiser localiser(rendered.calibration);
-  const std::vector<ObjectEstimate> estimates = localiser.localise(detections, rendered.frame.depth);
-  Found found;
-  std::vector<bool> used(detections.size(), false);
-  std::ostringstream out;
+  std::vector<perception_test::TrueFruit> fruit;
   for (std::size_t k = 0; k < scene.objects.size(); ++k) {
     const SceneObject& object = scene.objects[k];
     if (object.object_class == ObjectClass::basket) continue;
-    const Eigen::Vector3d truth = rendered.truth[k].centre_camera;
-    bool ok = false;
-    for (std::size_t d = 0; d < detections.size() && !ok; ++d) {
-      if (used[d] || detections[d].object_class != object.object_class || !estimates[d].valid) continue;
-      const Eigen::Vector3d error = estimates[d].centre_camera - truth;
-      const Eigen::Vector3d ray = truth.normalized();
-      const double along = std::abs(error.dot(ray));
-      const double across = (error - error.dot(ray) * ray).norm();
-      if (across < 0.02 && along < 0.03) {
-        used[d] = true;
-        ok = true;
-      }
-    }
-    found.matched += ok;
-    if (!ok) out << "missed " << object.name << " at " << object.centre.transpose() << "\n";
+    fruit.push_back({object.object_class, object.name, rendered.truth[k].centre_camera});
   }
-  for (std::size_t d = 0; d < detections.size(); ++d) {
-    if (used[d] || detections[d].object_class == ObjectClass::basket) continue;
-    ++found.false_fruit;
-    out << "false " << detections[d].label << " " << detections[d].confidence << " at "
-        << estimates[d].centre_robot.transpose() << "\n";
-  }
-  found.report = out.str() + describe_parts(detector, rendered);
+  perception_test::FruitMatch found = perception_test::match_fruit(
+      fruit, detections, localiser.localise(detections, rendered.frame.depth));
+  found.report += describe_parts(detector, rendered);
   return found;
 }
 
 void expect_all_found(const Scene& scene) {
   const RenderedFrame rendered = render(scene);
   const TabletopDetector detector(rendered.calibration);
-  const Found found = check_fruit(scene, detector, rendered);
+  const perception_test::FruitMatch found = check_fruit(scene, detector, rendered);
   int fruit = 0;
   for (const auto& object : scene.objects) fruit += object.object_class != ObjectClass::basket;
   EXPECT_EQ(found.matched, fruit) << found.report;

@@ -1,7 +1,8 @@
 #pragma once
 // The JSON a person or a script reads from `robot perceive`: one entry per detection with
 // class, detector label, confidence, box, 3D centre in camera and robot frames (metres), the
-// raw surface median and mean, and the number of depth pixels used.
+// raw surface median and mean, and the number of depth pixels used; then the objects standing on
+// the support plane that were not taken for fruit or a basket, with what was measured on them.
 //
 // Exceptions: PerceptionError(bad_value) when the estimates do not match the detections.
 
@@ -10,6 +11,7 @@
 
 #include "lookahead/robot/perception/detection.hpp"
 #include "lookahead/robot/perception/localiser.hpp"
+#include "lookahead/robot/perception/tabletop_detector.hpp"
 
 namespace lookahead::robot::perception {
 
@@ -17,6 +19,9 @@ namespace lookahead::robot::perception {
 struct ReportNotes {
   bool support_plane_checked = false;  // objects were segmented above a fitted support plane
   bool robot_frame_known = true;       // false: camera_to_robot is the identity (camera frame)
+  // Objects on the plane that fitted no model ("rejected": box, size, centre, best model).
+  std::vector<RejectedObject> rejected;
+  Eigen::Isometry3d camera_to_robot = Eigen::Isometry3d::Identity();  // for their robot centres
 };
 
 // `estimates` holds one estimate per detection (Localiser::localise's output). The root says

@@ -8,7 +8,8 @@
 //  banana  a lying tube 3.5-4.5 cm thick whose centre line is 15-22 cm long: the thickness
 //          is the part's top height; each surface point is moved back onto the centre line
 //          (away from the camera, across the long axis) and the centre is the middle of the
-//          centre line, gripped across its axis;
+//          centre line, gripped across its axis; its footprint is at least half its thickness
+//          wide (a lying tube, not an upright surface such as a wall's foot);
 //  basket  an open cylinder: a circle fitted to the footprint of its wall (its front and the
 //          inside of its far wall are separate parts: the rim hides the bottom between them).
 // Each score is 1 inside the model's ranges and falls off linearly outside them; the fit
@@ -35,6 +36,7 @@ namespace lookahead::robot::perception {
 struct ShapeModelOptions {
   double apple_radius_min_m = 0.03, apple_radius_max_m = 0.05;
   double banana_length_min_m = 0.15, banana_length_max_m = 0.22;  // centre line
+  double banana_bend_radius_m = 0.15;  // a typical banana's centre-line curvature radius
   double banana_thickness_min_m = 0.035, banana_thickness_max_m = 0.045;
   double basket_radius_min_m = 0.07, basket_radius_max_m = 0.20;
   double tolerance = 0.3;      // relative distance outside a range at which a score is 0
@@ -77,10 +79,15 @@ PartMeasure measure_part(const TabletopPart& part, const cv::Mat& depth, const c
                          const PlaneFrame& frame, const ShapeModelOptions& options);
 
 ModelFit fit_apple(const PartMeasure& measure, const PlaneFrame& frame, const ShapeModelOptions& options);
+// The chord of a banana of the middle length and the typical bend (its extent without the tips).
+double typical_banana_chord_m(const ShapeModelOptions& options);
+
 // `cut_at` (plane coordinates): for a piece cut from a longer blob, a point of the cut. Its far
 // end is then the banana's only true end, and the middle is half a typical banana from it.
-ModelFit fit_banana(const PartMeasure& measure, const PlaneFrame& frame, const ShapeModelOptions& options,
-                    const Eigen::Vector2d* cut_at = nullptr);
+// A visible piece must be at least `min_visible_share` of the shortest banana long.
+ModelFit fit_banana(const PartMeasure& measure, const PlaneFrame& frame,
+                    const ShapeModelOptions& options, const Eigen::Vector2d* cut_at = nullptr,
+                    double min_visible_share = 0.4);
 // A basket from the parts of its wall (one or several measures), if they fit a circle.
 std::optional<ModelFit> fit_basket(const std::vector<const PartMeasure*>& walls, const PlaneFrame& frame,
                                    const ShapeModelOptions& options);

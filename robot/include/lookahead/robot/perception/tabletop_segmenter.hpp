@@ -43,6 +43,7 @@ struct TabletopPart {
   cv::Rect box;  // in image pixels
   cv::Mat mask;  // CV_8UC1, box-sized, 255 on the part
   int pixels = 0;
+  int blob = 0;  // the connected object it was split from (1, 2, ...; 0: not known)
 };
 
 struct TabletopSegmentation {
