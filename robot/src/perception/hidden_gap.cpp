@@ -75,7 +75,7 @@ std::optional<cv::Point> hidden_end(const TabletopPart& part, const cv::Mat& dep
   part.mask.copyTo(own(cv::Rect(part.box.tl() - grown.tl(), part.box.size())));
   cv::Mat ring;
   cv::dilate(own, ring,
-             cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * kRing + 1, 2 * kRing + 1)));
+             cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * kRing + 1, 2 * kRing + 1)));
   ring &= ~own;
   double low = 0, high = 0;
   std::vector<cv::Point> pixels;

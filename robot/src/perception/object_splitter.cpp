@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "height_levels.hpp"
+#include "lookahead/robot/perception/fruit_colours.hpp"
 
 namespace lookahead::robot::perception {
 
@@ -127,12 +128,30 @@ int colour_markers(const cv::Mat& mask, const cv::Mat& smooth, const cv::Mat& co
   return part_sizes_ok(markers, parts, options.min_part_pixels) ? parts : 1;
 }
 
+// Fewer red, green or yellow pixels than one part holds: no piece of the blob can be fruit (a
+// basket's wall), so height valleys need not be looked for.
+bool too_few_fruit_pixels(const cv::Mat& mask, const cv::Mat& colour_class, int min_pixels) {
+  if (colour_class.empty()) return false;
+  int fruit = 0;
+  for (int v = 0; v < mask.rows; ++v) {
+    const auto* c = colour_class.ptr<std::uint8_t>(v);
+    const auto* m = mask.ptr<std::uint8_t>(v);
+    for (int u = 0; u < mask.cols; ++u) {
+      fruit += m[u] && c[u] >= std::uint8_t(FruitColour::red) &&
+               c[u] <= std::uint8_t(FruitColour::yellow);
+    }
+  }
+  return fruit < min_pixels;
+}
+
 int split_recursive(const cv::Mat& mask, const cv::Mat& smooth, const cv::Mat& colour_class,
                     const SplitOptions& options, int depth, cv::Mat& labels) {
   labels = cv::Mat::zeros(mask.size(), CV_32S);
   cv::Mat markers;
   int parts = colour_markers(mask, smooth, colour_class, options, markers);
-  if (parts < 2) parts = height_markers(mask, smooth, options, markers);
+  if (parts < 2 && !too_few_fruit_pixels(mask, colour_class, options.min_part_pixels)) {
+    parts = height_markers(mask, smooth, options, markers);
+  }
   if (parts < 2 || depth >= 4) {
     labels.setTo(1, mask);
     return 1;

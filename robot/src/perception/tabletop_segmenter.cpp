@@ -22,15 +22,36 @@ TabletopSegmenter::TabletopSegmenter(const RgbdCalibration& calibration, Tableto
   }
 }
 
+// Row stripes in parallel: each pixel is (nx * ray_x + ny * ray_y + nz) * z + offset.
 cv::Mat TabletopSegmenter::height_map(const cv::Mat& depth, const SupportPlane& plane) const {
-  const Eigen::ArrayXf z = geometry_.depth_metres(depth);
-  const Eigen::ArrayXf h = (float(plane.normal.x()) * geometry_.ray_x() +
-                            float(plane.normal.y()) * geometry_.ray_y() + float(plane.normal.z())) *
-                               z +
-                           float(plane.offset);
+  if (depth.type() != CV_16UC1 || depth.cols != geometry_.width() ||
+      depth.rows != geometry_.height()) {
+    throw PerceptionError(PerceptionErrorKind::bad_value,
+                          "height map: depth must be CV_16UC1 of the depth camera's size");
+  }
   cv::Mat height(depth.size(), CV_32FC1);
+  const float unit = float(geometry_.calibration().depth_unit_m);
+  const float nx = float(plane.normal.x()), ny = float(plane.normal.y()),
+              nz = float(plane.normal.z());
+  const float offset = float(plane.offset);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  Eigen::Map<Eigen::ArrayXf>(height.ptr<float>(), h.size()) = (z > 0).select(h, nan);
+  const int width = depth.cols;
+  cv::parallel_for_(
+      cv::Range(0, depth.rows),
+      [&](const cv::Range& rows) {
+        for (int v = rows.start; v < rows.end; ++v) {
+          const auto* d = depth.ptr<std::uint16_t>(v);
+          const float* rx = geometry_.ray_x().data() + std::ptrdiff_t(v) * width;
+          const float* ry = geometry_.ray_y().data() + std::ptrdiff_t(v) * width;
+          float* h = height.ptr<float>(v);
+          for (int u = 0; u < width; ++u) {
+            const float z = float(d[u]) * unit;
+            const float above = (nx * rx[u] + ny * ry[u] + nz) * z + offset;
+            h[u] = z > 0 ? above : nan;
+          }
+        }
+      },
+      4);
   return height;
 }
 
@@ -47,17 +68,24 @@ cv::Mat TabletopSegmenter::object_mask(const cv::Mat& depth, const cv::Mat& heig
     low[raw] = std::max(options_.min_height_m, options_.noise_factor * kinect_depth_sigma(z));
     limit[raw] = std::max(options_.depth_edge_m, 4.0 * kinect_depth_sigma(z)) / unit;
   }
-  cv::Mat mask(depth.size(), CV_8UC1, cv::Scalar(0));
-  for (int v = 0; v < depth.rows; ++v) {
-    const auto* d = depth.ptr<std::uint16_t>(v);
-    const float* h = height.ptr<float>(v);
-    auto* m = mask.ptr<std::uint8_t>(v);
-    for (int u = 0; u < depth.cols; ++u) {
-      // Every threshold is at least min_height_m: the table (and NaN, no reading) stops here.
-      if (!(h[u] > options_.min_height_m) || d[u] == 0) continue;
-      m[u] = h[u] > low[d[u]] && h[u] < options_.max_height_m ? 255 : 0;
-    }
-  }
+  cv::Mat mask(depth.size(), CV_8UC1);
+  cv::parallel_for_(
+      cv::Range(0, depth.rows),
+      [&](const cv::Range& rows) {
+        for (int v = rows.start; v < rows.end; ++v) {
+          const auto* d = depth.ptr<std::uint16_t>(v);
+          const float* h = height.ptr<float>(v);
+          auto* m = mask.ptr<std::uint8_t>(v);
+          for (int u = 0; u < depth.cols; ++u) {
+            // Every threshold is at least min_height_m: the table (and NaN, no reading) stops here.
+            m[u] = h[u] > options_.min_height_m && d[u] != 0 && h[u] > low[d[u]] &&
+                           h[u] < options_.max_height_m
+                       ? 255
+                       : 0;
+          }
+        }
+      },
+      4);
   // A pair of pixels both off the mask (most of the table) has nothing to cut: only pairs with
   // a pixel in the extent of the mask are looked at.
   extent = cv::boundingRect(mask);

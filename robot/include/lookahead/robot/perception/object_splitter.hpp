@@ -10,7 +10,8 @@
 //    parts that each still rise `prominence` above it gives the markers;
 // the rest of the blob is flooded from the markers, highest pixels first (a watershed on the
 // inverted height), so each pixel goes to the object whose top it slopes up to. Parts are split
-// again until no cue remains.
+// again until no cue remains. A blob with fewer red, green or yellow pixels than a part holds
+// (a basket's wall) is not split at height valleys: none of its pieces could be fruit.
 //
 // Exceptions: none but std::bad_alloc and OpenCV's cv::Exception on mismatched masks.
 
