@@ -111,9 +111,10 @@ void run_problem(const std::string& label, const GroundTask& task,
       std::cout << "\tplans";
       for (const FoundPlan& p : r.plans) std::cout << ' ' << p.cost;
     }
-    std::cout << '\n';
+    // A line as soon as it is known: one configuration of a large problem can take minutes,
+    // and a run stopped part way keeps what it has done.
+    std::cout << '\n' << std::flush;
   }
-  std::cout.flush();
 }
 
 }  // namespace

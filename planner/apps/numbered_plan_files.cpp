@@ -16,8 +16,9 @@ NumberedPlanFiles::NumberedPlanFiles(std::string base) : base_(std::move(base)) 
   }
 }
 
-void NumberedPlanFiles::write(const std::vector<planner::OperatorId>& plan, planner::Cost cost) {
-  if (!task_) return;
+std::string NumberedPlanFiles::write(const std::vector<planner::OperatorId>& plan,
+                                     planner::Cost cost) {
+  if (!task_) return {};
   planner::Plan rendered;
   rendered.cost = cost;
   rendered.unit_cost = !task_->has_action_costs;
@@ -26,9 +27,11 @@ void NumberedPlanFiles::write(const std::vector<planner::OperatorId>& plan, plan
   try {
     support::write_output_file(path, planner::to_ipc_plan(rendered));
     ++written_;
+    return path;
   } catch (const support::OutputFileError& error) {
     std::cerr << "planner: " << error.what() << '\n';
     failed_ = true;
+    return {};
   }
 }
 

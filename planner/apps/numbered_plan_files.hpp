@@ -18,8 +18,9 @@ class NumberedPlanFiles {
 
   // The task whose operator ids the plans name (set when grounding ends).
   void set_task(std::shared_ptr<const planner::GroundTask> task) { task_ = std::move(task); }
-  // Writes the next file; a failure is reported on stderr and remembered.
-  void write(const std::vector<planner::OperatorId>& plan, planner::Cost cost);
+  // Writes the next file and returns its path; a failure is reported on stderr and remembered
+  // (and the path is empty).
+  std::string write(const std::vector<planner::OperatorId>& plan, planner::Cost cost);
 
   int written() const { return written_; }
   bool failed() const { return failed_; }

@@ -37,6 +37,11 @@ void RunStatistics::update(const planner::SolveResult& so_far) {
   figures_.parse_seconds = so_far.parse_seconds;
 }
 
+void RunStatistics::plan_found(std::size_t length, planner::Cost cost, const std::string& file) {
+  std::lock_guard lock(mutex_);
+  plans_.push_back({length, cost, support::seconds_since(start_), file});
+}
+
 int RunStatistics::finish(const std::string& status, int code, const std::string& error_kind) {
   std::lock_guard lock(mutex_);
   if (written_) return code;
@@ -52,6 +57,13 @@ bool RunStatistics::write_locked() {
   const double total = support::seconds_since(start_);
   const auto& grounding = figures_.grounding_statistics;
   const auto& search = figures_.search_statistics;
+  nlohmann::json plans = nlohmann::json::array();
+  for (const FoundPlan& plan : plans_) {
+    plans.push_back({{"cost", plan.cost},
+                     {"length", plan.length},
+                     {"seconds", plan.seconds},
+                     {"file", plan.file}});
+  }
   const nlohmann::json json = {
       {"status", status_},
       {"exit_code", exit_code_},
@@ -69,6 +81,7 @@ bool RunStatistics::write_locked() {
         {"search", search.search_seconds},
         {"total", total}}},
       {"peak_memory_kb", peak_memory_kb()},
+      {"plans", plans},
   };
   try {
     support::write_output_file(path_, json.dump(2) + '\n');

@@ -1,11 +1,13 @@
 #pragma once
 // The statistics of one run (--stats-json), shared between the main thread and the watchdog:
-// the first final outcome is written, once, through the checked writer.
+// the first final outcome is written, once, through the checked writer. An anytime search's
+// plans are listed in the order found, each with the time it took to find it.
 
 #include <chrono>
 #include <cstdint>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "lookahead/planner/planner.hpp"
 
@@ -18,6 +20,8 @@ class RunStatistics {
   void set_path(const std::string& path);
   // Copies the figures of the solve so far (called at the end of each phase).
   void update(const planner::SolveResult& so_far);
+  // An anytime search's plan, as it is found ("plans": cost, length, seconds, file).
+  void plan_found(std::size_t length, planner::Cost cost, const std::string& file);
   // Records the outcome and writes the file (first outcome only). Returns `code`, or
   // kCriticalError (after a message) when the file could not be written.
   int finish(const std::string& status, int code, const std::string& error_kind = "");
@@ -33,6 +37,13 @@ class RunStatistics {
   std::string error_kind_;  // syntax, semantic, unsupported, unreadable, limit, usage, ...
   int exit_code_ = 30;
   planner::SolveResult figures_;
+  struct FoundPlan {
+    std::size_t length;
+    planner::Cost cost;
+    double seconds;  // since the start of the run
+    std::string file;
+  };
+  std::vector<FoundPlan> plans_;
 };
 
 // The checked end of standard output: false (after one message) when anything written to it

@@ -172,7 +172,8 @@ class Reporter {
     if (!quiet_) report_search_progress();
     search_.on_plan_found = [this](const std::vector<planner::OperatorId>& plan, planner::Cost cost) {
       if (!quiet_) std::cerr << "plan found: " << plan.size() << " steps, cost " << cost << '\n';
-      if (numbered_ != nullptr) numbered_->write(plan, cost);
+      statistics_.plan_found(plan.size(), cost,
+                             numbered_ != nullptr ? numbered_->write(plan, cost) : std::string());
     };
   }
   Reporter(const Reporter&) = delete;

@@ -503,9 +503,12 @@ TEST_F(Cli, AnytimeAliasWritesNumberedPlanFilesOfFallingCost) {
   const std::string domain = ipc("elevators-opt08-strips/domain.pddl");
   const std::string problem = ipc("elevators-opt08-strips/p01.pddl");
   for (int n = 1; n <= 9; ++n) write("sas_plan." + std::to_string(n), "(stale)\n");
-  const Outcome run = planner("solve " + domain + " " + problem + " --alias lama --time-limit 20");
+  const Outcome run = planner("solve " + domain + " " + problem +
+                              " --alias lama --time-limit 20 --stats-json stats.json");
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_FALSE(fs::exists(dir_ / "sas_plan"));
+  // --stats-json lists the same plans, in the order found, with the time each took.
+  const nlohmann::json plans = stats()["plans"];
   long previous_cost = -1;
   int files = 0;
   for (; fs::exists(dir_ / ("sas_plan." + std::to_string(files + 1))); ++files) {
@@ -519,8 +522,16 @@ TEST_F(Cli, AnytimeAliasWritesNumberedPlanFilesOfFallingCost) {
       EXPECT_LT(cost, previous_cost) << name;
     }
     previous_cost = cost;
+    ASSERT_LT(std::size_t(files), plans.size()) << plans.dump();
+    EXPECT_EQ(plans[std::size_t(files)]["cost"].get<long>(), cost) << plans.dump();
+    EXPECT_EQ(plans[std::size_t(files)]["file"].get<std::string>(), name) << plans.dump();
+    if (files > 0) {
+      EXPECT_GE(plans[std::size_t(files)]["seconds"].get<double>(),
+                plans[std::size_t(files) - 1]["seconds"].get<double>());
+    }
   }
   ASSERT_GE(files, 1) << run.err;
+  EXPECT_EQ(plans.size(), std::size_t(files)) << plans.dump();
   EXPECT_LT(files, 9);  // the stale files are gone, not renumbered
   EXPECT_EQ(read(dir_ / ("sas_plan." + std::to_string(files))), run.out);  // the best one
 
