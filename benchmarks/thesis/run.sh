@@ -8,7 +8,9 @@
 #
 # usage: benchmarks/thesis/run.sh [WORK_DIR]
 # environment: SUITE (default build/bin/suite), PLANNER (default: beside suite), MAX_N (40),
-#   TIME_LIMIT (300), MEMORY_LIMIT (8192, MB), JOBS (1), CONFIGS (the list below), PYTHON.
+#   TIME_LIMIT (300), MEMORY_LIMIT (8192, MB), JOBS (1), CONFIGS (the list below), PYTHON,
+#   PARTS ("tables family"; "tables" alone reruns Tables 5.1 and 5.2 in minutes and keeps the
+#   committed Fig. 5.5 results, whose run takes hours).
 # Interrupted? Rerun the same command: `suite run` resumes where it stopped.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -21,6 +23,7 @@ time_limit=${TIME_LIMIT:-300}
 memory_limit=${MEMORY_LIMIT:-8192}
 jobs=${JOBS:-1}
 python=${PYTHON:-python3}
+parts=${PARTS:-tables family}
 # The thesis' seven (BFS; A* and GBF with hmax, hadd, FF), then ours beyond them: A* with
 # LM-cut (admissible) and the default lazy GBF with FF and preferred operators.
 configs=${CONFIGS:-bfs-blind astar-hmax astar-hadd astar-ff gbf-hmax gbf-hadd gbf-ff astar-lmcut default}
@@ -58,10 +61,27 @@ done
 } > "$work/family.suite"
 
 echo "planner: $planner ($(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown))"
+case " $parts " in
+  *" tables "*) ;;
+  *) echo "PARTS must include tables" >&2; exit 2 ;;
+esac
 "$suite" run --suite "$work/tables.suite" --out "$work/tables" --planner "$planner" --jobs "$jobs"
 "$suite" report "$work/tables" --title "Thesis Tables 5.1 and 5.2 (boxes-doors)" >/dev/null
-"$suite" run --suite "$work/family.suite" --out "$work/family" --planner "$planner" --jobs "$jobs"
-"$suite" report "$work/family" --title "Thesis Fig. 5.5: the n-box family" >/dev/null
+family_options=""
+case " $parts " in
+  *" family "*)
+    "$suite" run --suite "$work/family.suite" --out "$work/family" --planner "$planner" --jobs "$jobs"
+    "$suite" report "$work/family" --title "Thesis Fig. 5.5: the n-box family" >/dev/null
+    ;;
+  *)
+    # The committed Fig. 5.5 results stand in for a run.
+    mkdir -p "$work/family-committed"
+    cp "$here/results/family.csv" "$work/family-committed/results.csv"
+    cp "$here/results/family.jsonl" "$work/family-committed/results.jsonl"
+    rm -rf "$work/family" && mv "$work/family-committed" "$work/family"
+    family_options="--family-kept"
+    ;;
+esac
 
-"$python" "$here/tables.py" --tables "$work/tables" --family "$work/family" --out "$here"
+"$python" "$here/tables.py" --tables "$work/tables" --family "$work/family" --out "$here" $family_options
 echo "wrote $here/thesis-tables.md and the plots beside it"

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Writes thesis-tables.md: our runs of the thesis' boxes-doors experiments beside its figures.
 
-usage: tables.py --tables DIR --family DIR --out DIR
+usage: tables.py --tables DIR --family DIR --out DIR [--family-kept]
   --tables  a `suite run` results folder over simple.pddl and hard.pddl (Tables 5.1, 5.2)
   --family  a `suite run` results folder over the n-box family (Fig. 5.5), after `suite report`
   --out     where thesis-tables.md, the two Fig. 5.5 plots and the results CSVs go
+  --family-kept  the family results are the committed ones of an earlier run (run.sh with
+            PARTS=tables): said so, and the plots already in --out are kept
 """
 import argparse
 import datetime
@@ -163,6 +165,7 @@ def main():
     ap.add_argument("--tables", required=True)
     ap.add_argument("--family", required=True)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--family-kept", action="store_true")
     args = ap.parse_args()
     tables = load(args.tables)
     family = load(args.family)
@@ -180,7 +183,13 @@ def main():
           "Node counts are not expected to match the thesis': `hard.pddl` is a problem in the "
           "spirit of Fig. 5.4 (its optimal plan has 46 steps, the thesis' had 50), not the "
           "thesis' own file, and two planners break ties and test goals differently. "
-          "`simple.pddl` reproduces Fig. 5.3 (optimal 11 steps in both).", ""]
+          "`simple.pddl` is rebuilt from the thesis' text on Fig. 5.3: one optimal plan of 11 "
+          "steps (B1 put down at L1, the door opened, B2 carried to L4); the layout, which the "
+          "text leaves open, is chosen as its comment explains.", ""]
+    if args.family_kept:
+        md += ["Fig. 5.5 below is from the committed results of an earlier, longer run "
+               "(`results/family.csv`): this run redid Tables 5.1 and 5.2 only "
+               "(`PARTS=tables benchmarks/thesis/run.sh`).", ""]
     if tables:
         configs = config_order(args.tables, tables)
         md += table_section("Table 5.1: the simple problem (simple.pddl)", "simple.pddl",
@@ -197,6 +206,7 @@ def main():
             path = os.path.join(args.family, "plots", src)
             if os.path.exists(path):
                 shutil.copyfile(path, os.path.join(args.out, dst))
+            if os.path.exists(os.path.join(args.out, dst)):
                 md.append(f"![Fig. 5.5{caption[:3]} {caption[4:]}]({dst})")
         md.append("")
     else:

@@ -26,8 +26,10 @@ class SolveFiles(unittest.TestCase):
         self.assertEqual(result.cost, 11)
         self.assertEqual(len(result.plan), 11)
         self.assertTrue(result.unit_cost)
-        self.assertEqual(result.plan[0], "(move l1 l2)")
-        self.assertEqual(result.plan[-1], "(put-down b2 l4)")
+        # The problem's only optimal plan: B1 down at L1, the door opened, B2 fetched and carried.
+        self.assertEqual(result.plan[:2], ["(put-down b1 l1)", "(open d1 l1 l4)"])
+        self.assertEqual(result.plan[5], "(pick-up b2 l5)")
+        self.assertEqual(result.plan[-2:], ["(move-through l1 l4 d1)", "(put-down b2 l4)"])
         self.assertGreater(result.expanded, 0)
         self.assertGreaterEqual(result.generated, result.expanded)
         self.assertGreater(result.time, 0.0)
