@@ -81,7 +81,7 @@ TEST_F(Cli, CheckPrintsASummary) {
   EXPECT_EQ(run.out.rfind("ok: domain boxes-doors (", 0), 0u) << run.out;
   EXPECT_NE(run.out.find("predicates"), std::string::npos);
   EXPECT_NE(run.out.find("actions"), std::string::npos);
-  EXPECT_NE(run.out.find("7 objects, 15 init atoms"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("8 objects, 18 init atoms"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("init atoms"), std::string::npos);
   EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1);
   const Outcome domain_only = planner("check " + pddl("boxes-doors/domain.pddl"));
