@@ -22,6 +22,22 @@ TabletopSegmenter::TabletopSegmenter(const RgbdCalibration& calibration, Tableto
   }
 }
 
+namespace {
+
+// One row of the height map, NaN where there is no reading. The plane and the unit come by value
+// and NaN is added rather than selected, so that the loop vectorises.
+void height_row(const std::uint16_t* depth, const float* ray_x, const float* ray_y, float* height,
+                int width, float unit, float nx, float ny, float nz, float offset) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int u = 0; u < width; ++u) {
+    const float z = float(depth[u]) * unit;
+    const float above = (nx * ray_x[u] + ny * ray_y[u] + nz) * z + offset;
+    height[u] = above + (depth[u] == 0 ? nan : 0.0f);
+  }
+}
+
+}  // namespace
+
 // Row stripes in parallel: each pixel is (nx * ray_x + ny * ray_y + nz) * z + offset.
 cv::Mat TabletopSegmenter::height_map(const cv::Mat& depth, const SupportPlane& plane) const {
   if (depth.type() != CV_16UC1 || depth.cols != geometry_.width() ||
@@ -34,21 +50,15 @@ cv::Mat TabletopSegmenter::height_map(const cv::Mat& depth, const SupportPlane& 
   const float nx = float(plane.normal.x()), ny = float(plane.normal.y()),
               nz = float(plane.normal.z());
   const float offset = float(plane.offset);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
   const int width = depth.cols;
   cv::parallel_for_(
       cv::Range(0, depth.rows),
       [&](const cv::Range& rows) {
         for (int v = rows.start; v < rows.end; ++v) {
-          const auto* d = depth.ptr<std::uint16_t>(v);
-          const float* rx = geometry_.ray_x().data() + std::ptrdiff_t(v) * width;
-          const float* ry = geometry_.ray_y().data() + std::ptrdiff_t(v) * width;
-          float* h = height.ptr<float>(v);
-          for (int u = 0; u < width; ++u) {
-            const float z = float(d[u]) * unit;
-            const float above = (nx * rx[u] + ny * ry[u] + nz) * z + offset;
-            h[u] = z > 0 ? above : nan;
-          }
+          const std::ptrdiff_t row = std::ptrdiff_t(v) * width;
+          height_row(depth.ptr<std::uint16_t>(v), geometry_.ray_x().data() + row,
+                     geometry_.ray_y().data() + row, height.ptr<float>(v), width, unit, nx, ny, nz,
+                     offset);
         }
       },
       4);
