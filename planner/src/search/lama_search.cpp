@@ -63,7 +63,7 @@ class LamaFirstSearch final : public SearchEngine {
       : SearchEngine(ctx),
         plus_one_(plus_one_costs(ctx.task)),
         ff_(make_heuristic(HeuristicKind::FF, plus_one_)),
-        graph_(ctx.task),
+        graph_(ctx.task, ctx.options.reasonable_orderings),
         landmarks_(ctx.task, graph_),
         state_(ctx.space.make_state()),
         succ_(ctx.space.make_state()),

@@ -20,7 +20,10 @@ bool LandmarkCount::holds(std::uint32_t lm, StateView state) const {
 }
 
 bool LandmarkCount::parents_accepted(const std::uint64_t* accepted, std::uint32_t lm) const {
-  for (std::uint32_t p : graph_.landmarks()[lm].parents)
+  const Landmark& l = graph_.landmarks()[lm];
+  for (std::uint32_t p : l.parents)
+    if (!is_accepted(accepted, p)) return false;
+  for (std::uint32_t p : l.reasonable_parents)
     if (!is_accepted(accepted, p)) return false;
   return true;
 }

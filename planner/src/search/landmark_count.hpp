@@ -2,12 +2,14 @@
 // The landmark-count heuristic (LAMA, Richter and Westphal 2010), path-dependent: each state
 // carries the set of *accepted* landmarks of the path that reached it. A landmark is
 // accepted in a state when it was accepted in the parent, or it is true in the state and all
-// its greedy-necessary parents were accepted in the parent. An accepted landmark is
+// its parents (greedy-necessary and reasonable) were accepted in the parent: one reached too
+// early still counts. An accepted landmark is
 // *required again* when it is false in the state and it is a goal or ordered greedy-
 // necessarily before a landmark that is not accepted. h = number of landmarks not accepted
 // plus number required again; a dead end when one of them has no achiever. Preferred
 // operators: the applicable operators that achieve a landmark that is not accepted but has
-// all parents accepted, or one that is required again.
+// all parents accepted, or one that is required again. Only greedy-necessary orderings make a
+// landmark required again.
 
 #include <cstdint>
 #include <vector>

@@ -1,30 +1,43 @@
 #include "landmark_graph.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 
 namespace lookahead::planner::detail {
 
-LandmarkGraph::LandmarkGraph(const GroundTask& task)
+LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings)
     : task_(task),
       simple_of_(task.num_facts(), -1),
       adders_(task.num_facts()),
       pre_of_(task.num_facts()),
-      group_of_(task.num_facts(), -1) {
+      group_of_(task.num_facts(), -1),
+      groups_of_(task.num_facts()) {
   for (OperatorId o = 0; o < task.operators.size(); ++o) {
     for (FactId f : task.operators[o].add_effects) adders_[f].push_back(o);
     for (FactId f : task.operators[o].preconditions) pre_of_[f].push_back(o);
   }
   for (std::size_t g = 0; g < task.mutex_groups.size(); ++g)
     for (FactId f : task.mutex_groups[g]) group_of_[f] = static_cast<std::int64_t>(g);
+  const auto& invariants =
+      task.mutex_invariants.empty() ? task.mutex_groups : task.mutex_invariants;
+  for (std::size_t g = 0; g < invariants.size(); ++g)
+    for (FactId f : invariants[g]) groups_of_[f].push_back(static_cast<std::uint32_t>(g));
   std::vector<std::uint32_t> queue;
   for (FactId f : task.goal) landmarks_[add({f}, queue)].goal = true;
   for (std::size_t next = 0; next < queue.size(); ++next) back_chain(queue[next], queue);
+  if (reasonable_orderings) add_reasonable_orderings();
 }
 
 std::size_t LandmarkGraph::num_orderings() const {
   std::size_t n = 0;
   for (const Landmark& lm : landmarks_) n += lm.parents.size();
+  return n;
+}
+
+std::size_t LandmarkGraph::num_reasonable_orderings() const {
+  std::size_t n = 0;
+  for (const Landmark& lm : landmarks_) n += lm.reasonable_parents.size();
   return n;
 }
 
@@ -134,6 +147,121 @@ void LandmarkGraph::back_chain(std::uint32_t id, std::vector<std::uint32_t>& que
     if (std::any_of(facts.begin(), facts.end(), [&](FactId f) { return simple_of_[f] >= 0; }))
       continue;
     order(add(facts, queue), id);
+  }
+}
+
+bool LandmarkGraph::mutex(FactId a, FactId b) const {
+  if (a == b) return false;
+  for (std::uint32_t g : groups_of_[a])
+    if (std::find(groups_of_[b].begin(), groups_of_[b].end(), g) != groups_of_[b].end())
+      return true;
+  return false;
+}
+
+bool LandmarkGraph::interferes(std::uint32_t q, std::uint32_t p) const {
+  const Landmark& a = landmarks_[q];
+  const FactId fa = a.facts[0], fb = landmarks_[p].facts[0];
+  if (fa == fb) return false;
+  if (mutex(fa, fb)) return true;
+  // Effects every achiever of q has: added facts mutex with p, or p deleted.
+  const SharedEffects& shared = shared_effects(q);
+  if (std::binary_search(shared.deletes.begin(), shared.deletes.end(), fb)) return true;
+  for (FactId e : shared.adds)
+    if (e != fa && mutex(e, fb)) return true;
+  for (std::uint32_t parent : a.parents) {
+    const Landmark& x = landmarks_[parent];
+    if (!x.disjunctive() && mutex(x.facts[0], fb)) return true;
+  }
+  return false;
+}
+
+const LandmarkGraph::SharedEffects& LandmarkGraph::shared_effects(std::uint32_t lm) const {
+  SharedEffects& out = shared_[lm];
+  if (out.known) return out;
+  out.known = true;
+  const auto& achievers = landmarks_[lm].achievers;
+  if (achievers.empty()) return out;
+  auto sorted = [](const FactList& facts) {
+    std::vector<FactId> v(facts.begin(), facts.end());
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  auto keep = [](std::vector<FactId>& shared, const std::vector<FactId>& own) {
+    std::vector<FactId> both;
+    std::set_intersection(shared.begin(), shared.end(), own.begin(), own.end(),
+                          std::back_inserter(both));
+    shared = std::move(both);
+  };
+  out.adds = sorted(task_.operators[achievers[0]].add_effects);
+  out.deletes = sorted(task_.operators[achievers[0]].delete_effects);
+  for (std::size_t k = 1; k < achievers.size() && !(out.adds.empty() && out.deletes.empty()); ++k) {
+    keep(out.adds, sorted(task_.operators[achievers[k]].add_effects));
+    keep(out.deletes, sorted(task_.operators[achievers[k]].delete_effects));
+  }
+  return out;
+}
+
+std::vector<std::uint32_t> LandmarkGraph::reasonable_candidates(std::uint32_t p) const {
+  std::vector<std::uint32_t> out;
+  if (landmarks_[p].goal) {
+    for (std::uint32_t q = 0; q < landmarks_.size(); ++q) out.push_back(q);
+    return out;
+  }
+  std::vector<char> seen(landmarks_.size(), 0);
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t child : landmarks_[p].children) {
+    for (std::uint32_t x : landmarks_[child].parents) {
+      if (x == p || seen[x]) continue;
+      seen[x] = 1;
+      stack.push_back(x);
+    }
+  }
+  while (!stack.empty()) {  // and their ancestors
+    const std::uint32_t x = stack.back();
+    stack.pop_back();
+    out.push_back(x);
+    for (std::uint32_t y : landmarks_[x].parents) {
+      if (seen[y]) continue;
+      seen[y] = 1;
+      stack.push_back(y);
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool LandmarkGraph::reaches(std::uint32_t from, std::uint32_t to) const {
+  std::vector<char> seen(landmarks_.size(), 0);
+  std::vector<std::uint32_t> stack{from};
+  seen[from] = 1;
+  while (!stack.empty()) {
+    const std::uint32_t x = stack.back();
+    stack.pop_back();
+    if (x == to) return true;
+    for (const auto* next : {&landmarks_[x].children, &landmarks_[x].reasonable_children}) {
+      for (std::uint32_t y : *next) {
+        if (seen[y]) continue;
+        seen[y] = 1;
+        stack.push_back(y);
+      }
+    }
+  }
+  return false;
+}
+
+void LandmarkGraph::add_reasonable_orderings() {
+  shared_.assign(landmarks_.size(), SharedEffects{});
+  for (std::uint32_t p = 0; p < landmarks_.size(); ++p) {
+    if (landmarks_[p].disjunctive() || landmarks_[p].initially_true) continue;
+    for (std::uint32_t q : reasonable_candidates(p)) {
+      const Landmark& before = landmarks_[q];
+      if (q == p || before.disjunctive() || !interferes(q, p)) continue;
+      const auto& parents = landmarks_[p].parents;
+      if (std::find(parents.begin(), parents.end(), q) != parents.end()) continue;
+      if (reaches(p, q)) continue;  // a cycle
+      landmarks_[p].reasonable_parents.push_back(q);
+      landmarks_[q].reasonable_children.push_back(p);
+    }
   }
 }
 

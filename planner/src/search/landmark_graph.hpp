@@ -12,8 +12,16 @@
 // - when every first achiever has a precondition in one mutex group, the set of those
 //   preconditions is a disjunctive landmark (at most kMaxDisjunction facts; FD groups by
 //   predicate, the mutex groups of the task play that role here), ordered before L too.
-// Landmarks true in the initial state are not back-chained. Reasonable orderings (Hoffmann,
-// Porteous and Sebastia 2004) are not derived.
+// Landmarks true in the initial state are not back-chained.
+//
+// Reasonable orderings (Hoffmann, Porteous and Sebastia 2004, approximated as Fast Downward
+// does): q is reasonably ordered before p when achieving q would make p false again (q
+// interferes with p) while p has to stay true: p is a goal (q is any simple landmark), or p is
+// needed for a greedy-necessary child c and q is an ancestor of another parent of c, so that q
+// is achieved on the way to c as well. q interferes with p when their facts are mutex, when
+// every achiever of q adds a fact mutex with p or deletes p, or when a simple greedy-necessary
+// parent of q is mutex with p. Only simple landmarks take part; an ordering that would close a
+// cycle is not added.
 
 #include <cstdint>
 #include <vector>
@@ -30,6 +38,8 @@ struct Landmark {
   std::vector<OperatorId> first_achievers;  // possible first achievers (empty if initially true)
   std::vector<std::uint32_t> parents;       // landmarks greedy-necessarily ordered before
   std::vector<std::uint32_t> children;      // landmarks this one is ordered before
+  std::vector<std::uint32_t> reasonable_parents;   // landmarks reasonably ordered before
+  std::vector<std::uint32_t> reasonable_children;  // landmarks this one is reasonably before
   bool disjunctive() const { return facts.size() > 1; }
 };
 
@@ -37,12 +47,13 @@ class LandmarkGraph {
  public:
   static constexpr std::size_t kMaxDisjunction = 4;
 
-  // RHW back-chaining from the goal facts.
-  explicit LandmarkGraph(const GroundTask& task);
+  // RHW back-chaining from the goal facts, then (if asked) the reasonable orderings.
+  explicit LandmarkGraph(const GroundTask& task, bool reasonable_orderings = true);
 
   const std::vector<Landmark>& landmarks() const { return landmarks_; }
   std::size_t size() const { return landmarks_.size(); }
-  std::size_t num_orderings() const;
+  std::size_t num_orderings() const;  // greedy-necessary
+  std::size_t num_reasonable_orderings() const;
   // The simple landmark of fact f, or -1.
   std::int64_t simple_landmark(FactId f) const;
 
@@ -52,13 +63,27 @@ class LandmarkGraph {
   // Facts reachable in the relaxation without operators that add a fact of `lm`.
   void reachable_without(const Landmark& lm, std::vector<char>& reached) const;
   void back_chain(std::uint32_t id, std::vector<std::uint32_t>& queue);
+  bool mutex(FactId a, FactId b) const;
+  bool interferes(std::uint32_t q, std::uint32_t p) const;
+  // Landmarks that must hold with `p` or after it, whose simple ancestors may interfere.
+  std::vector<std::uint32_t> reasonable_candidates(std::uint32_t p) const;
+  bool reaches(std::uint32_t from, std::uint32_t to) const;  // along every ordering
+  void add_reasonable_orderings();
+
+  struct SharedEffects {  // of every achiever of a landmark
+    bool known = false;
+    std::vector<FactId> adds, deletes;
+  };
+  const SharedEffects& shared_effects(std::uint32_t lm) const;
 
   const GroundTask& task_;
   std::vector<Landmark> landmarks_;
+  mutable std::vector<SharedEffects> shared_;        // filled on first use
   std::vector<std::int64_t> simple_of_;              // fact -> landmark id or -1
   std::vector<std::vector<OperatorId>> adders_;      // fact -> operators adding it
   std::vector<std::vector<OperatorId>> pre_of_;      // fact -> operators needing it
   std::vector<std::int64_t> group_of_;               // fact -> mutex group or -1
+  std::vector<std::vector<std::uint32_t>> groups_of_;  // fact -> every mutex group with it
 };
 
 }  // namespace lookahead::planner::detail

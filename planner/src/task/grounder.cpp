@@ -848,6 +848,7 @@ void Grounder::attach_mutex_groups(GroundTask& result) {
   auto groups = verified_mutex_groups(task_, result, result.fact_atoms);
   remove_operators_needing_mutex_facts(result, groups);
   result.mutex_groups = disjoint_mutex_groups(groups, result.num_facts());
+  result.mutex_invariants = std::move(groups);
 }
 
 GroundingResult Grounder::build() {

@@ -121,6 +121,98 @@ TEST(Landmarks, CountAlongAPathAcceptsAndRequiresAgain) {
   EXPECT_EQ(preferred, std::vector<OperatorId>{0});
 }
 
+// Three blocks on the table, goal a on b on c. Stacking b on c clears b, undoing "a on b":
+// "b on c" is reasonably ordered before "a on b", not the other way, and a tower built from
+// the top (a on b first) does not count "a on b" as accepted until "b on c" is.
+GroundTask three_blocks() {
+  TaskBuilder b;
+  const std::vector<std::string> blocks = {"a", "b", "c"};
+  for (const auto& x : blocks) {
+    b.op("pick-up " + x, {"clear " + x, "table " + x, "hand-empty"}, {"holding " + x},
+         {"clear " + x, "table " + x, "hand-empty"});
+    b.op("put-down " + x, {"holding " + x}, {"clear " + x, "table " + x, "hand-empty"},
+         {"holding " + x});
+    std::vector<std::string> where = {"table " + x, "holding " + x},
+                             above = {"clear " + x, "holding " + x};
+    for (const auto& y : blocks) {
+      if (x == y) continue;
+      const std::string on = "on " + x + " " + y;
+      b.op("stack " + x + " " + y, {"holding " + x, "clear " + y}, {on, "clear " + x, "hand-empty"},
+           {"holding " + x, "clear " + y});
+      b.op("unstack " + x + " " + y, {on, "clear " + x, "hand-empty"},
+           {"holding " + x, "clear " + y}, {on, "clear " + x, "hand-empty"});
+      where.push_back(on);
+      above.push_back("on " + y + " " + x);
+    }
+    b.invariant(where).invariant(above);
+  }
+  b.invariant({"hand-empty", "holding a", "holding b", "holding c"});
+  return b.init({"table a", "table b", "table c", "clear a", "clear b", "clear c", "hand-empty"})
+      .goal({"on a b", "on b c"})
+      .build();
+}
+
+bool reasonably_ordered(const LandmarkGraph& g, std::int64_t before, std::int64_t after) {
+  const auto& p = g.landmarks()[static_cast<std::size_t>(after)].reasonable_parents;
+  return std::find(p.begin(), p.end(), before) != p.end();
+}
+
+TEST(Landmarks, AGoalUndoneByAchievingAnotherIsReasonablyOrderedAfterIt) {
+  const GroundTask t = three_blocks();
+  const LandmarkGraph g(t);
+  const auto ab = find(g, t, {"on a b"}), bc = find(g, t, {"on b c"});
+  ASSERT_GE(ab, 0);
+  ASSERT_GE(bc, 0);
+  EXPECT_TRUE(reasonably_ordered(g, bc, ab));
+  EXPECT_FALSE(reasonably_ordered(g, ab, bc));
+  EXPECT_GE(g.num_reasonable_orderings(), 1u);
+  // Every reasonable ordering joins two simple landmarks and none closes a cycle with itself.
+  for (const auto& lm : g.landmarks()) {
+    for (std::uint32_t q : lm.reasonable_parents) {
+      EXPECT_FALSE(g.landmarks()[q].disjunctive());
+      EXPECT_FALSE(lm.disjunctive());
+    }
+  }
+
+  // Building from the top: "a on b" holds but is not accepted while "b on c" is not.
+  const LandmarkCount count(t, g);
+  auto op = [&](const std::string& name) {
+    return static_cast<OperatorId>(
+        std::find_if(t.operators.begin(), t.operators.end(),
+                     [&](const GroundOperator& o) { return o.name == name; }) -
+        t.operators.begin());
+  };
+  FactState s = FactState::initial(t);
+  std::vector<std::uint64_t> acc(count.words()), next(count.words());
+  count.initial_accepted(s, acc.data());
+  for (const std::string name : {"pick-up a", "stack a b"}) {
+    const GroundOperator& o = t.operators[op(name)];
+    FactState succ = s;
+    for (FactId f : o.delete_effects) succ.clear(f);
+    for (FactId f : o.add_effects) succ.set(f);
+    count.child_accepted(acc.data(), succ, next.data());
+    s = succ;
+    acc = next;
+  }
+  const auto accepted = [&](std::int64_t lm) {
+    return (acc[std::size_t(lm) >> 6] >> (lm & 63)) & 1u;
+  };
+  EXPECT_TRUE(s.test(g.landmarks()[std::size_t(ab)].facts[0]));  // "on a b" holds
+  EXPECT_FALSE(accepted(ab));
+  EXPECT_FALSE(accepted(bc));
+  // Built without them, the graph has none.
+  const LandmarkGraph plain(t, false);
+  EXPECT_EQ(plain.num_reasonable_orderings(), 0u);
+  // LAMA's first iteration solves it with and without them, and the plans are valid.
+  for (bool reasonable : {false, true}) {
+    SearchOptions o = *named_configuration("lama-first");
+    o.reasonable_orderings = reasonable;
+    const SearchResult r = search(t, o);
+    ASSERT_EQ(r.status, SearchStatus::Solved) << reasonable;
+    EXPECT_EQ(testing::plan_cost(t, r.plan), r.cost);
+  }
+}
+
 TEST(Landmarks, LamaFirstSolvesAndDetectsUnsolvable) {
   const GroundTask t = TaskBuilder()
                            .op("go-x", {"at-z"}, {"at-x"}, {"at-z"})

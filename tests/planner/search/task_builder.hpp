@@ -80,6 +80,11 @@ class TaskBuilder {
     task_.axioms.insert(at, a);
     return *this;
   }
+  // A verified invariant group that may overlap others (GroundTask::mutex_invariants).
+  TaskBuilder& invariant(const std::vector<std::string>& names) {
+    task_.mutex_invariants.push_back(facts(names));
+    return *this;
+  }
   TaskBuilder& mutex(const std::vector<std::string>& names) {
     task_.mutex_groups.push_back(facts(names));
     return *this;

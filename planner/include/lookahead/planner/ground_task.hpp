@@ -90,6 +90,10 @@ struct GroundTask {
   // Groups of facts of which at most one is true in any reachable state (from invariant
   // synthesis); may be empty. Every fact is in at most one group. Used to pack states.
   std::vector<std::vector<FactId>> mutex_groups;
+  // Every verified invariant group, overlapping (a fact may be in several): the mutex relation
+  // that the disjoint groups above keep only part of. Used by the landmark orderings; may be
+  // empty (then mutex_groups stand in).
+  std::vector<std::vector<FactId>> mutex_invariants;
   // Derived predicates: the facts that axioms define (sorted; never in initial_state nor in an
   // effect, and not stored by the state registry, which keeps only the other, basic facts),
   // and the ground axioms, sorted by stratum. Both empty for a task without `:derived`.

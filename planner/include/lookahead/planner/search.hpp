@@ -93,6 +93,10 @@ struct SearchOptions {
   // weights 5, 3, 2, 1, each bounded by the best cost so far, until the time limit (or until
   // A* with weight 1 exhausts its bounded space, which proves the last plan optimal).
   bool anytime = false;
+  // LAMA's landmark count: a landmark reached before one of its reasonable parents is not yet
+  // accepted (Richter and Westphal 2010). Off by default: on benchmarks/ipc it gave cheaper
+  // plans but more expansions and no more coverage (benchmarks/RESULTS.md, session 11).
+  bool reasonable_orderings = false;
   const SearchObserver* observer = nullptr;
 };
 
