@@ -164,7 +164,7 @@ bool LandmarkGraph::interferes(std::uint32_t q, std::uint32_t p) const {
   if (fa == fb) return false;
   if (mutex(fa, fb)) return true;
   // Effects every achiever of q has: added facts mutex with p, or p deleted.
-  const SharedEffects& shared = shared_effects(q);
+  const SharedEffects& shared = shared_[q];
   if (std::binary_search(shared.deletes.begin(), shared.deletes.end(), fb)) return true;
   for (FactId e : shared.adds)
     if (e != fa && mutex(e, fb)) return true;
@@ -175,30 +175,27 @@ bool LandmarkGraph::interferes(std::uint32_t q, std::uint32_t p) const {
   return false;
 }
 
-const LandmarkGraph::SharedEffects& LandmarkGraph::shared_effects(std::uint32_t lm) const {
-  SharedEffects& out = shared_[lm];
-  if (out.known) return out;
-  out.known = true;
-  const auto& achievers = landmarks_[lm].achievers;
-  if (achievers.empty()) return out;
-  auto sorted = [](const FactList& facts) {
-    std::vector<FactId> v(facts.begin(), facts.end());
-    std::sort(v.begin(), v.end());
-    return v;
-  };
-  auto keep = [](std::vector<FactId>& shared, const std::vector<FactId>& own) {
+// The effects every achiever of each simple landmark has (fact lists are sorted).
+void LandmarkGraph::find_shared_effects() {
+  shared_.assign(landmarks_.size(), SharedEffects{});
+  auto keep = [](std::vector<FactId>& shared, const FactList& own) {
     std::vector<FactId> both;
     std::set_intersection(shared.begin(), shared.end(), own.begin(), own.end(),
                           std::back_inserter(both));
     shared = std::move(both);
   };
-  out.adds = sorted(task_.operators[achievers[0]].add_effects);
-  out.deletes = sorted(task_.operators[achievers[0]].delete_effects);
-  for (std::size_t k = 1; k < achievers.size() && !(out.adds.empty() && out.deletes.empty()); ++k) {
-    keep(out.adds, sorted(task_.operators[achievers[k]].add_effects));
-    keep(out.deletes, sorted(task_.operators[achievers[k]].delete_effects));
+  for (std::uint32_t lm = 0; lm < landmarks_.size(); ++lm) {
+    const auto& achievers = landmarks_[lm].achievers;
+    if (landmarks_[lm].disjunctive() || achievers.empty()) continue;
+    SharedEffects& out = shared_[lm];
+    const GroundOperator& first = task_.operators[achievers[0]];
+    out.adds.assign(first.add_effects.begin(), first.add_effects.end());
+    out.deletes.assign(first.delete_effects.begin(), first.delete_effects.end());
+    for (std::size_t k = 1; k < achievers.size() && !(out.adds.empty() && out.deletes.empty()); ++k) {
+      keep(out.adds, task_.operators[achievers[k]].add_effects);
+      keep(out.deletes, task_.operators[achievers[k]].delete_effects);
+    }
   }
-  return out;
 }
 
 std::vector<std::uint32_t> LandmarkGraph::reasonable_candidates(std::uint32_t p) const {
@@ -250,7 +247,7 @@ bool LandmarkGraph::reaches(std::uint32_t from, std::uint32_t to) const {
 }
 
 void LandmarkGraph::add_reasonable_orderings() {
-  shared_.assign(landmarks_.size(), SharedEffects{});
+  find_shared_effects();
   for (std::uint32_t p = 0; p < landmarks_.size(); ++p) {
     if (landmarks_[p].disjunctive() || landmarks_[p].initially_true) continue;
     for (std::uint32_t q : reasonable_candidates(p)) {
@@ -263,6 +260,7 @@ void LandmarkGraph::add_reasonable_orderings() {
       landmarks_[q].reasonable_children.push_back(p);
     }
   }
+  shared_ = {};
 }
 
 }  // namespace lookahead::planner::detail

@@ -71,10 +71,9 @@ class LandmarkGraph {
   void add_reasonable_orderings();
 
   struct SharedEffects {  // of every achiever of a landmark
-    bool known = false;
     std::vector<FactId> adds, deletes;
   };
-  const SharedEffects& shared_effects(std::uint32_t lm) const;
+  void find_shared_effects();
 
   const GroundTask& task_;
   std::vector<Landmark> landmarks_;

@@ -132,16 +132,10 @@ int colour_markers(const cv::Mat& mask, const cv::Mat& smooth, const cv::Mat& co
 // basket's wall), so height valleys need not be looked for.
 bool too_few_fruit_pixels(const cv::Mat& mask, const cv::Mat& colour_class, int min_pixels) {
   if (colour_class.empty()) return false;
-  int fruit = 0;
-  for (int v = 0; v < mask.rows; ++v) {
-    const auto* c = colour_class.ptr<std::uint8_t>(v);
-    const auto* m = mask.ptr<std::uint8_t>(v);
-    for (int u = 0; u < mask.cols; ++u) {
-      fruit += m[u] && c[u] >= std::uint8_t(FruitColour::red) &&
-               c[u] <= std::uint8_t(FruitColour::yellow);
-    }
-  }
-  return fruit < min_pixels;
+  const auto shares = colour_shares(colour_class, mask);
+  const double fruit = shares[std::size_t(FruitColour::red)] + shares[std::size_t(FruitColour::green)] +
+                       shares[std::size_t(FruitColour::yellow)];
+  return std::lround(fruit * cv::countNonZero(mask)) < min_pixels;
 }
 
 int split_recursive(const cv::Mat& mask, const cv::Mat& smooth, const cv::Mat& colour_class,

@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "lookahead/robot/perception/scene.hpp"
 #include "second_renderer.hpp"
 
 namespace second_renderer {
@@ -143,18 +144,6 @@ class WorldMaker {
   std::mt19937& rng_;
 };
 
-Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d forward = (target - eye).normalized();
-  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d down = forward.cross(right);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear().col(0) = right;
-  pose.linear().col(1) = down;
-  pose.linear().col(2) = forward;
-  pose.translation() = eye;
-  return pose;
-}
-
 }  // namespace
 
 World random_world(std::mt19937& rng, Layout layout, int fruit, bool basket) {
@@ -175,7 +164,7 @@ World random_world(std::mt19937& rng, Layout layout, int fruit, bool basket) {
                             world.table_height + maker.uniform(0.45, 0.70));
   const Eigen::Vector3d target(maker.uniform(0.25, 0.40), maker.uniform(-0.08, 0.08),
                                world.table_height);
-  world.camera_to_world = look_at(eye, target);
+  world.camera_to_world = lookahead::robot::perception::look_at(eye, target);
   maker.eye = eye;
   for (int attempt = 0; attempt < 50 && layout != Layout::spread && world.bodies.empty();
        ++attempt) {
