@@ -25,6 +25,10 @@ const std::vector<Config>& builtin_configs() {
     add("default", {"--search", "lazy-gbf", "--heuristic", "ff", "--preferred"},
         "lazy greedy best-first, FF, preferred operators (the planner's default)");
     add("optimal", {"--search", "astar", "--heuristic", "lmcut"}, "A* with LM-cut (optimal)");
+    add("lama-first", {"--alias", "lama-first"},
+        "LAMA's first iteration: lazy greedy search alternating FF and the landmark count");
+    add("lama", {"--alias", "lama"},
+        "lama-first, then restarting weighted A* bounded by the best cost (anytime)");
     add("bfs-blind", {"--search", "bfs"}, "breadth-first search");
     const std::vector<std::string> searches = {"astar", "gbf", "lazy-gbf", "wastar", "ehc"};
     const std::vector<std::string> heuristics = {"blind", "goalcount", "hmax",

@@ -5,7 +5,9 @@
 // boosts both preferred lists by 1000 picks. An operator is preferred when either heuristic
 // prefers it. FF sees every action cost plus one, so zero-cost actions do not flatten it; the
 // landmark count is path-dependent (landmark_count.hpp): a state's accepted landmarks come
-// from the parent that first reached it. The goal test is at expansion, no reopening.
+// from the parent that first reached it. The goal test is at expansion, no reopening. With
+// SearchOptions::type_exploration (off in the lama-first alias, which is Fast Downward's), a
+// type-based list keyed by (FF, g), as in lazy_search, takes its turn with the four.
 
 #include <algorithm>
 
@@ -14,6 +16,8 @@
 #include "open_list.hpp"
 #include "preferred_marks.hpp"
 #include "search_engine.hpp"
+#include "successor_runs.hpp"
+#include "type_based_open_list.hpp"
 
 namespace lookahead::planner::detail {
 
@@ -25,36 +29,61 @@ GroundTask plus_one_costs(const GroundTask& task) {
   return t;
 }
 
-// The four lists: FF, FF preferred, landmarks, landmarks preferred.
+// The four lists: FF, FF preferred, landmarks, landmarks preferred, holding each expansion's
+// successors as one run; with type-based exploration a fifth, keyed by (FF, g), takes its
+// turn among them.
 class LamaOpenLists {
  public:
-  void push(Cost ff_key, Cost lm_key, bool preferred, const PendingSuccessor& p) {
-    lists_[0].push(ff_key, 0, p);
-    lists_[2].push(lm_key, 0, p);
-    if (preferred) {
-      lists_[1].push(ff_key, 0, p);
-      lists_[3].push(lm_key, 0, p);
-    }
+  LamaOpenLists(bool types, std::uint32_t seed)
+      : lists_{RunBucketList(arena_), RunBucketList(arena_), RunBucketList(arena_),
+               RunBucketList(arena_)},
+        use_types_(types),
+        types_(seed) {}
+  // The successors of `parent` by `ops`, of which `preferred` marks the preferred ones.
+  void push(StateId parent, Cost ff_key, Cost lm_key, Cost parent_g,
+            const std::vector<OperatorId>& ops, const PreferredMarks& preferred,
+            const OperatorEffects& effects) {
+    const std::uint64_t all = arena_.size();
+    for (OperatorId op : ops) arena_.push_back(op);
+    const auto n = static_cast<std::uint32_t>(ops.size());
+    lists_[0].push(ff_key, 0, parent, all, n);
+    lists_[2].push(lm_key, 0, parent, all, n);
+    const std::uint64_t begin = arena_.size();
+    for (OperatorId op : ops)
+      if (preferred.contains(op)) arena_.push_back(op);
+    const auto m = static_cast<std::uint32_t>(arena_.size() - begin);
+    lists_[1].push(ff_key, 0, parent, begin, m);
+    lists_[3].push(lm_key, 0, parent, begin, m);
+    if (use_types_)
+      for (OperatorId op : ops) types_.push(ff_key, parent_g + effects.cost(op), {parent, op});
   }
   bool empty() const {
-    return std::all_of(std::begin(lists_), std::end(lists_), [](const auto& l) { return l.empty(); });
+    return types_.empty() && std::all_of(std::begin(lists_), std::end(lists_),
+                                         [](const auto& l) { return l.empty(); });
   }
   void boost_preferred() {
     rule_.boost(1, kPreferredBoost);
     rule_.boost(3, kPreferredBoost);
   }
   PendingSuccessor pop() {
-    return lists_[rule_.pick([this](std::size_t i) { return !lists_[i].empty(); })].pop();
+    const std::size_t pick = rule_.pick([this](std::size_t i) { return !list_empty(i); });
+    return pick == kTypes ? types_.pop() : lists_[pick].pop();
   }
   std::size_t memory_bytes() const {
-    std::size_t b = 0;
+    std::size_t b = arena_.memory_bytes() + types_.memory_bytes();
     for (const auto& l : lists_) b += l.memory_bytes();
     return b;
   }
 
  private:
-  BucketOpenList<PendingSuccessor> lists_[4];
-  AlternationRule<4> rule_;
+  static constexpr std::size_t kTypes = 4;
+  bool list_empty(std::size_t i) const { return i == kTypes ? types_.empty() : lists_[i].empty(); }
+
+  OperatorArena arena_;
+  RunBucketList lists_[4];
+  bool use_types_;
+  TypeBasedOpenList<PendingSuccessor> types_;
+  AlternationRule<5> rule_;
 };
 
 class LamaFirstSearch final : public SearchEngine {
@@ -65,6 +94,7 @@ class LamaFirstSearch final : public SearchEngine {
         ff_(make_heuristic(HeuristicKind::FF, plus_one_)),
         graph_(ctx.task, ctx.options.reasonable_orderings),
         landmarks_(ctx.task, graph_),
+        open_(ctx.options.type_exploration, ctx.options.random_seed),
         state_(ctx.space.make_state()),
         succ_(ctx.space.make_state()),
         marks_(ctx.task.operators.size()) {}
@@ -127,9 +157,8 @@ class LamaFirstSearch final : public SearchEngine {
     preferred_ = ff_preferred_;
     landmarks_.preferred(accepted(current_), state_, ops_, preferred_);
     marks_.assign(preferred_);
-    for (OperatorId op : ops_)
-      open_.push(ff_h_[current_], lm_h_[current_], marks_.contains(op),
-                 PendingSuccessor{current_, op});
+    open_.push(current_, ff_h_[current_], lm_h_[current_], ctx_.space.node(current_).g, ops_,
+               marks_, ctx_.effects);
   }
 
   bool fetch_next() {

@@ -10,13 +10,11 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings)
     : task_(task),
       simple_of_(task.num_facts(), -1),
       adders_(task.num_facts()),
-      pre_of_(task.num_facts()),
       group_of_(task.num_facts(), -1),
       groups_of_(task.num_facts()) {
-  for (OperatorId o = 0; o < task.operators.size(); ++o) {
+  for (OperatorId o = 0; o < task.operators.size(); ++o)
     for (FactId f : task.operators[o].add_effects) adders_[f].push_back(o);
-    for (FactId f : task.operators[o].preconditions) pre_of_[f].push_back(o);
-  }
+  index_preconditions();
   for (std::size_t g = 0; g < task.mutex_groups.size(); ++g)
     for (FactId f : task.mutex_groups[g]) group_of_[f] = static_cast<std::int64_t>(g);
   const auto& invariants =
@@ -74,33 +72,53 @@ void LandmarkGraph::order(std::uint32_t before, std::uint32_t after) {
   landmarks_[before].children.push_back(after);
 }
 
-void LandmarkGraph::reachable_without(const Landmark& lm, std::vector<char>& reached) const {
+void LandmarkGraph::index_preconditions() {
   const std::size_t n = task_.operators.size();
-  std::vector<char> excluded(n, 0);
-  for (OperatorId o : lm.achievers) excluded[o] = 1;
-  std::vector<std::uint32_t> unsatisfied(n);
-  std::vector<FactId> stack;
+  pre_count_.resize(n);
+  pre_of_begin_.assign(task_.num_facts() + 1, 0);
+  for (OperatorId o = 0; o < n; ++o) {
+    const auto& pre = task_.operators[o].preconditions;
+    pre_count_[o] = static_cast<std::uint32_t>(pre.size());
+    if (pre.empty()) no_precondition_ops_.push_back(o);
+    for (FactId f : pre) ++pre_of_begin_[f + 1];
+  }
+  for (std::size_t f = 0; f < task_.num_facts(); ++f) pre_of_begin_[f + 1] += pre_of_begin_[f];
+  pre_of_.resize(pre_of_begin_.back());
+  std::vector<std::uint32_t> next(pre_of_begin_.begin(), pre_of_begin_.end() - 1);
+  for (OperatorId o = 0; o < n; ++o)
+    for (FactId f : task_.operators[o].preconditions) pre_of_[next[f]++] = o;
+  excluded_.assign(n, 0);
+}
+
+// One exploration per landmark, over every operator: the scratch arrays are kept, and an
+// operator's unmet preconditions start from a copy of the counts.
+void LandmarkGraph::reachable_without(const Landmark& lm, std::vector<char>& reached) {
+  for (OperatorId o : lm.achievers) excluded_[o] = 1;
+  unsatisfied_ = pre_count_;
   reached.assign(task_.num_facts(), 0);
+  stack_.clear();
   auto reach = [&](FactId f) {
     if (!reached[f]) {
       reached[f] = 1;
-      stack.push_back(f);
+      stack_.push_back(f);
     }
   };
   auto fire = [&](OperatorId o) {
     for (FactId f : task_.operators[o].add_effects) reach(f);
   };
-  for (OperatorId o = 0; o < n; ++o) {
-    unsatisfied[o] = static_cast<std::uint32_t>(task_.operators[o].preconditions.size());
-    if (unsatisfied[o] == 0 && !excluded[o]) fire(o);
-  }
+  for (OperatorId o : no_precondition_ops_)
+    if (!excluded_[o]) fire(o);
   for (FactId f : task_.initial_state) reach(f);
-  while (!stack.empty()) {
-    const FactId f = stack.back();
-    stack.pop_back();
-    for (OperatorId o : pre_of_[f])
-      if (--unsatisfied[o] == 0 && !excluded[o]) fire(o);
+  std::uint32_t* unsatisfied = unsatisfied_.data();
+  while (!stack_.empty()) {
+    const FactId f = stack_.back();
+    stack_.pop_back();
+    for (std::uint32_t k = pre_of_begin_[f], ke = pre_of_begin_[f + 1]; k < ke; ++k) {
+      const OperatorId o = pre_of_[k];
+      if (--unsatisfied[o] == 0 && !excluded_[o]) fire(o);
+    }
   }
+  for (OperatorId o : lm.achievers) excluded_[o] = 0;
 }
 
 // Finds the first achievers of landmark `id` and the landmarks they share.

@@ -60,8 +60,9 @@ class LandmarkGraph {
  private:
   std::uint32_t add(std::vector<FactId> facts, std::vector<std::uint32_t>& queue);
   void order(std::uint32_t before, std::uint32_t after);
+  void index_preconditions();
   // Facts reachable in the relaxation without operators that add a fact of `lm`.
-  void reachable_without(const Landmark& lm, std::vector<char>& reached) const;
+  void reachable_without(const Landmark& lm, std::vector<char>& reached);
   void back_chain(std::uint32_t id, std::vector<std::uint32_t>& queue);
   bool mutex(FactId a, FactId b) const;
   bool interferes(std::uint32_t q, std::uint32_t p) const;
@@ -80,7 +81,15 @@ class LandmarkGraph {
   mutable std::vector<SharedEffects> shared_;        // filled on first use
   std::vector<std::int64_t> simple_of_;              // fact -> landmark id or -1
   std::vector<std::vector<OperatorId>> adders_;      // fact -> operators adding it
-  std::vector<std::vector<OperatorId>> pre_of_;      // fact -> operators needing it
+  // fact f -> the operators needing it: pre_of_[pre_of_begin_[f] .. pre_of_begin_[f + 1])
+  std::vector<std::uint32_t> pre_of_begin_;
+  std::vector<OperatorId> pre_of_;
+  std::vector<std::uint32_t> pre_count_;  // per operator
+  std::vector<OperatorId> no_precondition_ops_;
+  // reachable_without's scratch
+  std::vector<std::uint32_t> unsatisfied_;
+  std::vector<char> excluded_;
+  std::vector<FactId> stack_;
   std::vector<std::int64_t> group_of_;               // fact -> mutex group or -1
   std::vector<std::vector<std::uint32_t>> groups_of_;  // fact -> every mutex group with it
 };

@@ -1,11 +1,11 @@
 // Lazy greedy best-first search (Fast Downward's lazy_greedy with preferred operators).
-// The open lists hold (parent, operator) pairs with the parent's h as key; a successor is
-// generated and evaluated only when its pair is popped, so most generated states are never
-// built. With a heuristic that provides preferred operators, pairs whose operator is
-// preferred in the parent also go into a preferred list; the two lists alternate, and each
-// new best h boosts the preferred list by 1000 picks. No reopening; the goal test is at
-// expansion. Exhausting the open lists proves the task unsolvable (every reachable state
-// was expanded or is a dead end).
+// The open lists hold (parent, operator) pairs with the parent's h as key, stored as one run
+// per expansion (successor_runs.hpp); a successor is generated and evaluated only when its
+// pair is popped, so most generated states are never built. With a heuristic that provides
+// preferred operators, pairs whose operator is preferred in the parent also go into a preferred
+// list; the two lists alternate, and each new best h boosts the preferred list by 1000 picks. No
+// reopening; the goal test is at expansion. Exhausting the open lists proves the task unsolvable
+// (every reachable state was expanded or is a dead end).
 //
 // With type-based exploration (SearchOptions::type_exploration), every pair also goes into a
 // TypeBasedOpenList keyed by (parent's h, successor's g), taking turns with the other lists:
@@ -16,26 +16,36 @@
 #include "orderings.hpp"
 #include "preferred_marks.hpp"
 #include "search_engine.hpp"
+#include "successor_runs.hpp"
 #include "type_based_open_list.hpp"
 
 namespace lookahead::planner::detail {
 
 namespace {
 
-// The regular and preferred lists, ordered by the policy, and optionally the type-based one
-// (never picked when empty, so without type-based exploration this is the two-list
-// alternation).
-template <class Ordering>
+// The regular and preferred lists, keyed by the parent's h and holding each expansion's
+// successors as one run, and optionally the type-based list (never picked when empty, so
+// without type-based exploration this is the two-list alternation).
 class LazyOpenLists {
  public:
-  LazyOpenLists(Ordering ordering, bool types, std::uint32_t seed)
-      : ordering_(ordering), use_types_(types), types_(seed) {}
-  // parent_h orders the pair; g is the successor's path cost (its type with parent_h).
-  void push(Cost parent_h, Cost g, bool preferred, const PendingSuccessor& p) {
-    const OrderKeys k = ordering_(g, parent_h);
-    lists_[0].push(k.primary, k.secondary, p);
-    if (preferred) lists_[1].push(k.primary, k.secondary, p);
-    if (use_types_) types_.push(parent_h, g, p);
+  LazyOpenLists(bool types, std::uint32_t seed)
+      : lists_{RunBucketList(arena_), RunBucketList(arena_)}, use_types_(types), types_(seed) {}
+  // The successors of `parent` by `ops`; `preferred` marks the preferred ones (null: none).
+  void push(StateId parent, Cost parent_h, Cost parent_g, const std::vector<OperatorId>& ops,
+            const PreferredMarks* preferred, const OperatorEffects& effects) {
+    const OrderKeys k = GreedyOrdering{}(parent_g, parent_h);
+    const std::uint64_t all = arena_.size();
+    for (OperatorId op : ops) arena_.push_back(op);
+    lists_[0].push(k.primary, k.secondary, parent, all, static_cast<std::uint32_t>(ops.size()));
+    if (preferred != nullptr) {
+      const std::uint64_t begin = arena_.size();
+      for (OperatorId op : ops)
+        if (preferred->contains(op)) arena_.push_back(op);
+      lists_[1].push(k.primary, k.secondary, parent, begin,
+                     static_cast<std::uint32_t>(arena_.size() - begin));
+    }
+    if (use_types_)
+      for (OperatorId op : ops) types_.push(parent_h, parent_g + effects.cost(op), {parent, op});
   }
   bool empty() const { return lists_[0].empty() && lists_[1].empty() && types_.empty(); }
   void boost_preferred(std::int64_t amount) { rule_.boost(1, amount); }
@@ -44,15 +54,16 @@ class LazyOpenLists {
     return pick == 2 ? types_.pop() : lists_[pick].pop();
   }
   std::size_t memory_bytes() const {
-    return lists_[0].memory_bytes() + lists_[1].memory_bytes() + types_.memory_bytes();
+    return arena_.memory_bytes() + lists_[0].memory_bytes() + lists_[1].memory_bytes() +
+           types_.memory_bytes();
   }
 
  private:
   bool list_empty(std::size_t i) const { return i == 2 ? types_.empty() : lists_[i].empty(); }
 
-  Ordering ordering_;
+  OperatorArena arena_;
+  RunBucketList lists_[2];
   bool use_types_;
-  BucketOpenList<PendingSuccessor> lists_[2];
   TypeBasedOpenList<PendingSuccessor> types_;
   AlternationRule<3> rule_;
 };
@@ -62,7 +73,7 @@ class LazyGreedySearch final : public SearchEngine {
   explicit LazyGreedySearch(SearchContext& ctx)
       : SearchEngine(ctx),
         evaluator_(ctx.task, ctx.options.heuristic, ctx.options.preferred_operators, ctx.stats),
-        open_(GreedyOrdering{}, ctx.options.type_exploration, ctx.options.random_seed),
+        open_(ctx.options.type_exploration, ctx.options.random_seed),
         state_(ctx.space.make_state()),
         succ_(ctx.space.make_state()),
         preferred_marks_(ctx.task.operators.size()) {}
@@ -98,10 +109,8 @@ class LazyGreedySearch final : public SearchEngine {
     const bool use_preferred = evaluator_.uses_preferred();
     if (use_preferred) preferred_marks_.assign(evaluator_.preferred(current_));
     const SearchNode& node = ctx_.space.node(current_);
-    const Cost key = node.h;
-    for (OperatorId op : ops_)
-      open_.push(key, Cost{node.g} + ctx_.effects.cost(op),
-                 use_preferred && preferred_marks_.contains(op), PendingSuccessor{current_, op});
+    open_.push(current_, node.h, node.g, ops_, use_preferred ? &preferred_marks_ : nullptr,
+               ctx_.effects);
   }
 
   // Pops pairs until one leads to a new state that is not a dead end; false when none is left.
@@ -133,7 +142,7 @@ class LazyGreedySearch final : public SearchEngine {
   }
 
   Evaluator evaluator_;
-  LazyOpenLists<GreedyOrdering> open_;
+  LazyOpenLists open_;
   FactState state_, succ_;
   std::vector<OperatorId> ops_;
   PreferredMarks preferred_marks_;

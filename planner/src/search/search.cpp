@@ -248,6 +248,7 @@ std::optional<SearchOptions> named_configuration(std::string_view alias) {
   o.heuristic = HeuristicKind::FF;
   o.preferred_operators = true;
   o.anytime = alias == "lama";
+  o.type_exploration = false;  // Fast Downward's lama-first has no type-based list
   return o;
 }
 
