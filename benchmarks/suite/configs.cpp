@@ -22,8 +22,12 @@ const std::vector<Config>& builtin_configs() {
       c.description = std::move(what);
       list.push_back(std::move(c));
     };
-    add("default", {"--search", "lazy-gbf", "--heuristic", "ff", "--preferred"},
-        "lazy greedy best-first, FF, preferred operators (the planner's default)");
+    add("default", {},
+        "the planner's default: lama-first with type-based exploration (lazy greedy best-first "
+        "with FF and preferred operators for conditional effects and derived predicates)");
+    add("lazy-gbf-ff-pref", {"--search", "lazy-gbf", "--heuristic", "ff", "--preferred"},
+        "lazy greedy best-first, FF, preferred operators, type-based exploration (the default "
+        "before lama-first)");
     add("optimal", {"--search", "astar", "--heuristic", "lmcut"}, "A* with LM-cut (optimal)");
     add("lama-first", {"--alias", "lama-first"},
         "LAMA's first iteration: lazy greedy search alternating FF and the landmark count");

@@ -30,24 +30,35 @@ namespace {
 
 po::options_description solve_options() {
   po::options_description options("solve options");
-  const std::string search_help = search_names() + " (default lazy-gbf)";
+  const std::string search_help =
+      search_names() +
+      " (default lama-first with type-based exploration; lazy-gbf with ff for conditional "
+      "effects and derived predicates, and with --heuristic alone)";
   const std::string heuristic_help = heuristic_names() + " (default ff; lmcut for astar)";
-  options.add_options()
-      ("search", po::value<std::string>(), search_help.c_str())
-      ("heuristic", po::value<std::string>(), heuristic_help.c_str())
-      ("weight", po::value<std::string>()->default_value("2"), "weight of weighted A* (1 to 1e6)")
-      ("preferred", "use preferred operators (FF's helpful actions); on by default for the default search")
-      ("exploration", po::value<std::string>(), "lazy-gbf only: type (default; also alternate with a type-based (h, g) open list) | none")
-      ("seed", po::value<std::string>()->default_value("1"), "seed of the random choices of type-based exploration (0 to 2^32-1)")
-      ("optimal", "optimal plans: A* with LM-cut (unless --search/--heuristic say otherwise)")
-      ("alias", po::value<std::string>(), "a named configuration, as Fast Downward's: lama-first | lama (anytime: each better plan to PLAN-FILE.1, .2, ...)")
-      ("plan-file", po::value<std::string>()->default_value("sas_plan"), "write the plan to this file as well as to stdout ('-': stdout only)")
-      ("time-limit", po::value<std::string>(), "for the whole run: 30, 30s, 5m, 1h (no unit: seconds); exit 23 when reached")
-      ("memory-limit", po::value<std::string>(), "address-space limit: 512M, 2G (no unit: MiB), at most the machine's memory; exit 22 when reached")
-      ("stats-json", po::value<std::string>(), "write statistics as one JSON object to this file")
-      ("strict", "undeclared requirements are errors")
-      ("quiet,q", "no progress output on stderr")
-      ("help,h", "this help");
+  options.add_options()("search", po::value<std::string>(), search_help.c_str())(
+      "heuristic", po::value<std::string>(), heuristic_help.c_str())(
+      "weight", po::value<std::string>()->default_value("2"), "weight of weighted A* (1 to 1e6)")(
+      "preferred",
+      "use preferred operators (FF's helpful actions); on by default for the default search")(
+      "exploration", po::value<std::string>(),
+      "lazy-gbf and lama-first: type (default; also alternate with a type-based (h, g) open list) "
+      "| none (the aliases have none)")(
+      "seed", po::value<std::string>()->default_value("1"),
+      "seed of the random choices of type-based exploration (0 to 2^32-1)")(
+      "optimal", "optimal plans: A* with LM-cut (unless --search/--heuristic say otherwise)")(
+      "alias", po::value<std::string>(),
+      "a named configuration, as Fast Downward's: lama-first | lama (anytime: each better plan to "
+      "PLAN-FILE.1, .2, ...)")(
+      "plan-file", po::value<std::string>()->default_value("sas_plan"),
+      "write the plan to this file as well as to stdout ('-': stdout only)")(
+      "time-limit", po::value<std::string>(),
+      "for the whole run: 30, 30s, 5m, 1h (no unit: seconds); exit 23 when reached")(
+      "memory-limit", po::value<std::string>(),
+      "address-space limit: 512M, 2G (no unit: MiB), at most the machine's memory; exit 22 when "
+      "reached")("stats-json", po::value<std::string>(),
+                 "write statistics as one JSON object to this file")(
+      "strict", "undeclared requirements are errors")("quiet,q", "no progress output on stderr")(
+      "help,h", "this help");
   return options;
 }
 
@@ -73,7 +84,11 @@ planner::SearchOptions search_options(const po::variables_map& vm) {
   if (vm.count("alias")) return alias_options(vm);
   planner::SearchOptions search;
   const bool optimal = vm.count("optimal") > 0;
-  search.algorithm = optimal ? planner::SearchAlgorithm::AStar : planner::SearchAlgorithm::LazyGreedy;
+  // The default is the strongest first-plan search measured (benchmarks/RESULTS.md); a lone
+  // --heuristic keeps the lazy greedy search it had before lama-first became the default.
+  search.algorithm = optimal                 ? planner::SearchAlgorithm::AStar
+                     : vm.count("heuristic") ? planner::SearchAlgorithm::LazyGreedy
+                                             : planner::SearchAlgorithm::LamaFirst;
   search.heuristic = optimal ? planner::HeuristicKind::LmCut : planner::HeuristicKind::FF;
   if (vm.count("search")) {
     const std::string name = vm["search"].as<std::string>();
@@ -281,6 +296,8 @@ int run_solve(const std::vector<std::string>& arguments, RunStatistics& statisti
   std::optional<NumberedPlanFiles> numbered;
   if (options.search.anytime && plan_file != "-") numbered.emplace(plan_file);
   options.implied_heuristic = vm.count("heuristic") == 0;
+  options.implied_search =
+      vm.count("search") + vm.count("heuristic") + vm.count("optimal") + vm.count("alias") == 0;
   std::optional<Watchdog> watchdog;
   Reporter reporter(quiet, statistics, numbered ? &*numbered : nullptr);
   reporter.attach(options);

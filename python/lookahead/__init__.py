@@ -45,21 +45,22 @@ from ._lookahead import (  # noqa: F401  (the public names of the module)
 )
 from . import _lookahead
 
-SEARCHES = ("bfs", "astar", "gbf", "lazy-gbf", "wastar", "ehc")
+SEARCHES = ("bfs", "astar", "gbf", "lazy-gbf", "wastar", "ehc", "lama-first")
 HEURISTICS = ("blind", "goalcount", "hmax", "hadd", "ff", "lmcut")
 
 
-def solve(problem, *, search="lazy-gbf", heuristic=None, time_limit=None, memory_limit=None,
+def solve(problem, *, search=None, heuristic=None, time_limit=None, memory_limit=None,
           weight=2.0, preferred=True, exploration=True, seed=1):
     """Solves a Problem and returns a Result.
 
-    search: one of SEARCHES (default lazy greedy best-first); heuristic: one of HEURISTICS,
-    default LM-cut for "astar" (admissible; hmax on tasks with conditional effects) and FF
-    otherwise. time_limit: seconds, or text with a unit ("30s", "5m", "1h"), covering
+    search: one of SEARCHES; by default lama-first with type-based exploration (lazy greedy
+    best-first with FF on tasks with conditional effects or derived predicates, and when only
+    a heuristic is given), as `planner solve`. heuristic: one of HEURISTICS, default LM-cut for
+    "astar" (admissible; hmax on tasks with conditional effects) and FF otherwise. time_limit: seconds, or text with a unit ("30s", "5m", "1h"), covering
     grounding and search. memory_limit: MiB, or text
     ("512M", "2G"), on the search's own data. weight: weighted A*'s w. preferred: preferred
-    operators in greedy searches and EHC. exploration, seed: lazy greedy search's type-based
-    exploration and its random seed.
+    operators in greedy searches and EHC. exploration, seed: type-based exploration in
+    lazy greedy search and lama-first, and its random seed.
     """
     return _lookahead.solve(problem, search=search, heuristic=heuristic, time_limit=time_limit,
                             memory_limit=memory_limit, weight=weight, preferred=preferred,

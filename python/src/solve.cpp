@@ -82,7 +82,8 @@ std::size_t megabytes_of(const py::handle& value) {
 
 planner::SearchAlgorithm algorithm_of(const std::string& name) {
   if (const auto algorithm = planner::parse_search_algorithm(name)) return *algorithm;
-  throw py::value_error("unknown search '" + name + "' (bfs, astar, gbf, lazy-gbf, wastar, ehc)");
+  throw py::value_error("unknown search '" + name +
+                        "' (bfs, astar, gbf, lazy-gbf, wastar, ehc, lama-first)");
 }
 
 // Without a heuristic named, A* is admissible (LM-cut, or hmax where LM-cut cannot handle the
@@ -98,12 +99,21 @@ planner::HeuristicKind heuristic_of(const std::optional<std::string>& name,
                         "' (blind, goalcount, hmax, hadd, ff, lmcut)");
 }
 
-Result solve(const Problem& problem, const std::string& search,
+// Without a search named, lama-first (lazy greedy search with FF where it cannot handle the
+// task), or lazy greedy search when only a heuristic is named; as `planner solve`.
+planner::SearchAlgorithm search_of(const std::optional<std::string>& search,
+                                   const std::optional<std::string>& heuristic) {
+  if (search) return algorithm_of(*search);
+  return heuristic ? planner::SearchAlgorithm::LazyGreedy : planner::SearchAlgorithm::LamaFirst;
+}
+
+Result solve(const Problem& problem, const std::optional<std::string>& search,
              const std::optional<std::string>& heuristic, const py::object& time_limit,
              const py::object& memory_limit, double weight, bool preferred, bool exploration,
              std::uint32_t seed) {
   planner::SolveOptions options;
-  options.search.algorithm = algorithm_of(search);
+  options.search.algorithm = search_of(search, heuristic);
+  options.implied_search = !search && !heuristic;
   options.search.heuristic = heuristic_of(heuristic, options.search.algorithm);
   options.implied_heuristic = !heuristic.has_value();
   options.search.weight = support::check_finite(weight, "weight", 1.0);
@@ -146,7 +156,7 @@ void bind_result(py::module_& module) {
 
 void bind_solve(py::module_& module) {
   bind_result(module);
-  module.def("solve", &solve, py::arg("problem"), py::kw_only(), py::arg("search") = "lazy-gbf",
+  module.def("solve", &solve, py::arg("problem"), py::kw_only(), py::arg("search") = py::none(),
              py::arg("heuristic") = py::none(), py::arg("time_limit") = py::none(),
              py::arg("memory_limit") = py::none(), py::arg("weight") = 2.0,
              py::arg("preferred") = true, py::arg("exploration") = true, py::arg("seed") = 1,

@@ -45,6 +45,20 @@ class SolveFiles(unittest.TestCase):
                 self.assertEqual(result.status, "solved")
                 self.assertTrue(lookahead.validate(problem, result.plan))
 
+    def test_the_default_search_is_lama_first_except_where_it_cannot_run(self):
+        problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))
+        default = lookahead.solve(problem)
+        lama = lookahead.solve(problem, search="lama-first")
+        self.assertEqual((default.expanded, default.plan), (lama.expanded, lama.plan))
+        # Conditional effects: lama-first named is refused, the default gives way to lazy GBF.
+        briefcase = PDDL / "adl" / "briefcase"
+        adl = lookahead.load_problem(str(briefcase / "domain.pddl"), str(briefcase / "p01.pddl"))
+        with self.assertRaises(lookahead.UnsupportedError):
+            lookahead.solve(adl, search="lama-first")
+        result = lookahead.solve(adl)
+        self.assertEqual(result.status, "solved")
+        self.assertTrue(lookahead.validate(adl, result.plan))
+
     def test_the_heuristic_changes_the_search(self):
         problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))
         blind = lookahead.solve(problem, search="astar", heuristic="blind")

@@ -11,12 +11,14 @@ TEST(SuiteConfigs, ListsDefaultOptimalAndEverySearchHeuristicPair) {
   auto result = run_command({suite_binary().string(), "configs"}, dir.path);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   result.out = "\n" + result.out;
-  for (const char* name : {"default ", "optimal ", "bfs-blind ", "astar-hmax ", "astar-lmcut ",
-                           "gbf-ff ", "lazy-gbf-hadd ", "ehc-ff ", "wastar-ff "}) {
+  for (const char* name :
+       {"default ", "optimal ", "bfs-blind ", "astar-hmax ", "astar-lmcut ", "gbf-ff ",
+        "lazy-gbf-hadd ", "ehc-ff ", "wastar-ff ", "lama-first ", "lama ", "lazy-gbf-ff-pref "}) {
     EXPECT_NE(result.out.find(std::string("\n") + name), std::string::npos) << name;
   }
   EXPECT_NE(result.out.find("--search lazy-gbf --heuristic ff --preferred"), std::string::npos);
   EXPECT_NE(result.out.find("--search astar --heuristic lmcut"), std::string::npos);
+  EXPECT_NE(result.out.find("--alias lama-first"), std::string::npos);
 }
 
 TEST(SuiteRun, TinySuiteWithOurPlannerSolvesAndRecordsStatistics) {

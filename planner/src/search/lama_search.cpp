@@ -10,9 +10,11 @@
 // type-based list keyed by (FF, g), as in lazy_search, takes its turn with the four.
 
 #include <algorithm>
+#include <chrono>
 
 #include "landmark_count.hpp"
 #include "landmark_graph.hpp"
+#include "lookahead/support/stopwatch.hpp"
 #include "open_list.hpp"
 #include "preferred_marks.hpp"
 #include "search_engine.hpp"
@@ -22,6 +24,15 @@
 namespace lookahead::planner::detail {
 
 namespace {
+
+LandmarkGraph timed_graph(SearchContext& ctx) {
+  const auto start = std::chrono::steady_clock::now();
+  LandmarkGraph graph(ctx.task, ctx.options.reasonable_orderings);
+  ctx.stats.landmark_seconds = support::seconds_since(start);
+  ctx.stats.landmarks = graph.size();
+  ctx.stats.landmark_orderings = graph.num_orderings() + graph.num_reasonable_orderings();
+  return graph;
+}
 
 GroundTask plus_one_costs(const GroundTask& task) {
   GroundTask t = task;
@@ -92,7 +103,7 @@ class LamaFirstSearch final : public SearchEngine {
       : SearchEngine(ctx),
         plus_one_(plus_one_costs(ctx.task)),
         ff_(make_heuristic(HeuristicKind::FF, plus_one_)),
-        graph_(ctx.task, ctx.options.reasonable_orderings),
+        graph_(timed_graph(ctx)),
         landmarks_(ctx.task, graph_),
         open_(ctx.options.type_exploration, ctx.options.random_seed),
         state_(ctx.space.make_state()),

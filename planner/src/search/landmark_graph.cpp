@@ -15,6 +15,7 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings)
   for (OperatorId o = 0; o < task.operators.size(); ++o)
     for (FactId f : task.operators[o].add_effects) adders_[f].push_back(o);
   index_preconditions();
+  explore_all();
   for (std::size_t g = 0; g < task.mutex_groups.size(); ++g)
     for (FactId f : task.mutex_groups[g]) group_of_[f] = static_cast<std::int64_t>(g);
   const auto& invariants =
@@ -90,32 +91,105 @@ void LandmarkGraph::index_preconditions() {
   excluded_.assign(n, 0);
 }
 
-// One exploration per landmark, over every operator: the scratch arrays are kept, and an
-// operator's unmet preconditions start from a copy of the counts.
-void LandmarkGraph::reachable_without(const Landmark& lm, std::vector<char>& reached) {
-  for (OperatorId o : lm.achievers) excluded_[o] = 1;
-  unsatisfied_ = pre_count_;
-  reached.assign(task_.num_facts(), 0);
-  stack_.clear();
-  auto reach = [&](FactId f) {
-    if (!reached[f]) {
-      reached[f] = 1;
-      stack_.push_back(f);
+// The facts and operators of the relaxed exploration from the initial state with every
+// operator, once: the exploration without a landmark's achievers differs only downstream.
+void LandmarkGraph::explore_all() {
+  const std::size_t n = task_.operators.size();
+  std::vector<std::uint32_t> unsatisfied = pre_count_;
+  fired_.assign(n, 0);
+  reached_all_.assign(task_.num_facts(), 0);
+  std::vector<FactId> stack;
+  auto fire = [&](OperatorId o) {
+    fired_[o] = 1;
+    for (FactId f : task_.operators[o].add_effects) {
+      if (reached_all_[f]) continue;
+      reached_all_[f] = 1;
+      stack.push_back(f);
     }
   };
-  auto fire = [&](OperatorId o) {
-    for (FactId f : task_.operators[o].add_effects) reach(f);
+  for (OperatorId o : no_precondition_ops_) fire(o);
+  for (FactId f : task_.initial_state) {
+    if (reached_all_[f]) continue;
+    reached_all_[f] = 1;
+    stack.push_back(f);
+  }
+  while (!stack.empty()) {
+    const FactId f = stack.back();
+    stack.pop_back();
+    for (std::uint32_t k = pre_of_begin_[f], ke = pre_of_begin_[f + 1]; k < ke; ++k)
+      if (--unsatisfied[pre_of_[k]] == 0) fire(pre_of_[k]);
+  }
+  op_mark_.assign(n, 0);
+  fact_mark_.assign(task_.num_facts(), 0);
+  unsatisfied_.assign(n, 0);
+}
+
+// The operators that fire downstream of `lm`'s achievers (achievers included) into
+// closure_ops_, the facts they add into closure_facts_, both marked with mark_. An operator
+// outside has no precondition among those facts, so it fires without the achievers too.
+void LandmarkGraph::mark_downstream(const Landmark& lm) {
+  closure_ops_.clear();
+  closure_facts_.clear();
+  auto add_op = [&](OperatorId o) {
+    if (!fired_[o] || op_mark_[o] == mark_) return;
+    op_mark_[o] = mark_;
+    closure_ops_.push_back(o);
   };
-  for (OperatorId o : no_precondition_ops_)
-    if (!excluded_[o]) fire(o);
-  for (FactId f : task_.initial_state) reach(f);
-  std::uint32_t* unsatisfied = unsatisfied_.data();
+  for (OperatorId o : lm.achievers) add_op(o);
+  for (std::size_t i = 0; i < closure_ops_.size(); ++i) {
+    for (FactId f : task_.operators[closure_ops_[i]].add_effects) {
+      if (fact_mark_[f] == mark_) continue;
+      fact_mark_[f] = mark_;
+      closure_facts_.push_back(f);
+      for (std::uint32_t k = pre_of_begin_[f], ke = pre_of_begin_[f + 1]; k < ke; ++k)
+        add_op(pre_of_[k]);
+    }
+  }
+}
+
+// Facts reached without `lm`'s achievers: those of the full exploration outside the
+// downstream region, and inside it what the region's other operators reach from the facts
+// that the initial state or an operator outside the region gives.
+void LandmarkGraph::reachable_without(const Landmark& lm, std::vector<char>& reached) {
+  if (++mark_ == 0) {  // wrapped: old marks could collide
+    std::fill(op_mark_.begin(), op_mark_.end(), 0);
+    std::fill(fact_mark_.begin(), fact_mark_.end(), 0);
+    mark_ = 1;
+  }
+  mark_downstream(lm);
+  for (OperatorId o : lm.achievers) excluded_[o] = 1;
+  reached = reached_all_;
+  for (FactId f : closure_facts_) reached[f] = 0;
+  for (OperatorId o : closure_ops_) {
+    std::uint32_t inside = 0;
+    for (FactId f : task_.operators[o].preconditions) inside += fact_mark_[f] == mark_;
+    unsatisfied_[o] = inside;
+  }
+  stack_.clear();
+  auto reach = [&](FactId f) {
+    if (reached[f]) return;
+    reached[f] = 1;
+    stack_.push_back(f);
+  };
+  for (FactId f : closure_facts_) {
+    if (std::binary_search(task_.initial_state.begin(), task_.initial_state.end(), f)) {
+      reach(f);
+      continue;
+    }
+    for (OperatorId o : adders_[f]) {
+      if (fired_[o] && op_mark_[o] != mark_) {
+        reach(f);
+        break;
+      }
+    }
+  }
   while (!stack_.empty()) {
     const FactId f = stack_.back();
     stack_.pop_back();
     for (std::uint32_t k = pre_of_begin_[f], ke = pre_of_begin_[f + 1]; k < ke; ++k) {
       const OperatorId o = pre_of_[k];
-      if (--unsatisfied[o] == 0 && !excluded_[o]) fire(o);
+      if (op_mark_[o] != mark_ || excluded_[o] || --unsatisfied_[o] != 0) continue;
+      for (FactId e : task_.operators[o].add_effects) reach(e);
     }
   }
   for (OperatorId o : lm.achievers) excluded_[o] = 0;

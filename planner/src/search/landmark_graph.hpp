@@ -61,6 +61,8 @@ class LandmarkGraph {
   std::uint32_t add(std::vector<FactId> facts, std::vector<std::uint32_t>& queue);
   void order(std::uint32_t before, std::uint32_t after);
   void index_preconditions();
+  void explore_all();
+  void mark_downstream(const Landmark& lm);
   // Facts reachable in the relaxation without operators that add a fact of `lm`.
   void reachable_without(const Landmark& lm, std::vector<char>& reached);
   void back_chain(std::uint32_t id, std::vector<std::uint32_t>& queue);
@@ -86,7 +88,14 @@ class LandmarkGraph {
   std::vector<OperatorId> pre_of_;
   std::vector<std::uint32_t> pre_count_;  // per operator
   std::vector<OperatorId> no_precondition_ops_;
-  // reachable_without's scratch
+  // The relaxed exploration with every operator: fired operators, reached facts.
+  std::vector<char> fired_, reached_all_;
+  // reachable_without's scratch: the downstream region of the landmark's achievers (marked
+  // with mark_), and in it the operators' unmet preconditions.
+  std::vector<std::uint32_t> op_mark_, fact_mark_;
+  std::uint32_t mark_ = 0;
+  std::vector<OperatorId> closure_ops_;
+  std::vector<FactId> closure_facts_;
   std::vector<std::uint32_t> unsatisfied_;
   std::vector<char> excluded_;
   std::vector<FactId> stack_;

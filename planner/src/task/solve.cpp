@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <new>
+#include <optional>
 
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
@@ -65,24 +66,39 @@ class Pipeline {
     if (result.task) refuse_unsupported(lifted, problem);
   }
 
-  // The search configuration cannot handle the task: an implied LM-cut becomes hmax, else an
-  // Unsupported error located at the first action with conditional effects (or the first
-  // axiom).
+  // A configuration for the task in place of an implied one that cannot handle it, if any.
+  std::optional<SearchOptions> replacement() const {
+    SearchOptions replaced = search_;
+    if (options_.implied_heuristic && search_.heuristic == HeuristicKind::LmCut) {
+      replaced.heuristic = HeuristicKind::HMax;
+    } else if (options_.implied_search && search_.algorithm == SearchAlgorithm::LamaFirst) {
+      replaced.algorithm = SearchAlgorithm::LazyGreedy;
+      replaced.heuristic = HeuristicKind::FF;
+      replaced.preferred_operators = true;
+    } else {
+      return std::nullopt;
+    }
+    if (!unsupported_configuration(*result.task, replaced).empty()) return std::nullopt;
+    return replaced;
+  }
+
+  // The search configuration cannot handle the task: an implied LM-cut becomes hmax, an
+  // implied lama-first lazy GBF with FF, else an Unsupported error located at the first action
+  // with conditional effects (or the first axiom).
   void refuse_unsupported(const LiftedTask& lifted, const PlanningProblem& problem) {
     const std::string reason = unsupported_configuration(*result.task, search_);
     if (reason.empty()) return;
-    SearchOptions replaced = search_;
-    replaced.heuristic = HeuristicKind::HMax;
-    if (options_.implied_heuristic && search_.heuristic == HeuristicKind::LmCut &&
-        unsupported_configuration(*result.task, replaced).empty()) {
-      search_ = replaced;
+    if (const auto replaced = replacement(); replaced) {
       const GroundTask& task = *result.task;
       const char* what = !task.has_axioms() ? "conditional effects"
                          : task.has_conditional_effects()
                              ? "conditional effects and derived predicates"
                              : "derived predicates";
-      result.configuration_note =
-          std::string("hmax instead of lmcut, which does not support ") + what;
+      result.configuration_note = (replaced->algorithm == search_.algorithm
+                                       ? std::string("hmax instead of lmcut")
+                                       : std::string("lazy-gbf with ff instead of lama-first")) +
+                                  ", which does not support " + what;
+      search_ = *replaced;
       return;
     }
     grammar::SourceLocation location;

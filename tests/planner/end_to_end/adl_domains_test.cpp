@@ -1,8 +1,8 @@
 // The ADL domains of pddl/adl (briefcase, miconic, keys-doors; keys-doors p02 has a
 // disjunctive goal): every problem solved by the
 // default configuration and by A* with hmax, every plan valid, optimal lengths checked
-// against breadth-first search and the known values; LM-cut refused as unsupported unless
-// it was only implied (then hmax replaces it).
+// against breadth-first search and the known values; LM-cut and lama-first refused as
+// unsupported unless they were only implied (then hmax, or lazy greedy search, replaces them).
 
 #include <gtest/gtest.h>
 
@@ -101,6 +101,25 @@ TEST(AdlDomains, AnImpliedLmCutBecomesHmax) {
     EXPECT_EQ(result.plan.steps.size(), p.optimal_length);
     // keys-doors has no conditional effects: LM-cut stays.
     EXPECT_EQ(result.configuration_note.empty(), p.domain == "keys-doors") << result.configuration_note;
+  }
+}
+
+// The CLI's default search is lama-first: on conditional effects it gives way to lazy greedy
+// search with FF (keys-doors has none and keeps lama-first), and the plans are valid.
+TEST(AdlDomains, AnImpliedLamaFirstBecomesLazyGreedySearch) {
+  for (const Problem& p : kAdlProblems) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    SolveOptions options;
+    options.search.algorithm = SearchAlgorithm::LamaFirst;
+    options.implied_search = true;  // as `planner solve` without search options
+    const PlanningProblem problem = load(p);
+    const SolveResult result = solve(problem, options);
+    ASSERT_EQ(result.status, SearchStatus::Solved);
+    const ValidationResult valid = validate(problem, result.plan.steps);
+    EXPECT_TRUE(valid.valid) << valid.message;
+    const bool lama_kept = p.domain == "keys-doors";
+    EXPECT_EQ(result.configuration_note.empty(), lama_kept) << result.configuration_note;
+    EXPECT_EQ(result.search_statistics.landmarks > 0, lama_kept);
   }
 }
 

@@ -289,15 +289,18 @@ TEST_F(Cli, SolveWritesPlanFileAndStats) {
   }
   EXPECT_EQ(last, "; cost = " + std::to_string(steps) + " (unit cost)");
   const auto json = stats();
-  for (const char* key : {"status", "exit_code", "plan_length", "plan_cost", "expanded",
-                          "generated", "evaluated", "facts", "operators", "time",
-                          "peak_memory_kb"}) {
+  for (const char* key :
+       {"status", "exit_code", "plan_length", "plan_cost", "expanded", "generated", "evaluated",
+        "landmarks", "landmark_orderings", "facts", "operators", "time", "peak_memory_kb"}) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
-  for (const char* key : {"parse", "ground", "search", "total"}) {
+  for (const char* key : {"parse", "ground", "search", "landmarks", "total"}) {
     EXPECT_TRUE(json["time"].contains(key)) << key;
   }
   EXPECT_EQ(json["status"], "solved");
+  // The default search is lama-first: it built a landmark graph, within the search time.
+  EXPECT_GT(json["landmarks"].get<int>(), 0);
+  EXPECT_LE(json["time"]["landmarks"].get<double>(), json["time"]["search"].get<double>());
   EXPECT_EQ(json["exit_code"], 0);
   EXPECT_EQ(json["plan_length"], steps);
   EXPECT_GT(json["expanded"].get<int>(), 0);

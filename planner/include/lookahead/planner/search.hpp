@@ -60,6 +60,10 @@ struct SearchStatistics {
   Cost initial_h = 0;
   double search_seconds = 0.0;
   std::size_t state_bytes = 0;  // bytes per stored packed state
+  // lama-first: the landmark graph (landmarks, orderings of both kinds, build time).
+  std::uint64_t landmarks = 0;
+  std::uint64_t landmark_orderings = 0;
+  double landmark_seconds = 0.0;
 };
 
 // Progress events for a user interface; all optional. Called from the search thread.
