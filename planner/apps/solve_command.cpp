@@ -35,36 +35,32 @@ po::options_description solve_options() {
       " (default lama-first with type-based exploration; lazy-gbf with ff for conditional "
       "effects and derived predicates, and with --heuristic alone)";
   const std::string heuristic_help = heuristic_names() + " (default ff; lmcut for astar)";
-  options.add_options()("search", po::value<std::string>(), search_help.c_str())(
-      "heuristic", po::value<std::string>(), heuristic_help.c_str())(
-      "weight", po::value<std::string>()->default_value("2"), "weight of weighted A* (1 to 1e6)")(
-      "preferred",
-      "use preferred operators (FF's helpful actions); on by default for the default search")(
-      "exploration", po::value<std::string>(),
-      "lazy-gbf and lama-first: type (default; also alternate with a type-based (h, g) open list) "
-      "| none (the aliases have none)")(
-      "seed", po::value<std::string>()->default_value("1"),
-      "seed of the random choices of type-based exploration (0 to 2^32-1)")(
-      "optimal", "optimal plans: A* with LM-cut (unless --search/--heuristic say otherwise)")(
-      "alias", po::value<std::string>(),
-      "a named configuration, as Fast Downward's: lama-first | lama (anytime: each better plan to "
-      "PLAN-FILE.1, .2, ...)")(
-      "plan-file", po::value<std::string>()->default_value("sas_plan"),
-      "write the plan to this file as well as to stdout ('-': stdout only)")(
-      "time-limit", po::value<std::string>(),
-      "for the whole run: 30, 30s, 5m, 1h (no unit: seconds); exit 23 when reached")(
-      "memory-limit", po::value<std::string>(),
-      "address-space limit: 512M, 2G (no unit: MiB), at most the machine's memory; exit 22 when "
-      "reached")("stats-json", po::value<std::string>(),
-                 "write statistics as one JSON object to this file")(
-      "strict", "undeclared requirements are errors")("quiet,q", "no progress output on stderr")(
-      "help,h", "this help");
+  // clang-format off
+  options.add_options()
+      ("search", po::value<std::string>(), search_help.c_str())
+      ("heuristic", po::value<std::string>(), heuristic_help.c_str())
+      ("weight", po::value<std::string>()->default_value("2"), "weight of weighted A* (1 to 1e6)")
+      ("preferred", "use preferred operators (FF's helpful actions); on by default for the default search")
+      ("exploration", po::value<std::string>(), "lazy-gbf and lama-first: type (default; also alternate with a type-based (h, g) open list) | none (the aliases have none)")
+      ("seed", po::value<std::string>()->default_value("1"), "seed of the random choices of type-based exploration (0 to 2^32-1)")
+      ("landmarks", po::value<std::string>(), "lama-first's landmarks: rhw (default; RHW's, with disjunctive ones) | hm1 (h^m with m = 1: every fact landmark of the delete relaxation)")
+      ("optimal", "optimal plans: A* with LM-cut (unless --search/--heuristic say otherwise)")
+      ("alias", po::value<std::string>(), "a named configuration, as Fast Downward's: lama-first | lama (anytime: each better plan to PLAN-FILE.1, .2, ...)")
+      ("plan-file", po::value<std::string>()->default_value("sas_plan"), "write the plan to this file as well as to stdout ('-': stdout only)")
+      ("time-limit", po::value<std::string>(), "for the whole run: 30, 30s, 5m, 1h (no unit: seconds); exit 23 when reached")
+      ("memory-limit", po::value<std::string>(), "address-space limit: 512M, 2G (no unit: MiB), at most the machine's memory; exit 22 when reached")
+      ("stats-json", po::value<std::string>(), "write statistics as one JSON object to this file")
+      ("strict", "undeclared requirements are errors")
+      ("quiet,q", "no progress output on stderr")
+      ("help,h", "this help");
+  // clang-format on
   return options;
 }
 
 // --alias NAME instead of the options that choose a search.
 planner::SearchOptions alias_options(const po::variables_map& vm) {
-  for (const char* chooser : {"search", "heuristic", "optimal", "preferred", "exploration"}) {
+  for (const char* chooser :
+       {"search", "heuristic", "optimal", "preferred", "exploration", "landmarks"}) {
     if (vm.count(chooser)) throw UsageError(std::string("--alias cannot be combined with --") + chooser);
   }
   const std::string name = vm["alias"].as<std::string>();
@@ -79,7 +75,7 @@ planner::SearchOptions alias_options(const po::variables_map& vm) {
   return *search;
 }
 
-// --search, --heuristic, --weight, --preferred, --exploration, --seed, --optimal.
+// --search, --heuristic, --weight, --preferred, --exploration, --seed, --landmarks, --optimal.
 planner::SearchOptions search_options(const po::variables_map& vm) {
   if (vm.count("alias")) return alias_options(vm);
   planner::SearchOptions search;
@@ -116,6 +112,14 @@ planner::SearchOptions search_options(const po::variables_map& vm) {
   }
   search.random_seed = static_cast<std::uint32_t>(
       support::parse_integer(vm["seed"].as<std::string>(), "--seed", 0, UINT32_MAX));
+  if (vm.count("landmarks")) {
+    const std::string landmarks = vm["landmarks"].as<std::string>();
+    if (landmarks != "rhw" && landmarks != "hm1") {
+      throw UsageError("unknown landmarks '" + landmarks + "' (rhw | hm1)");
+    }
+    search.landmarks =
+        landmarks == "hm1" ? planner::LandmarkGenerator::Hm1 : planner::LandmarkGenerator::Rhw;
+  }
   return search;
 }
 

@@ -27,7 +27,7 @@ namespace {
 
 LandmarkGraph timed_graph(SearchContext& ctx) {
   const auto start = std::chrono::steady_clock::now();
-  LandmarkGraph graph(ctx.task, ctx.options.reasonable_orderings);
+  LandmarkGraph graph(ctx.task, ctx.options.reasonable_orderings, ctx.options.landmarks);
   ctx.stats.landmark_seconds = support::seconds_since(start);
   ctx.stats.landmarks = graph.size();
   ctx.stats.landmark_orderings = graph.num_orderings() + graph.num_reasonable_orderings();

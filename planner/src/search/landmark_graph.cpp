@@ -1,12 +1,14 @@
 #include "landmark_graph.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <iterator>
 #include <map>
 
 namespace lookahead::planner::detail {
 
-LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings)
+LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings,
+                             LandmarkGenerator generator)
     : task_(task),
       simple_of_(task.num_facts(), -1),
       adders_(task.num_facts()),
@@ -22,9 +24,13 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings)
       task.mutex_invariants.empty() ? task.mutex_groups : task.mutex_invariants;
   for (std::size_t g = 0; g < invariants.size(); ++g)
     for (FactId f : invariants[g]) groups_of_[f].push_back(static_cast<std::uint32_t>(g));
-  std::vector<std::uint32_t> queue;
-  for (FactId f : task.goal) landmarks_[add({f}, queue)].goal = true;
-  for (std::size_t next = 0; next < queue.size(); ++next) back_chain(queue[next], queue);
+  if (generator == LandmarkGenerator::Hm1) {
+    add_h1_landmarks();
+  } else {
+    std::vector<std::uint32_t> queue;
+    for (FactId f : task.goal) landmarks_[add({f}, queue)].goal = true;
+    for (std::size_t next = 0; next < queue.size(); ++next) back_chain(queue[next], queue);
+  }
   if (reasonable_orderings) add_reasonable_orderings();
 }
 
@@ -119,15 +125,18 @@ void LandmarkGraph::explore_all() {
     for (std::uint32_t k = pre_of_begin_[f], ke = pre_of_begin_[f + 1]; k < ke; ++k)
       if (--unsatisfied[pre_of_[k]] == 0) fire(pre_of_[k]);
   }
+  fired_count_ = static_cast<std::size_t>(std::count(fired_.begin(), fired_.end(), 1));
   op_mark_.assign(n, 0);
   fact_mark_.assign(task_.num_facts(), 0);
+  needed_.assign(task_.num_facts(), 0);
   unsatisfied_.assign(n, 0);
 }
 
 // The operators that fire downstream of `lm`'s achievers (achievers included) into
 // closure_ops_, the facts they add into closure_facts_, both marked with mark_. An operator
 // outside has no precondition among those facts, so it fires without the achievers too.
-void LandmarkGraph::mark_downstream(const Landmark& lm) {
+// False (and the region left incomplete) when it grows past `cap` operators.
+bool LandmarkGraph::mark_downstream(const Landmark& lm, std::size_t cap) {
   closure_ops_.clear();
   closure_facts_.clear();
   auto add_op = [&](OperatorId o) {
@@ -137,6 +146,7 @@ void LandmarkGraph::mark_downstream(const Landmark& lm) {
   };
   for (OperatorId o : lm.achievers) add_op(o);
   for (std::size_t i = 0; i < closure_ops_.size(); ++i) {
+    if (closure_ops_.size() > cap) return false;
     for (FactId f : task_.operators[closure_ops_[i]].add_effects) {
       if (fact_mark_[f] == mark_) continue;
       fact_mark_[f] = mark_;
@@ -145,51 +155,76 @@ void LandmarkGraph::mark_downstream(const Landmark& lm) {
         add_op(pre_of_[k]);
     }
   }
+  return true;
 }
 
-// Facts reached without `lm`'s achievers: those of the full exploration outside the
-// downstream region, and inside it what the region's other operators reach from the facts
-// that the initial state or an operator outside the region gives.
+void LandmarkGraph::next_mark() {
+  if (++mark_ != 0) return;
+  std::fill(op_mark_.begin(), op_mark_.end(), 0);  // wrapped: old marks could collide
+  std::fill(fact_mark_.begin(), fact_mark_.end(), 0);
+  mark_ = 1;
+}
+
+// Facts reached without `lm`'s achievers, exactly for the achievers' preconditions (the only
+// facts back-chaining asks about): the exploration stops once they are all reached. Where the
+// region downstream of the achievers is small it alone is explored again: outside it the full
+// exploration holds, and inside it the region's other operators start from the facts that the
+// initial state or an operator outside gives. Otherwise the exploration starts from scratch.
 void LandmarkGraph::reachable_without(const Landmark& lm, std::vector<char>& reached) {
-  if (++mark_ == 0) {  // wrapped: old marks could collide
-    std::fill(op_mark_.begin(), op_mark_.end(), 0);
-    std::fill(fact_mark_.begin(), fact_mark_.end(), 0);
-    mark_ = 1;
-  }
-  mark_downstream(lm);
+  next_mark();
+  const bool region = mark_downstream(lm, fired_count_ / 4);
   for (OperatorId o : lm.achievers) excluded_[o] = 1;
-  reached = reached_all_;
-  for (FactId f : closure_facts_) reached[f] = 0;
-  for (OperatorId o : closure_ops_) {
-    std::uint32_t inside = 0;
-    for (FactId f : task_.operators[o].preconditions) inside += fact_mark_[f] == mark_;
-    unsatisfied_[o] = inside;
-  }
   stack_.clear();
+  std::size_t pending = 0;  // achievers' preconditions not reached yet
   auto reach = [&](FactId f) {
     if (reached[f]) return;
     reached[f] = 1;
     stack_.push_back(f);
+    if (needed_[f] == mark_) --pending;
   };
-  for (FactId f : closure_facts_) {
-    if (std::binary_search(task_.initial_state.begin(), task_.initial_state.end(), f)) {
-      reach(f);
-      continue;
+  auto fire = [&](OperatorId o) {
+    for (FactId e : task_.operators[o].add_effects) reach(e);
+  };
+  if (region) {
+    reached = reached_all_;
+    for (FactId f : closure_facts_) reached[f] = 0;
+    for (OperatorId o : closure_ops_) {
+      std::uint32_t inside = 0;
+      for (FactId f : task_.operators[o].preconditions) inside += fact_mark_[f] == mark_;
+      unsatisfied_[o] = inside;
     }
-    for (OperatorId o : adders_[f]) {
-      if (fired_[o] && op_mark_[o] != mark_) {
+  } else {
+    reached.assign(task_.num_facts(), 0);
+    std::copy(pre_count_.begin(), pre_count_.end(), unsatisfied_.begin());
+  }
+  for (OperatorId o : lm.achievers)
+    for (FactId f : task_.operators[o].preconditions)
+      if (needed_[f] != mark_ && !reached[f]) needed_[f] = mark_, ++pending;
+  if (region) {
+    for (FactId f : closure_facts_) {
+      if (std::binary_search(task_.initial_state.begin(), task_.initial_state.end(), f)) {
         reach(f);
-        break;
+        continue;
+      }
+      for (OperatorId o : adders_[f]) {
+        if (fired_[o] && op_mark_[o] != mark_) {
+          reach(f);
+          break;
+        }
       }
     }
+  } else {
+    for (OperatorId o : no_precondition_ops_)
+      if (!excluded_[o]) fire(o);
+    for (FactId f : task_.initial_state) reach(f);
   }
-  while (!stack_.empty()) {
+  while (!stack_.empty() && pending != 0) {
     const FactId f = stack_.back();
     stack_.pop_back();
     for (std::uint32_t k = pre_of_begin_[f], ke = pre_of_begin_[f + 1]; k < ke; ++k) {
       const OperatorId o = pre_of_[k];
-      if (op_mark_[o] != mark_ || excluded_[o] || --unsatisfied_[o] != 0) continue;
-      for (FactId e : task_.operators[o].add_effects) reach(e);
+      if ((region && op_mark_[o] != mark_) || excluded_[o] || --unsatisfied_[o] != 0) continue;
+      fire(o);
     }
   }
   for (OperatorId o : lm.achievers) excluded_[o] = 0;
@@ -239,6 +274,91 @@ void LandmarkGraph::back_chain(std::uint32_t id, std::vector<std::uint32_t>& que
     if (std::any_of(facts.begin(), facts.end(), [&](FactId f) { return simple_of_[f] >= 0; }))
       continue;
     order(add(facts, queue), id);
+  }
+}
+
+std::vector<std::vector<FactId>> LandmarkGraph::h1_labels() const {
+  std::vector<std::vector<FactId>> label(task_.num_facts());
+  std::vector<std::uint32_t> unsatisfied = pre_count_;
+  std::vector<char> queued(task_.operators.size(), 0);
+  std::deque<OperatorId> queue;
+  auto enqueue = [&](OperatorId o) {
+    if (unsatisfied[o] != 0 || queued[o]) return;
+    queued[o] = 1;
+    queue.push_back(o);
+  };
+  // f's label is new or smaller: the operators needing it are due (again).
+  auto changed = [&](FactId f, bool first) {
+    for (std::uint32_t k = pre_of_begin_[f], ke = pre_of_begin_[f + 1]; k < ke; ++k) {
+      if (first) --unsatisfied[pre_of_[k]];
+      enqueue(pre_of_[k]);
+    }
+  };
+  for (FactId f : task_.initial_state) {
+    label[f] = {f};
+    changed(f, true);
+  }
+  for (OperatorId o : no_precondition_ops_) enqueue(o);
+  std::vector<FactId> via, merged, both;
+  while (!queue.empty()) {
+    const OperatorId o = queue.front();
+    queue.pop_front();
+    queued[o] = 0;
+    via.clear();  // the union of the preconditions' labels
+    for (FactId p : task_.operators[o].preconditions) {
+      merged.clear();
+      std::set_union(via.begin(), via.end(), label[p].begin(), label[p].end(),
+                     std::back_inserter(merged));
+      via.swap(merged);
+    }
+    for (FactId f : task_.operators[o].add_effects) {
+      merged = via;
+      const auto at = std::lower_bound(merged.begin(), merged.end(), f);
+      if (at == merged.end() || *at != f) merged.insert(at, f);
+      const bool first = label[f].empty();
+      if (!first) {
+        both.clear();
+        std::set_intersection(label[f].begin(), label[f].end(), merged.begin(), merged.end(),
+                              std::back_inserter(both));
+        if (both.size() == label[f].size()) continue;
+        merged.swap(both);
+      }
+      label[f] = merged;
+      changed(f, first);
+    }
+  }
+  return label;
+}
+
+// The goals' h^1 landmarks; a landmark's first achievers are its achievers that do not need
+// it, and the landmarks among the preconditions they all share are its parents.
+void LandmarkGraph::add_h1_landmarks() {
+  const std::vector<std::vector<FactId>> label = h1_labels();
+  std::vector<FactId> facts(task_.goal.begin(), task_.goal.end());
+  for (FactId g : task_.goal) facts.insert(facts.end(), label[g].begin(), label[g].end());
+  std::sort(facts.begin(), facts.end());
+  facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
+  std::vector<std::uint32_t> unused;
+  for (FactId f : facts) add({f}, unused);
+  for (FactId g : task_.goal)
+    if (simple_of_[g] >= 0) landmarks_[static_cast<std::size_t>(simple_of_[g])].goal = true;
+  for (std::uint32_t id = 0; id < landmarks_.size(); ++id) {
+    Landmark& lm = landmarks_[id];
+    if (lm.initially_true) continue;
+    const FactId f = lm.facts[0];
+    std::map<FactId, std::size_t> count;
+    for (OperatorId o : lm.achievers) {
+      const auto& pre = task_.operators[o].preconditions;
+      const bool usable = std::all_of(pre.begin(), pre.end(), [&](FactId p) {
+        return !label[p].empty() && !std::binary_search(label[p].begin(), label[p].end(), f);
+      });
+      if (!usable) continue;
+      lm.first_achievers.push_back(o);
+      for (FactId p : pre) ++count[p];
+    }
+    for (const auto& [p, c] : count)
+      if (c == lm.first_achievers.size() && simple_of_[p] >= 0)
+        order(static_cast<std::uint32_t>(simple_of_[p]), id);
   }
 }
 

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
+#include "lookahead/planner/search.hpp"
 
 namespace lookahead::planner::detail {
 
@@ -47,8 +48,10 @@ class LandmarkGraph {
  public:
   static constexpr std::size_t kMaxDisjunction = 4;
 
-  // RHW back-chaining from the goal facts, then (if asked) the reasonable orderings.
-  explicit LandmarkGraph(const GroundTask& task, bool reasonable_orderings = true);
+  // RHW back-chaining from the goal facts (or h^1's fact landmarks of the goals, each with
+  // its greedy-necessary parents), then (if asked) the reasonable orderings.
+  explicit LandmarkGraph(const GroundTask& task, bool reasonable_orderings = true,
+                         LandmarkGenerator generator = LandmarkGenerator::Rhw);
 
   const std::vector<Landmark>& landmarks() const { return landmarks_; }
   std::size_t size() const { return landmarks_.size(); }
@@ -62,10 +65,16 @@ class LandmarkGraph {
   void order(std::uint32_t before, std::uint32_t after);
   void index_preconditions();
   void explore_all();
-  void mark_downstream(const Landmark& lm);
-  // Facts reachable in the relaxation without operators that add a fact of `lm`.
+  bool mark_downstream(const Landmark& lm, std::size_t cap);
+  void next_mark();
+  // Facts reachable in the relaxation without operators that add a fact of `lm` (exact for
+  // the preconditions of those operators).
   void reachable_without(const Landmark& lm, std::vector<char>& reached);
   void back_chain(std::uint32_t id, std::vector<std::uint32_t>& queue);
+  // h^1: per fact, the facts every relaxed plan reaching it makes true (sorted; empty when
+  // unreachable), by propagating labels through the operators to the greatest fixpoint.
+  std::vector<std::vector<FactId>> h1_labels() const;
+  void add_h1_landmarks();
   bool mutex(FactId a, FactId b) const;
   bool interferes(std::uint32_t q, std::uint32_t p) const;
   // Landmarks that must hold with `p` or after it, whose simple ancestors may interfere.
@@ -90,9 +99,11 @@ class LandmarkGraph {
   std::vector<OperatorId> no_precondition_ops_;
   // The relaxed exploration with every operator: fired operators, reached facts.
   std::vector<char> fired_, reached_all_;
+  std::size_t fired_count_ = 0;
   // reachable_without's scratch: the downstream region of the landmark's achievers (marked
   // with mark_), and in it the operators' unmet preconditions.
   std::vector<std::uint32_t> op_mark_, fact_mark_;
+  std::vector<std::uint32_t> needed_;  // == mark_: a precondition of the landmark's achievers
   std::uint32_t mark_ = 0;
   std::vector<OperatorId> closure_ops_;
   std::vector<FactId> closure_facts_;

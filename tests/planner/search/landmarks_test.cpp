@@ -213,6 +213,55 @@ TEST(Landmarks, AGoalUndoneByAchievingAnotherIsReasonablyOrderedAfterIt) {
   }
 }
 
+TEST(Landmarks, HmWithMOneFindsEveryFactLandmarkOfTheRelaxation) {
+  // The goal has two achievers with nothing in common, but both routes go through x: h^1
+  // finds x (ordered after s, the one precondition of its one achiever); RHW's back-chaining,
+  // which only looks at preconditions the achievers share, does not. y is on one route only.
+  const GroundTask t = TaskBuilder()
+                           .op("make-x", {"s"}, {"x"}, {})
+                           .op("p-from-x", {"x"}, {"p"}, {})
+                           .op("q-from-x", {"x", "y"}, {"q"}, {})
+                           .op("make-y", {"s"}, {"y"}, {})
+                           .op("g-from-p", {"p"}, {"g"}, {})
+                           .op("g-from-q", {"q"}, {"g"}, {})
+                           .init({"s"})
+                           .goal({"g"})
+                           .build();
+  const LandmarkGraph rhw(t, false, LandmarkGenerator::Rhw);
+  EXPECT_EQ(find(rhw, t, {"x"}), -1);
+  const LandmarkGraph h1(t, false, LandmarkGenerator::Hm1);
+  const auto s = find(h1, t, {"s"}), x = find(h1, t, {"x"}), g = find(h1, t, {"g"});
+  ASSERT_GE(s, 0);
+  ASSERT_GE(x, 0);
+  ASSERT_GE(g, 0);
+  EXPECT_EQ(h1.size(), 3u);  // not p, q or y
+  EXPECT_TRUE(h1.landmarks()[static_cast<std::size_t>(g)].goal);
+  EXPECT_TRUE(h1.landmarks()[static_cast<std::size_t>(s)].initially_true);
+  EXPECT_TRUE(ordered(h1, s, x));
+  EXPECT_EQ(h1.num_orderings(), 1u);  // g's achievers share no precondition
+  EXPECT_EQ(h1.landmarks()[static_cast<std::size_t>(g)].first_achievers.size(), 2u);
+  // On the chain of the first test both generators agree.
+  const GroundTask chain = TaskBuilder()
+                               .op("ab", {"a"}, {"b"}, {"a"})
+                               .op("bc", {"b"}, {"c"}, {})
+                               .op("dc", {"b", "d"}, {"c"}, {})
+                               .op("get-d", {"a"}, {"d"}, {})
+                               .init({"a"})
+                               .goal({"c"})
+                               .build();
+  const LandmarkGraph chain_h1(chain, false, LandmarkGenerator::Hm1);
+  EXPECT_EQ(chain_h1.size(), 3u);
+  EXPECT_EQ(chain_h1.num_orderings(), 2u);
+  EXPECT_EQ(find(chain_h1, chain, {"d"}), -1);
+  // lama-first with them solves the task.
+  SearchOptions o = *named_configuration("lama-first");
+  o.landmarks = LandmarkGenerator::Hm1;
+  const SearchResult r = search(t, o);
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.cost, 3);
+  EXPECT_EQ(r.statistics.landmarks, 3u);
+}
+
 TEST(Landmarks, LamaFirstSolvesAndDetectsUnsolvable) {
   const GroundTask t = TaskBuilder()
                            .op("go-x", {"at-z"}, {"at-x"}, {"at-z"})

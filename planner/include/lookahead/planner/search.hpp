@@ -43,6 +43,11 @@ enum class SearchAlgorithm {
 };
 enum class HeuristicKind { Blind, GoalCount, HMax, HAdd, FF, LmCut };
 
+// Where lama-first's landmarks come from: RHW back-chaining (Richter, Helmert and Westphal
+// 2008: fact and disjunctive landmarks), or h^m with m = 1 (Keyder, Richter and Helmert 2010;
+// every fact landmark of the delete relaxation, Zhu and Givan's label propagation).
+enum class LandmarkGenerator { Rhw, Hm1 };
+
 enum class SearchStatus {
   Solved,
   Unsolvable,       // proved: a complete search exhausted the space, or the relaxation is dead
@@ -101,6 +106,7 @@ struct SearchOptions {
   // accepted (Richter and Westphal 2010). Off by default: on benchmarks/ipc it gave cheaper
   // plans but more expansions and no more coverage (benchmarks/RESULTS.md, session 11).
   bool reasonable_orderings = false;
+  LandmarkGenerator landmarks = LandmarkGenerator::Rhw;
   const SearchObserver* observer = nullptr;
 };
 
