@@ -42,6 +42,29 @@ std::vector<std::string> split_words(const std::string& s) {
   return words;
 }
 
+// Whether the file's first form is (define (domain ...)): a domain file whatever its name, as
+// pegsol's domain-negative.pddl. Only the start is read, comments skipped.
+bool defines_domain(const fs::path& file) {
+  std::ifstream in(file);
+  std::string words;
+  for (std::string line; words.size() < 64 && std::getline(in, line);) {
+    line = lower(line.substr(0, line.find(';')));
+    for (char c : line) {
+      if (c == '(' || c == ')') {
+        words += ' ';
+        words += c;
+        words += ' ';
+      } else {
+        words += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
+      }
+    }
+  }
+  std::istringstream tokens(words);
+  std::string a, b, c, d;
+  tokens >> a >> b >> c >> d;
+  return a == "(" && b == "define" && c == "(" && d == "domain";
+}
+
 bool has_pddl_files(const fs::path& folder) {
   for (const auto& entry : fs::directory_iterator(folder)) {
     if (entry.is_regular_file() && entry.path().extension() == ".pddl") return true;
@@ -74,6 +97,7 @@ void add_problems_of_folder(const fs::path& folder, std::vector<Problem>& out) {
   for (const auto& entry : fs::directory_iterator(folder)) {
     if (!entry.is_regular_file() || entry.path().extension() != ".pddl") continue;
     if (is_domain_file_name(entry.path().filename().string())) continue;
+    if (defines_domain(entry.path())) continue;
     files.push_back(entry.path());
   }
   for (const auto& f : files) out.push_back(make_problem(f, find_domain_file(f)));

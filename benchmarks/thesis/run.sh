@@ -25,7 +25,7 @@ jobs=${JOBS:-1}
 python=${PYTHON:-python3}
 parts=${PARTS:-tables family}
 # The thesis' seven (BFS; A* and GBF with hmax, hadd, FF), then ours beyond them: A* with
-# LM-cut (admissible) and the default lazy GBF with FF and preferred operators.
+# LM-cut (admissible) and the planner's default (lama-first with type-based exploration).
 configs=${CONFIGS:-bfs-blind astar-hmax astar-hadd astar-ff gbf-hmax gbf-hadd gbf-ff astar-lmcut default}
 domain_dir=$root/pddl/boxes-doors
 

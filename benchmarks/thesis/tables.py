@@ -30,7 +30,7 @@ THESIS_HARD = {
 LABELS = {
     "bfs-blind": "BFS", "astar-hmax": "A* hMax", "astar-hadd": "A* hAdd", "astar-ff": "A* FF",
     "gbf-hmax": "GBF hMax", "gbf-hadd": "GBF hAdd", "gbf-ff": "GBF FF",
-    "astar-lmcut": "A* LM-cut (ours only)", "default": "lazy GBF FF + preferred (ours only)"}
+    "astar-lmcut": "A* LM-cut (ours only)", "default": "our default (ours only)"}
 
 
 def load(folder):
@@ -189,7 +189,10 @@ def main():
     if args.family_kept:
         md += ["Fig. 5.5 below is from the committed results of an earlier, longer run "
                "(`results/family.csv`): this run redid Tables 5.1 and 5.2 only "
-               "(`PARTS=tables benchmarks/thesis/run.sh`).", ""]
+               "(`PARTS=tables benchmarks/thesis/run.sh`). \"Our default\" is the planner's "
+               "default search of each run: lama-first with type-based exploration since "
+               "2026-12-22, lazy GBF with FF and preferred operators before, and so in the "
+               "committed Fig. 5.5 results.", ""]
     if tables:
         configs = config_order(args.tables, tables)
         md += table_section("Table 5.1: the simple problem (simple.pddl)", "simple.pddl",

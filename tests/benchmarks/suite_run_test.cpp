@@ -256,6 +256,9 @@ TEST(SuiteList, PairsProblemsWithTheirDomainFilesAsInTheIpcCopy) {
   fs::create_directories(dir.path / "per-problem");
   fs::copy_file(fixtures() / "line" / "domain.pddl", dir.path / "per-problem" / "domain_p07.pddl");
   fs::copy_file(fixtures() / "line" / "p01.pddl", dir.path / "per-problem" / "p07.pddl");
+  // A domain file by its content, whatever its name, is not a problem.
+  fs::copy_file(fixtures() / "line" / "domain.pddl",
+                dir.path / "per-problem" / "domain-variant.pddl");
   auto own = run_command({suite_binary().string(), "list", "--domains",
                           (dir.path / "per-problem").string()},
                          dir.path);
