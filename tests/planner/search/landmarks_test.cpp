@@ -283,6 +283,27 @@ TEST(Landmarks, LamaFirstSolvesAndDetectsUnsolvable) {
   EXPECT_FALSE(named_configuration("lama-last"));
 }
 
+TEST(Landmarks, LamaFirstWithTypeBasedExplorationSolvesAndRepeats) {
+  // A row of cells to visit, with a detour: the type-based list makes lama-first expand in
+  // another order, seeded, so equal seeds give equal runs.
+  TaskBuilder b;
+  for (int i = 0; i < 6; ++i) {
+    const std::string at = "at-" + std::to_string(i), next = "at-" + std::to_string(i + 1);
+    b.op("right-" + std::to_string(i), {at}, {next, "seen-" + std::to_string(i + 1)}, {at});
+    b.op("left-" + std::to_string(i), {next}, {at}, {next});
+  }
+  b.op("detour", {"at-0"}, {"at-6"}, {"at-0"}, 5);
+  const GroundTask t = b.init({"at-0"}).goal({"seen-3", "seen-6"}).build();
+  SearchOptions o = *named_configuration("lama-first");
+  o.type_exploration = true;
+  const SearchResult first = search(t, o), again = search(t, o);
+  ASSERT_EQ(first.status, SearchStatus::Solved);
+  EXPECT_EQ(testing::plan_cost(t, first.plan), first.cost);
+  EXPECT_EQ(first.plan, again.plan);
+  EXPECT_EQ(first.statistics.expanded, again.statistics.expanded);
+  EXPECT_EQ(first.statistics.generated, again.statistics.generated);
+}
+
 TEST(Anytime, PlansStrictlyImproveAndAreValid) {
   // The expensive direct action comes first in operator order, so the greedy first plan takes
   // it; weighted A* then finds the three-step route, and A* with weight 1 proves it optimal.
