@@ -7,8 +7,11 @@
 #   benchmarks/search_equivalence/check.sh [BUILD_DIR [DOMAIN ...]]  compare (exit 1 on a
 #       difference); with DOMAIN folders, only their problems are run and compared
 #   RECORD=1 benchmarks/search_equivalence/check.sh [BUILD_DIR]      write a new baseline
-# The whole run takes over an hour on a 2-core machine: satellite's larger problems (p30 on)
-# take minutes each, so a check of one change can run a few domains in parallel processes.
+# The whole run takes hours on a 2-core machine, nearly all of it A* with LM-cut on satellite's
+# largest problems (p32 and p33: over an hour each, for the LM-cut evaluations of the few
+# thousand states its budget generates); baseline.tsv holds every run but those two, which are
+# then reported as not in the baseline. A check of one change can run a few domains in
+# parallel processes.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
