@@ -233,7 +233,7 @@ void LandmarkGraph::reachable_without(const Landmark& lm, std::vector<char>& rea
 // Finds the first achievers of landmark `id` and the landmarks they share.
 void LandmarkGraph::back_chain(std::uint32_t id, std::vector<std::uint32_t>& queue) {
   if (landmarks_[id].initially_true) return;
-  std::vector<char> reached;
+  std::vector<char>& reached = reached_scratch_;  // kept: no allocation per landmark
   reachable_without(landmarks_[id], reached);
   std::vector<OperatorId> first;
   for (OperatorId o : landmarks_[id].achievers) {

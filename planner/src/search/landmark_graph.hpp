@@ -110,6 +110,7 @@ class LandmarkGraph {
   std::vector<std::uint32_t> unsatisfied_;
   std::vector<char> excluded_;
   std::vector<FactId> stack_;
+  std::vector<char> reached_scratch_;                // back_chain's reached facts
   std::vector<std::int64_t> group_of_;               // fact -> mutex group or -1
   std::vector<std::vector<std::uint32_t>> groups_of_;  // fact -> every mutex group with it
 };

@@ -34,7 +34,9 @@ struct ExtraCase {
   std::string folder;
   std::string domain;  // file in the folder
   std::string problem;
-  std::size_t min_steps;  // the problems are made to need at least this many steps
+  // No plan is shorter: breadth-first search's length where it finishes in seconds (barman,
+  // nomystery, openstacks, parking, pegsol, scanalyzer, storage), else a bound by hand.
+  std::size_t min_steps;
 };
 
 void PrintTo(const ExtraCase& c, std::ostream* os) {
@@ -43,18 +45,18 @@ void PrintTo(const ExtraCase& c, std::ostream* os) {
 
 std::vector<ExtraCase> extra_cases() {
   return {
-      {"barman", "domain.pddl", "p03.pddl", 30},
+      {"barman", "domain.pddl", "p03.pddl", 24},
       {"childsnack", "domain.pddl", "p03.pddl", 30},
       {"floortile", "domain.pddl", "p03.pddl", 20},
       {"grid", "domain.pddl", "p03.pddl", 20},
-      {"nomystery", "domain.pddl", "p03.pddl", 20},
-      {"openstacks", "domain.pddl", "p01.pddl", 15},
-      {"parking", "domain.pddl", "p03.pddl", 8},
-      {"pegsol", "domain.pddl", "p03.pddl", 12},
-      {"pegsol", "domain-negative.pddl", "p03.pddl", 12},
+      {"nomystery", "domain.pddl", "p03.pddl", 21},
+      {"openstacks", "domain.pddl", "p01.pddl", 19},
+      {"parking", "domain.pddl", "p03.pddl", 12},
+      {"pegsol", "domain.pddl", "p03.pddl", 19},
+      {"pegsol", "domain-negative.pddl", "p03.pddl", 19},
       {"rovers", "domain.pddl", "p03.pddl", 20},
-      {"scanalyzer", "domain.pddl", "p01.pddl", 8},
-      {"storage", "domain.pddl", "p03.pddl", 20},
+      {"scanalyzer", "domain.pddl", "p01.pddl", 4},
+      {"storage", "domain.pddl", "p03.pddl", 17},
       {"tpp", "domain.pddl", "p03.pddl", 20},
       {"transport", "domain.pddl", "p03.pddl", 20},
       {"zenotravel", "domain.pddl", "p03.pddl", 15},
@@ -68,15 +70,24 @@ TEST_P(IpcExtra, DefaultConfigurationSolvesAndThePlanValidates) {
   const PlanningProblem problem =
       load_files((kExtra / c.folder / c.domain).string(), (kExtra / c.folder / c.problem).string());
   EXPECT_TRUE(problem.warnings.empty()) << problem.warnings.front().message;
-  SolveOptions options;  // the defaults of `planner solve`
-  options.search.preferred_operators = true;
-  options.search.time_limit = std::chrono::seconds(20);
-  const SolveResult result = solve(problem, options);
-  ASSERT_EQ(result.status, SearchStatus::Solved);
-  EXPECT_GE(result.plan.steps.size(), c.min_steps);
-  const ValidationResult validation = validate(problem, result.plan.steps);
-  EXPECT_TRUE(validation.valid) << validation.message;
-  EXPECT_EQ(validation.cost, result.plan.cost);
+  // The defaults of `planner solve` (lama-first with type-based exploration, lazy GBF where
+  // it cannot run), Fast Downward's lama-first, and the library's default lazy GBF + FF.
+  SolveOptions cli;
+  cli.search.algorithm = SearchAlgorithm::LamaFirst;
+  cli.implied_search = true;
+  SolveOptions fd_lama;
+  fd_lama.search = *named_configuration("lama-first");
+  SolveOptions library;
+  for (SolveOptions* options : {&cli, &fd_lama, &library}) {
+    options->search.time_limit = std::chrono::seconds(20);
+    const SolveResult result = solve(problem, *options);
+    SCOPED_TRACE(to_string(options->search.algorithm) + (options == &cli ? " (cli)" : ""));
+    ASSERT_EQ(result.status, SearchStatus::Solved);
+    EXPECT_GE(result.plan.steps.size(), c.min_steps);
+    const ValidationResult validation = validate(problem, result.plan.steps);
+    EXPECT_TRUE(validation.valid) << validation.message;
+    EXPECT_EQ(validation.cost, result.plan.cost);
+  }
 }
 
 std::string extra_case_name(const ::testing::TestParamInfo<ExtraCase>& info) {
