@@ -86,9 +86,10 @@ struct SearchOptions {
   HeuristicKind heuristic = HeuristicKind::FF;
   double weight = 2.0;              // weighted A* only
   bool preferred_operators = true;  // greedy searches and EHC, with FF (helpful actions)
-  // Lazy greedy search: also alternate with a type-based open list (random picks among
-  // (h, g) buckets), which gets greedy search out of plateaus; seeded, so runs repeat. On by
-  // default (its measurement is in benchmarks/RESULTS.md).
+  // Lazy greedy search and lama-first: also alternate with a type-based open list (random
+  // picks among (h, g) buckets), which gets greedy search out of plateaus; seeded, so runs
+  // repeat. On by default (its measurements are in benchmarks/RESULTS.md); off in the
+  // lama-first and lama named configurations, which are Fast Downward's.
   bool type_exploration = true;
   std::uint32_t random_seed = 1;
   std::optional<std::chrono::duration<double>> time_limit;  // wall clock, from search start
