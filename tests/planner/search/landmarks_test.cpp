@@ -35,16 +35,20 @@ bool ordered(const LandmarkGraph& g, std::int64_t before, std::int64_t after) {
   return std::find(p.begin(), p.end(), before) != p.end();
 }
 
+// a -> b -> c, plus a side fact d that only one of two achievers of c needs: not a landmark.
+GroundTask chain_task() {
+  return TaskBuilder()
+      .op("ab", {"a"}, {"b"}, {"a"})
+      .op("bc", {"b"}, {"c"}, {})
+      .op("dc", {"b", "d"}, {"c"}, {})
+      .op("get-d", {"a"}, {"d"}, {})
+      .init({"a"})
+      .goal({"c"})
+      .build();
+}
+
 TEST(Landmarks, ChainGivesEveryStepWithGreedyNecessaryOrderings) {
-  // a -> b -> c, plus a side fact d that only one of two achievers of c needs: not a landmark.
-  const GroundTask t = TaskBuilder()
-                           .op("ab", {"a"}, {"b"}, {"a"})
-                           .op("bc", {"b"}, {"c"}, {})
-                           .op("dc", {"b", "d"}, {"c"}, {})
-                           .op("get-d", {"a"}, {"d"}, {})
-                           .init({"a"})
-                           .goal({"c"})
-                           .build();
+  const GroundTask t = chain_task();
   const LandmarkGraph g(t);
   const auto a = find(g, t, {"a"}), b = find(g, t, {"b"}), c = find(g, t, {"c"});
   ASSERT_GE(a, 0);
@@ -241,14 +245,7 @@ TEST(Landmarks, HmWithMOneFindsEveryFactLandmarkOfTheRelaxation) {
   EXPECT_EQ(h1.num_orderings(), 1u);  // g's achievers share no precondition
   EXPECT_EQ(h1.landmarks()[static_cast<std::size_t>(g)].first_achievers.size(), 2u);
   // On the chain of the first test both generators agree.
-  const GroundTask chain = TaskBuilder()
-                               .op("ab", {"a"}, {"b"}, {"a"})
-                               .op("bc", {"b"}, {"c"}, {})
-                               .op("dc", {"b", "d"}, {"c"}, {})
-                               .op("get-d", {"a"}, {"d"}, {})
-                               .init({"a"})
-                               .goal({"c"})
-                               .build();
+  const GroundTask chain = chain_task();
   const LandmarkGraph chain_h1(chain, false, LandmarkGenerator::Hm1);
   EXPECT_EQ(chain_h1.size(), 3u);
   EXPECT_EQ(chain_h1.num_orderings(), 2u);

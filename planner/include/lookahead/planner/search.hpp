@@ -107,7 +107,7 @@ struct SearchOptions {
   // accepted (Richter and Westphal 2010). Off by default: on benchmarks/ipc it gave cheaper
   // plans but more expansions and no more coverage (benchmarks/RESULTS.md, session 11).
   bool reasonable_orderings = false;
-  LandmarkGenerator landmarks = LandmarkGenerator::Rhw;
+  LandmarkGenerator landmarks = LandmarkGenerator::Rhw;  // lama-first's (see the enum)
   const SearchObserver* observer = nullptr;
 };
 
