@@ -162,6 +162,7 @@ void LandmarkGraph::next_mark() {
   if (++mark_ != 0) return;
   std::fill(op_mark_.begin(), op_mark_.end(), 0);  // wrapped: old marks could collide
   std::fill(fact_mark_.begin(), fact_mark_.end(), 0);
+  std::fill(needed_.begin(), needed_.end(), 0);
   mark_ = 1;
 }
 
