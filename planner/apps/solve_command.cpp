@@ -80,11 +80,8 @@ planner::SearchOptions search_options(const po::variables_map& vm) {
   if (vm.count("alias")) return alias_options(vm);
   planner::SearchOptions search;
   const bool optimal = vm.count("optimal") > 0;
-  // The default is the strongest first-plan search measured (benchmarks/RESULTS.md); a lone
-  // --heuristic keeps the lazy greedy search it had before lama-first became the default.
-  search.algorithm = optimal                 ? planner::SearchAlgorithm::AStar
-                     : vm.count("heuristic") ? planner::SearchAlgorithm::LazyGreedy
-                                             : planner::SearchAlgorithm::LamaFirst;
+  search.algorithm = optimal ? planner::SearchAlgorithm::AStar
+                             : planner::default_search_algorithm(vm.count("heuristic") > 0);
   search.heuristic = optimal ? planner::HeuristicKind::LmCut : planner::HeuristicKind::FF;
   if (vm.count("search")) {
     const std::string name = vm["search"].as<std::string>();

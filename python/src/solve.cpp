@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <optional>
+#include <span>
+#include <string>
 
 #include "bindings.hpp"
 #include "problem.hpp"
@@ -80,10 +82,17 @@ std::size_t megabytes_of(const py::handle& value) {
   return static_cast<std::size_t>(support::check_finite(value.cast<double>(), "memory_limit", 1.0));
 }
 
+template <class Info>
+std::string names_of(std::span<const Info> table) {
+  std::string names;
+  for (const Info& info : table) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  return names;
+}
+
 planner::SearchAlgorithm algorithm_of(const std::string& name) {
   if (const auto algorithm = planner::parse_search_algorithm(name)) return *algorithm;
-  throw py::value_error("unknown search '" + name +
-                        "' (bfs, astar, gbf, lazy-gbf, wastar, ehc, lama-first)");
+  throw py::value_error("unknown search '" + name + "' (" + names_of(planner::search_algorithms()) +
+                        ")");
 }
 
 // Without a heuristic named, A* is admissible (LM-cut, or hmax where LM-cut cannot handle the
@@ -95,16 +104,15 @@ planner::HeuristicKind heuristic_of(const std::optional<std::string>& name,
                                                         : planner::HeuristicKind::FF;
   }
   if (const auto heuristic = planner::parse_heuristic(*name)) return *heuristic;
-  throw py::value_error("unknown heuristic '" + *name +
-                        "' (blind, goalcount, hmax, hadd, ff, lmcut)");
+  throw py::value_error("unknown heuristic '" + *name + "' (" + names_of(planner::heuristics()) +
+                        ")");
 }
 
-// Without a search named, lama-first (lazy greedy search with FF where it cannot handle the
-// task), or lazy greedy search when only a heuristic is named; as `planner solve`.
+// Without a search named, the command line's default (planner::default_search_algorithm).
 planner::SearchAlgorithm search_of(const std::optional<std::string>& search,
                                    const std::optional<std::string>& heuristic) {
   if (search) return algorithm_of(*search);
-  return heuristic ? planner::SearchAlgorithm::LazyGreedy : planner::SearchAlgorithm::LamaFirst;
+  return planner::default_search_algorithm(heuristic.has_value());
 }
 
 Result solve(const Problem& problem, const std::optional<std::string>& search,

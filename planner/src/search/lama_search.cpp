@@ -54,14 +54,11 @@ class LamaOpenLists {
   void push(StateId parent, Cost ff_key, Cost lm_key, Cost parent_g,
             const std::vector<OperatorId>& ops, const PreferredMarks& preferred,
             const OperatorEffects& effects) {
-    const std::uint64_t all = arena_.size();
-    for (OperatorId op : ops) arena_.push_back(op);
+    const std::uint64_t all = arena_.append(ops);
     const auto n = static_cast<std::uint32_t>(ops.size());
     lists_[0].push(ff_key, 0, parent, all, n);
     lists_[2].push(lm_key, 0, parent, all, n);
-    const std::uint64_t begin = arena_.size();
-    for (OperatorId op : ops)
-      if (preferred.contains(op)) arena_.push_back(op);
+    const std::uint64_t begin = arena_.append(ops, &preferred);
     const auto m = static_cast<std::uint32_t>(arena_.size() - begin);
     lists_[1].push(ff_key, 0, parent, begin, m);
     lists_[3].push(lm_key, 0, parent, begin, m);

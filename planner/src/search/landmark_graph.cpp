@@ -17,7 +17,6 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings,
   for (OperatorId o = 0; o < task.operators.size(); ++o)
     for (FactId f : task.operators[o].add_effects) adders_[f].push_back(o);
   index_preconditions();
-  explore_all();
   for (std::size_t g = 0; g < task.mutex_groups.size(); ++g)
     for (FactId f : task.mutex_groups[g]) group_of_[f] = static_cast<std::int64_t>(g);
   const auto& invariants =
@@ -27,6 +26,7 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings,
   if (generator == LandmarkGenerator::Hm1) {
     add_h1_landmarks();
   } else {
+    explore_all();  // what back-chaining's explorations start from
     std::vector<std::uint32_t> queue;
     for (FactId f : task.goal) landmarks_[add({f}, queue)].goal = true;
     for (std::size_t next = 0; next < queue.size(); ++next) back_chain(queue[next], queue);

@@ -34,13 +34,10 @@ class LazyOpenLists {
   void push(StateId parent, Cost parent_h, Cost parent_g, const std::vector<OperatorId>& ops,
             const PreferredMarks* preferred, const OperatorEffects& effects) {
     const OrderKeys k = GreedyOrdering{}(parent_g, parent_h);
-    const std::uint64_t all = arena_.size();
-    for (OperatorId op : ops) arena_.push_back(op);
+    const std::uint64_t all = arena_.append(ops);
     lists_[0].push(k.primary, k.secondary, parent, all, static_cast<std::uint32_t>(ops.size()));
     if (preferred != nullptr) {
-      const std::uint64_t begin = arena_.size();
-      for (OperatorId op : ops)
-        if (preferred->contains(op)) arena_.push_back(op);
+      const std::uint64_t begin = arena_.append(ops, preferred);
       lists_[1].push(k.primary, k.secondary, parent, begin,
                      static_cast<std::uint32_t>(arena_.size() - begin));
     }

@@ -241,6 +241,10 @@ constexpr std::string_view kConfigurations[] = {"lama-first", "lama"};
 
 std::span<const std::string_view> configuration_names() { return kConfigurations; }
 
+SearchAlgorithm default_search_algorithm(bool heuristic_named) {
+  return heuristic_named ? SearchAlgorithm::LazyGreedy : SearchAlgorithm::LamaFirst;
+}
+
 std::optional<SearchOptions> named_configuration(std::string_view alias) {
   if (alias != "lama-first" && alias != "lama") return std::nullopt;
   SearchOptions o;

@@ -8,8 +8,10 @@
 // fraction of the memory written.
 
 #include <cstdint>
+#include <vector>
 
 #include "open_list.hpp"
+#include "preferred_marks.hpp"
 #include "search_engine.hpp"
 #include "segmented_array.hpp"
 
@@ -20,6 +22,13 @@ class OperatorArena {
  public:
   std::uint64_t size() const { return ops_.size(); }
   void push_back(OperatorId op) { ops_.push_back(op); }
+  // Appends `ops` (those `marks` contains, when given); returns where they begin.
+  std::uint64_t append(const std::vector<OperatorId>& ops, const PreferredMarks* marks = nullptr) {
+    const std::uint64_t begin = size();
+    for (OperatorId op : ops)
+      if (marks == nullptr || marks->contains(op)) ops_.push_back(op);
+    return begin;
+  }
   OperatorId operator[](std::uint64_t i) const { return ops_[i]; }
   std::size_t memory_bytes() const { return ops_.capacity() * sizeof(OperatorId); }
 

@@ -149,6 +149,10 @@ std::span<const HeuristicInfo> heuristics();
 // "lama" (the same, then anytime improvement). Other options keep their defaults.
 std::optional<SearchOptions> named_configuration(std::string_view alias);
 std::span<const std::string_view> configuration_names();
+// The front ends' search when none is named: lama-first (to be marked implied, so that lazy
+// GBF with FF replaces it where its landmarks cannot run), or lazy GBF when only a heuristic
+// is named.
+SearchAlgorithm default_search_algorithm(bool heuristic_named);
 std::optional<SearchAlgorithm> parse_search_algorithm(const std::string& name);
 std::optional<HeuristicKind> parse_heuristic(const std::string& name);
 std::string to_string(SearchAlgorithm algorithm);
