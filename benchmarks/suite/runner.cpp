@@ -103,6 +103,19 @@ std::optional<fs::path> find_plan_file(const fs::path& plan) {
   return best;
 }
 
+// The last of an anytime planner's numbered plans (plan.1, plan.2, ...) that was written by
+// `deadline`: as in the IPC, the plans of a run that the time limit ends still count.
+std::optional<fs::path> plan_written_by(const fs::path& plan, fs::file_time_type deadline) {
+  std::optional<fs::path> best;
+  for (int i = 1;; ++i) {
+    const fs::path numbered = plan.string() + "." + std::to_string(i);
+    std::error_code ec;
+    const auto written = fs::last_write_time(numbered, ec);
+    if (ec || !fs::is_regular_file(numbered, ec)) return best;
+    if (written <= deadline) best = numbered;
+  }
+}
+
 struct PlanSummary {
   long length = 0;
   std::optional<double> cost;
@@ -309,11 +322,13 @@ bool classify(const ProcessResult& process, const std::string& err_text,
   return false;
 }
 
-// Runs the validator on the plan of a run that exited 0; nullopt when interrupted.
+// Runs the validator on the plan of a run that exited 0 (or on `plan_file`, an anytime
+// plan written within the limit); nullopt when interrupted.
 std::optional<RunRecord> check_plan(const Problem& problem, const RunOptions& options,
                                     const fs::path& run_dir, RunRecord r,
-                                    const std::atomic<bool>* interrupt) {
-  auto plan_file = find_plan_file(run_dir / "plan");
+                                    const std::atomic<bool>* interrupt,
+                                    std::optional<fs::path> plan_file = std::nullopt) {
+  if (!plan_file) plan_file = find_plan_file(run_dir / "plan");
   if (!plan_file) {
     r.status = RunStatus::error;
     r.note = "exit 0 but no plan file was written";
@@ -406,6 +421,9 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
   write_suite_file(run_dir / "command", command_line + "\n");
 
   ProcessResult process;
+  const auto deadline =
+      fs::file_time_type::clock::now() + std::chrono::duration_cast<fs::file_time_type::duration>(
+                                             std::chrono::duration<double>(options.time_limit_s));
   try {
     process = run_process(spec, interrupt);
   } catch (const std::system_error& e) {
@@ -429,10 +447,14 @@ std::optional<RunRecord> run_one(const Problem& problem, const Config& config,
   if (config.kind == Config::Kind::planner) read_stats(run_dir / "stats.json", r);
   const std::string err_text = read_text(spec.stderr_path) + "\n" + read_text(spec.stdout_path);
   if (!classify(process, err_text, options, r)) {
-    // Plan lengths belong to solved (or invalid) runs only.
+    // Plan lengths belong to solved (or invalid) runs only: here, an anytime plan's.
     r.plan_length.reset();
     r.cost.reset();
-    return r;
+    const auto anytime =
+        r.status == RunStatus::timeout ? plan_written_by(run_dir / "plan", deadline) : std::nullopt;
+    if (!anytime) return r;
+    r.note = "its last plan written within the time limit (" + r.note + ")";
+    return check_plan(problem, options, run_dir, std::move(r), interrupt, anytime);
   }
   return check_plan(problem, options, run_dir, std::move(r), interrupt);
 }

@@ -45,7 +45,7 @@ from ._lookahead import (  # noqa: F401  (the public names of the module)
 )
 from . import _lookahead
 
-SEARCHES = ("bfs", "astar", "gbf", "lazy-gbf", "wastar", "ehc", "lama-first")
+SEARCHES = ("bfs", "astar", "gbf", "lazy-gbf", "wastar", "ehc", "lama-first", "lama-wastar")
 HEURISTICS = ("blind", "goalcount", "hmax", "hadd", "ff", "lmcut")
 
 
@@ -58,8 +58,8 @@ def solve(problem, *, search=None, heuristic=None, time_limit=None, memory_limit
     a heuristic is given), as `planner solve`. heuristic: one of HEURISTICS, default LM-cut for
     "astar" (admissible; hmax on tasks with conditional effects) and FF otherwise. time_limit: seconds, or text with a unit ("30s", "5m", "1h"), covering
     grounding and search. memory_limit: MiB, or text
-    ("512M", "2G"), on the search's own data. weight: weighted A*'s w. preferred: preferred
-    operators in greedy searches and EHC. exploration, seed: type-based exploration in
+    ("512M", "2G"), on the search's own data. weight: w of wastar and lama-wastar.
+    preferred: preferred operators in greedy searches and EHC. exploration, seed: type-based exploration in
     lazy greedy search and lama-first, and its random seed.
     """
     return _lookahead.solve(problem, search=search, heuristic=heuristic, time_limit=time_limit,

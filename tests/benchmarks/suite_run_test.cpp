@@ -94,6 +94,29 @@ TEST(SuiteRun, RunPastTheTimeLimitIsStoppedAndCountsAsTimeout) {
   EXPECT_LT(elapsed, 10.0);  // the sleeping child (120 s) was killed, not waited for
 }
 
+// An anytime planner that the limit stops is judged by its last plan written within the
+// limit (IPC rules): PLAN.1 at once counts, PLAN.2 written after the limit does not.
+TEST(SuiteRun, AnytimeRunEndedByTheLimitIsJudgedByItsPlansWrittenInTime) {
+  TempDir dir("anytime");
+  auto suite = write_suite(dir.path, "config anytime = command " + fake("anytime:2.2") + "\n" +
+                                         "config late = command " + fake("slow:2.2") + "\n");
+  auto result = run_suite(dir.path, {"--suite", suite.string(), "--problems-per-domain", "1",
+                                     "--time-limit", "2", "--out", (dir.path / "out").string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  auto records = read_jsonl(dir.path / "out" / "results.jsonl");
+  ASSERT_EQ(records.size(), 2u);
+  for (const auto& r : records) {
+    if (r.at("config") == "anytime") {
+      EXPECT_EQ(r.at("status"), "solved") << r.dump();
+      EXPECT_EQ(r.at("plan_length"), r.at("size")) << r.dump();
+      EXPECT_NE(r.at("note").get<std::string>().find("within the time limit"), std::string::npos);
+    } else {  // a plain plan written after the limit is no plan
+      EXPECT_EQ(r.at("status"), "timeout") << r.dump();
+      EXPECT_TRUE(r.at("plan_length").is_null()) << r.dump();
+    }
+  }
+}
+
 TEST(SuiteRun, RunPastTheMemoryLimitCountsAsMemoutWithAndWithoutAddressSpaceLimit) {
   for (const char* mode : {"on", "off"}) {
     TempDir dir(std::string("memout-") + mode);

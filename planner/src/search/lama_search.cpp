@@ -1,16 +1,28 @@
-// LAMA's first iteration (Richter and Westphal 2010; Fast Downward's lama-first): lazy greedy
+// LAMA's searches (Richter and Westphal 2010; Fast Downward's lama-first and lama): lazy
 // best-first search with two heuristics, FF and landmark count, each with a regular and a
-// preferred-operator open list of (parent, operator) pairs keyed by the parent's value. The
-// four lists alternate (Fast Downward's rule); every new best value of either heuristic
-// boosts both preferred lists by 1000 picks. An operator is preferred when either heuristic
-// prefers it. FF sees every action cost plus one, so zero-cost actions do not flatten it; the
-// landmark count is path-dependent (landmark_count.hpp): a state's accepted landmarks come
-// from the parent that first reached it. The goal test is at expansion, no reopening. With
-// SearchOptions::type_exploration (off in the lama-first alias, which is Fast Downward's), a
-// type-based list keyed by (FF, g), as in lazy_search, takes its turn with the four.
+// preferred-operator open list of (parent, operator) pairs. The four lists alternate (Fast
+// Downward's rule); every new best value of either heuristic boosts both preferred lists by
+// 1000 picks. An operator is preferred when either heuristic prefers it. The landmark count is
+// path-dependent (landmark_count.hpp): a state's accepted landmarks come from the parent that
+// first reached it. The goal test is at expansion; successors at or above the cost bound are
+// not generated.
+//
+// lama-first, the first iteration, is greedy: the lists are keyed by the parent's values, a
+// state is never reopened, FF sees every action cost plus one (so zero-cost actions do not
+// flatten it) and every landmark counts 1. With SearchOptions::type_exploration (off in the
+// lama-first alias, which is Fast Downward's), a type-based list keyed by (FF, g), as in
+// lazy_search, takes its turn with the four.
+//
+// lama-wastar, the later iterations, is lazy weighted A*: a successor's key is its g plus w
+// times the parent's value, and a cheaper path to a closed state reopens it, its accepted
+// landmarks then being those accepted along both paths. As in Fast Downward's lama, the
+// heuristics see the real costs on a unit-cost task and the costs plus one otherwise, and a
+// landmark counts its cheapest achiever's cost.
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 
 #include "landmark_count.hpp"
 #include "landmark_graph.hpp"
@@ -34,36 +46,63 @@ LandmarkGraph timed_graph(SearchContext& ctx) {
   return graph;
 }
 
+bool unit_cost(const GroundTask& task) {
+  return std::all_of(task.operators.begin(), task.operators.end(),
+                     [](const GroundOperator& op) { return op.cost == 1; });
+}
+
+// The costs the heuristics see (see the file comment).
+struct LamaCosts {
+  bool plus_one;
+  LandmarkWeights landmarks;
+};
+
+LamaCosts lama_costs(const GroundTask& task, bool weighted) {
+  if (!weighted) return {true, {}};
+  const bool plus_one = !unit_cost(task);
+  return {plus_one, {true, plus_one ? 1 : 0}};
+}
+
 GroundTask plus_one_costs(const GroundTask& task) {
   GroundTask t = task;
   for (GroundOperator& op : t.operators) op.cost += 1;
   return t;
 }
 
+// How a successor's key comes from its parent's heuristic value: the value itself (greedy),
+// or the successor's g plus `weight` times it (weighted A*).
+struct LamaKey {
+  double weight = 0.0;  // 0: greedy
+  bool greedy() const { return weight == 0.0; }
+  Cost parent_part(Cost h) const {
+    return greedy() ? h : static_cast<Cost>(std::llround(weight * static_cast<double>(h)));
+  }
+};
+
 // The four lists: FF, FF preferred, landmarks, landmarks preferred, holding each expansion's
-// successors as one run; with type-based exploration a fifth, keyed by (FF, g), takes its
-// turn among them.
+// successors as runs of one key (one run per expansion when greedy); with type-based
+// exploration a fifth, keyed by (FF, g), takes its turn among them.
 class LamaOpenLists {
  public:
-  LamaOpenLists(bool types, std::uint32_t seed)
+  LamaOpenLists(LamaKey key, bool types, std::uint32_t seed)
       : lists_{RunBucketList(arena_), RunBucketList(arena_), RunBucketList(arena_),
                RunBucketList(arena_)},
+        key_(key),
         use_types_(types),
         types_(seed) {}
   // The successors of `parent` by `ops`, of which `preferred` marks the preferred ones.
-  void push(StateId parent, Cost ff_key, Cost lm_key, Cost parent_g,
-            const std::vector<OperatorId>& ops, const PreferredMarks& preferred,
-            const OperatorEffects& effects) {
+  void push(StateId parent, Cost ff, Cost lm, Cost parent_g, const std::vector<OperatorId>& ops,
+            const PreferredMarks& preferred, const OperatorEffects& effects) {
     const std::uint64_t all = arena_.append(ops);
-    const auto n = static_cast<std::uint32_t>(ops.size());
-    lists_[0].push(ff_key, 0, parent, all, n);
-    lists_[2].push(lm_key, 0, parent, all, n);
-    const std::uint64_t begin = arena_.append(ops, &preferred);
-    const auto m = static_cast<std::uint32_t>(arena_.size() - begin);
-    lists_[1].push(ff_key, 0, parent, begin, m);
-    lists_[3].push(lm_key, 0, parent, begin, m);
+    const std::uint64_t pref = arena_.append(ops, &preferred);
+    const std::uint64_t end = arena_.size();
+    const Cost g = key_.greedy() ? 0 : parent_g;
+    push_runs(lists_[0], key_.parent_part(ff), g, parent, all, pref, effects);
+    push_runs(lists_[2], key_.parent_part(lm), g, parent, all, pref, effects);
+    push_runs(lists_[1], key_.parent_part(ff), g, parent, pref, end, effects);
+    push_runs(lists_[3], key_.parent_part(lm), g, parent, pref, end, effects);
     if (use_types_)
-      for (OperatorId op : ops) types_.push(ff_key, parent_g + effects.cost(op), {parent, op});
+      for (OperatorId op : ops) types_.push(ff, parent_g + effects.cost(op), {parent, op});
   }
   bool empty() const {
     return types_.empty() && std::all_of(std::begin(lists_), std::end(lists_),
@@ -87,25 +126,47 @@ class LamaOpenLists {
   static constexpr std::size_t kTypes = 4;
   bool list_empty(std::size_t i) const { return i == kTypes ? types_.empty() : lists_[i].empty(); }
 
+  // Arena range [begin, end) into `list` as runs of equal key: `base` when greedy, else
+  // base + parent_g + the operator's cost.
+  void push_runs(RunBucketList& list, Cost base, Cost parent_g, StateId parent, std::uint64_t begin,
+                 std::uint64_t end, const OperatorEffects& effects) {
+    if (key_.greedy()) {
+      list.push(base, 0, parent, begin, static_cast<std::uint32_t>(end - begin));
+      return;
+    }
+    while (begin < end) {
+      const Cost cost = effects.cost(arena_[begin]);
+      std::uint64_t next = begin + 1;
+      while (next < end && effects.cost(arena_[next]) == cost) ++next;
+      list.push(base + parent_g + cost, 0, parent, begin, static_cast<std::uint32_t>(next - begin));
+      begin = next;
+    }
+  }
+
   OperatorArena arena_;
   RunBucketList lists_[4];
+  LamaKey key_;
   bool use_types_;
   TypeBasedOpenList<PendingSuccessor> types_;
   AlternationRule<5> rule_;
 };
 
-class LamaFirstSearch final : public SearchEngine {
+class LamaSearch final : public SearchEngine {
  public:
-  explicit LamaFirstSearch(SearchContext& ctx)
+  LamaSearch(SearchContext& ctx, LamaKey key)
       : SearchEngine(ctx),
-        plus_one_(plus_one_costs(ctx.task)),
-        ff_(make_heuristic(HeuristicKind::FF, plus_one_)),
+        key_(key),
+        costs_(lama_costs(ctx.task, !key.greedy())),
+        plus_one_(costs_.plus_one ? std::optional<GroundTask>(plus_one_costs(ctx.task))
+                                  : std::nullopt),
+        ff_(make_heuristic(HeuristicKind::FF, plus_one_ ? *plus_one_ : ctx.task)),
         graph_(timed_graph(ctx)),
-        landmarks_(ctx.task, graph_),
-        open_(ctx.options.type_exploration, ctx.options.random_seed),
+        landmarks_(ctx.task, graph_, costs_.landmarks),
+        open_(key, key.greedy() && ctx.options.type_exploration, ctx.options.random_seed),
         state_(ctx.space.make_state()),
         succ_(ctx.space.make_state()),
-        marks_(ctx.task.operators.size()) {}
+        marks_(ctx.task.operators.size()),
+        merged_(landmarks_.words()) {}
 
   std::optional<SearchStatus> initialize() override {
     const StateId id = ctx_.start(state_, nullptr)->id;
@@ -162,13 +223,17 @@ class LamaFirstSearch final : public SearchEngine {
     ++ctx_.stats.expanded;
     ops_.clear();
     ctx_.successors.applicable(state_.bits(), ops_);
+    const Cost g = ctx_.space.node(current_).g;
+    if (const auto& bound = ctx_.options.cost_bound)
+      std::erase_if(ops_, [&](OperatorId op) { return g + ctx_.effects.cost(op) >= *bound; });
     preferred_ = ff_preferred_;
     landmarks_.preferred(accepted(current_), state_, ops_, preferred_);
     marks_.assign(preferred_);
-    open_.push(current_, ff_h_[current_], lm_h_[current_], ctx_.space.node(current_).g, ops_,
-               marks_, ctx_.effects);
+    open_.push(current_, ff_h_[current_], lm_h_[current_], g, ops_, marks_, ctx_.effects);
   }
 
+  // The next state to expand: a new one, or with weighted A* a closed one reached by a
+  // cheaper path. False when the lists run out.
   bool fetch_next() {
     SearchSpace& space = ctx_.space;
     while (!open_.empty()) {
@@ -177,20 +242,38 @@ class LamaFirstSearch final : public SearchEngine {
       ctx_.effects.apply(p.op, succ_.bits());
       ++ctx_.stats.generated;
       const StateId id = space.insert(succ_).first;
-      if (!space.node(id).is_new()) continue;
-      ensure(id);
-      landmarks_.child_accepted(accepted(p.parent), succ_, accepted(id));
-      if (!evaluate(id, succ_)) {
-        space.mark_dead_end(id);
-        continue;
+      const Cost g = Cost{space.node(p.parent).g} + ctx_.effects.cost(p.op);
+      const SearchNode& node = space.node(id);
+      const bool reopen = !key_.greedy() && node.is_closed() && g < node.g;
+      if (!node.is_new() && !reopen) continue;
+      if (!reach(p, id, reopen)) continue;
+      if (reopen) {
+        space.reopen(id, p.parent, p.op, g);
+        ++ctx_.stats.reopened;
+      } else {
+        space.open(id, p.parent, p.op, g, ff_h_[id]);
       }
-      space.open(id, p.parent, p.op, Cost{space.node(p.parent).g} + ctx_.effects.cost(p.op),
-                 ff_h_[id]);
       progress(id);
       current_ = id;
       std::swap(state_, succ_);
       return true;
     }
+    return false;
+  }
+
+  // Sets the accepted landmarks of `id` (in succ_) reached by `p` and evaluates it; false
+  // (marking it) for a dead end.
+  bool reach(const PendingSuccessor& p, StateId id, bool again) {
+    if (!again) {
+      ensure(id);
+      landmarks_.child_accepted(accepted(p.parent), succ_, accepted(id));
+    } else {
+      landmarks_.child_accepted(accepted(p.parent), succ_, merged_.data());
+      std::uint64_t* mine = accepted(id);
+      for (std::size_t w = 0; w < words(); ++w) mine[w] &= merged_[w];
+    }
+    if (evaluate(id, succ_)) return true;
+    ctx_.space.mark_dead_end(id);
     return false;
   }
 
@@ -202,7 +285,9 @@ class LamaFirstSearch final : public SearchEngine {
     ctx_.report_h(ff_h_[id]);
   }
 
-  GroundTask plus_one_;
+  LamaKey key_;
+  LamaCosts costs_;
+  std::optional<GroundTask> plus_one_;
   std::unique_ptr<Heuristic> ff_;
   LandmarkGraph graph_;
   LandmarkCount landmarks_;
@@ -211,6 +296,7 @@ class LamaFirstSearch final : public SearchEngine {
   std::vector<OperatorId> ops_, ff_preferred_, preferred_;
   PreferredMarks marks_;
   std::vector<std::uint64_t> accepted_;  // words() per state id
+  std::vector<std::uint64_t> merged_;    // scratch: the accepted set by a cheaper path
   PerStateData<Cost> ff_h_, lm_h_;
   StateId current_ = kNoState;
   Cost best_ff_ = kDeadEnd, best_lm_ = kDeadEnd;
@@ -218,8 +304,9 @@ class LamaFirstSearch final : public SearchEngine {
 
 }  // namespace
 
-std::unique_ptr<SearchEngine> make_lama_first_search(SearchContext& ctx) {
-  return std::make_unique<LamaFirstSearch>(ctx);
+std::unique_ptr<SearchEngine> make_lama_search(SearchContext& ctx) {
+  const bool weighted = ctx.options.algorithm == SearchAlgorithm::LamaWeightedAStar;
+  return std::make_unique<LamaSearch>(ctx, LamaKey{weighted ? ctx.options.weight : 0.0});
 }
 
 }  // namespace lookahead::planner::detail

@@ -4,13 +4,33 @@
 
 namespace lookahead::planner::detail {
 
-LandmarkCount::LandmarkCount(const GroundTask& task, const LandmarkGraph& graph)
+namespace {
+
+// The cheapest of `ops` plus `offset`; `fallback` when there is none.
+Cost cheapest(const GroundTask& task, const std::vector<OperatorId>& ops, Cost offset,
+              Cost fallback) {
+  if (ops.empty()) return fallback;
+  Cost best = task.operators[ops.front()].cost;
+  for (OperatorId o : ops) best = std::min(best, task.operators[o].cost);
+  return best + offset;
+}
+
+}  // namespace
+
+LandmarkCount::LandmarkCount(const GroundTask& task, const LandmarkGraph& graph,
+                             LandmarkWeights weights)
     : graph_(graph),
       words_(std::max<std::size_t>((graph.size() + 63) / 64, 1)),
-      achieves_(task.operators.size()) {
+      achieves_(task.operators.size()),
+      first_cost_(graph.size(), 1),
+      again_cost_(graph.size(), 1) {
   const auto& lms = graph.landmarks();
-  for (std::uint32_t i = 0; i < lms.size(); ++i)
+  for (std::uint32_t i = 0; i < lms.size(); ++i) {
     for (OperatorId o : lms[i].achievers) achieves_[o].push_back(i);
+    if (!weights.by_cost) continue;
+    again_cost_[i] = cheapest(task, lms[i].achievers, weights.offset, weights.offset);
+    first_cost_[i] = cheapest(task, lms[i].first_achievers, weights.offset, again_cost_[i]);
+  }
 }
 
 bool LandmarkCount::holds(std::uint32_t lm, StateView state) const {
@@ -55,10 +75,10 @@ bool LandmarkCount::required_again(const std::uint64_t* accepted, std::uint32_t 
 Cost LandmarkCount::value(const std::uint64_t* accepted, StateView state) const {
   Cost h = 0;
   for (std::uint32_t i = 0; i < graph_.size(); ++i) {
-    const bool needed = !is_accepted(accepted, i) || required_again(accepted, i, state);
-    if (!needed) continue;
+    const bool first = !is_accepted(accepted, i);
+    if (!first && !required_again(accepted, i, state)) continue;
     if (graph_.landmarks()[i].achievers.empty() && !holds(i, state)) return kDeadEnd;
-    ++h;
+    h += first ? first_cost_[i] : again_cost_[i];
   }
   return h;
 }

@@ -6,7 +6,10 @@
 // early still counts. An accepted landmark is
 // *required again* when it is false in the state and it is a goal or ordered greedy-
 // necessarily before a landmark that is not accepted. h = number of landmarks not accepted
-// plus number required again; a dead end when one of them has no achiever. Preferred
+// plus number required again; a dead end when one of them has no achiever. With weights by
+// cost (LAMA's later iterations, Fast Downward's landmark sum) each needed landmark counts
+// its cheapest achiever's cost plus an offset instead of 1: a first achiever's while it is
+// not accepted, any achiever's when it is required again. Preferred
 // operators: the applicable operators that achieve a landmark that is not accepted but has
 // all parents accepted, or one that is required again. Only greedy-necessary orderings make a
 // landmark required again.
@@ -20,9 +23,15 @@
 
 namespace lookahead::planner::detail {
 
+// What a needed landmark adds to h: 1, or its cheapest achiever's cost plus `offset`.
+struct LandmarkWeights {
+  bool by_cost = false;
+  Cost offset = 0;
+};
+
 class LandmarkCount {
  public:
-  LandmarkCount(const GroundTask& task, const LandmarkGraph& graph);
+  LandmarkCount(const GroundTask& task, const LandmarkGraph& graph, LandmarkWeights weights = {});
 
   // Words of one accepted set.
   std::size_t words() const { return words_; }
@@ -45,6 +54,8 @@ class LandmarkCount {
   const LandmarkGraph& graph_;
   std::size_t words_;
   std::vector<std::vector<std::uint32_t>> achieves_;  // operator -> landmarks it adds a fact of
+  std::vector<Cost> first_cost_;                      // per landmark: its weight while not accepted
+  std::vector<Cost> again_cost_;  // per landmark: its weight when required again
 };
 
 }  // namespace lookahead::planner::detail

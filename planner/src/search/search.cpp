@@ -90,7 +90,8 @@ std::unique_ptr<SearchEngine> make_engine(SearchContext& ctx) {
     case SearchAlgorithm::EnforcedHillClimbing:
       return make_enforced_hill_climbing(ctx);
     case SearchAlgorithm::LamaFirst:
-      return make_lama_first_search(ctx);
+    case SearchAlgorithm::LamaWeightedAStar:
+      return make_lama_search(ctx);
   }
   throw std::invalid_argument("search: unknown algorithm");
 }
@@ -147,18 +148,29 @@ void record_plan(SearchResult& result, const SearchOptions& options) {
     options.observer->on_plan_found(result.plan, result.cost);
 }
 
-// Restarting weighted A* with FF, weights 5, 3, 2, 1, each bounded by the best cost so far.
-// A plan moves on to the next weight (weight 1 repeats); an exhausted bounded space does too
-// (with weight 1 that proves the best plan optimal, and the search ends); a limit ends it.
+// Restarting weighted A*, weights 5, 3, 2, 1, each bounded by the best cost so far: LAMA's
+// after lama-first, else eager with FF. A plan moves on to the next weight (weight 1
+// repeats); an exhausted bounded space does too (with weight 1 that proves the best plan
+// optimal, and the search ends); a limit ends it.
+SearchOptions restart_options(const SearchOptions& options, double weight) {
+  SearchOptions o = options;
+  o.anytime = false;
+  o.weight = weight;
+  if (options.algorithm == SearchAlgorithm::LamaFirst ||
+      options.algorithm == SearchAlgorithm::LamaWeightedAStar) {
+    o.algorithm = SearchAlgorithm::LamaWeightedAStar;
+    return o;
+  }
+  o.algorithm = weight == 1.0 ? SearchAlgorithm::AStar : SearchAlgorithm::WeightedAStar;
+  o.heuristic = HeuristicKind::FF;
+  return o;
+}
+
 void improve(const GroundTask& task, const SearchOptions& options, SearchResult& result,
              std::chrono::steady_clock::time_point start) {
   for (const double weight : {5.0, 3.0, 2.0, 1.0}) {
     while (true) {
-      SearchOptions o = options;
-      o.anytime = false;
-      o.algorithm = weight == 1.0 ? SearchAlgorithm::AStar : SearchAlgorithm::WeightedAStar;
-      o.heuristic = HeuristicKind::FF;
-      o.weight = weight;
+      SearchOptions o = restart_options(options, weight);
       o.cost_bound = result.cost;
       if (options.time_limit) {
         o.time_limit = *options.time_limit - (std::chrono::steady_clock::now() - start);
@@ -179,15 +191,17 @@ void improve(const GroundTask& task, const SearchOptions& options, SearchResult&
 }  // namespace
 
 std::string unsupported_configuration(const GroundTask& task, const SearchOptions& options) {
-  const bool heuristic_used = options.algorithm != SearchAlgorithm::BreadthFirst &&
-                              options.algorithm != SearchAlgorithm::LamaFirst;
+  const bool lama = options.algorithm == SearchAlgorithm::LamaFirst ||
+                    options.algorithm == SearchAlgorithm::LamaWeightedAStar;
+  const bool heuristic_used = options.algorithm != SearchAlgorithm::BreadthFirst && !lama;
   if (!task.has_conditional_effects() && !task.has_axioms()) return {};
   const std::string feature = !task.has_axioms() ? "conditional effects"
                               : task.has_conditional_effects()
                                   ? "conditional effects and derived predicates"
                                   : "derived predicates";
-  if (options.algorithm == SearchAlgorithm::LamaFirst) {
-    return "lama-first (its landmarks) with " + feature + "; use lazy-gbf with ff";
+  if (lama) {
+    return to_string(options.algorithm) + " (its landmarks) with " + feature +
+           "; use lazy-gbf with ff";
   }
   if (heuristic_used && options.heuristic == HeuristicKind::LmCut) {
     return "lmcut with " + feature + "; use hmax for optimal plans, or ff";
@@ -200,8 +214,10 @@ SearchResult search(const GroundTask& task, const SearchOptions& options) {
     throw std::invalid_argument("search: not supported: " + reason);
   if (task.operators.size() >= detail::SearchNode::kNoOp)
     throw std::length_error("search: too many operators for 30-bit operator ids");
-  if (options.algorithm == SearchAlgorithm::WeightedAStar && !(options.weight >= 1.0))
-    throw std::invalid_argument("search: weighted A* needs a weight >= 1");
+  if ((options.algorithm == SearchAlgorithm::WeightedAStar ||
+       options.algorithm == SearchAlgorithm::LamaWeightedAStar) &&
+      !(options.weight >= 1.0 && options.weight <= 1e6))
+    throw std::invalid_argument("search: weighted A* needs a weight in [1, 1e6]");
   const auto start = std::chrono::steady_clock::now();
   SearchResult result = search_once(task, options);
   if (!options.anytime || result.status != SearchStatus::Solved) return result;
@@ -223,6 +239,8 @@ constexpr AlgorithmInfo kAlgorithms[] = {
      "enforced hill-climbing (FF's search; incomplete)"},
     {SearchAlgorithm::LamaFirst, "lama-first",
      "LAMA's first iteration: lazy greedy on FF and landmark count with preferred operators"},
+    {SearchAlgorithm::LamaWeightedAStar, "lama-wastar",
+     "LAMA's later iterations: lazy weighted A* (--weight) on FF and landmark count"},
 };
 constexpr HeuristicInfo kHeuristics[] = {
     {HeuristicKind::Blind, "blind", "0 in goal states, else the cheapest action cost"},

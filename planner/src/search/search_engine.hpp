@@ -106,6 +106,6 @@ std::unique_ptr<SearchEngine> make_breadth_first_search(SearchContext& ctx);
 std::unique_ptr<SearchEngine> make_eager_search(SearchContext& ctx);
 std::unique_ptr<SearchEngine> make_lazy_greedy_search(SearchContext& ctx);
 std::unique_ptr<SearchEngine> make_enforced_hill_climbing(SearchContext& ctx);
-std::unique_ptr<SearchEngine> make_lama_first_search(SearchContext& ctx);
+std::unique_ptr<SearchEngine> make_lama_search(SearchContext& ctx);  // both LAMA searches
 
 }  // namespace lookahead::planner::detail

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 #include <vector>
 
 #include "../../../planner/src/search/landmark_count.hpp"
@@ -123,6 +124,25 @@ TEST(Landmarks, CountAlongAPathAcceptsAndRequiresAgain) {
   std::vector<OperatorId> preferred;
   count.preferred(init.data(), FactState::initial(t), {0}, preferred);
   EXPECT_EQ(preferred, std::vector<OperatorId>{0});
+}
+
+TEST(Landmarks, CountWeightedByCostAddsTheCheapestAchieversPlusTheOffset) {
+  // b has achievers of cost 3 and 5; c one of cost 0. With offset 1: 4 + 1.
+  const GroundTask t = TaskBuilder()
+                           .op("ab", {"a"}, {"b"}, {}, 3)
+                           .op("ab-dear", {"a"}, {"b"}, {}, 5)
+                           .op("bc", {"b"}, {"c"}, {}, 0)
+                           .init({"a"})
+                           .goal({"c"})
+                           .build();
+  const LandmarkGraph g(t);
+  ASSERT_EQ(g.size(), 3u);  // a, b, c
+  const FactState s = FactState::initial(t);
+  const LandmarkCount count(t, g), sum(t, g, {true, 1});
+  std::vector<std::uint64_t> acc(count.words());
+  count.initial_accepted(s, acc.data());
+  EXPECT_EQ(count.value(acc.data(), s), 2);
+  EXPECT_EQ(sum.value(acc.data(), s), 4 + 1);
 }
 
 // Three blocks on the table, goal a on b on c. Stacking b on c clears b, undoing "a on b":
@@ -336,6 +356,47 @@ TEST(Anytime, PlansStrictlyImproveAndAreValid) {
   EXPECT_EQ(r.cost, 3);
   EXPECT_EQ(r.plan, r.plans.back().plan);
   EXPECT_EQ(seen.size(), r.plans.size());
+}
+
+// Random tasks with and without action costs, checked against Dijkstra's optimum: lama
+// (lama-first, then lazy weighted A* with reopening, restarted under the best cost) must end
+// on an optimal plan, the weight-1 restart proving it by exhausting its bounded space; and
+// lama-wastar under a bound finds a plan exactly when one is cheaper than the bound.
+TEST(Anytime, LamaEndsOnAnOptimalPlanOnRandomTasks) {
+  std::mt19937 rng(20261222);
+  int solvable = 0, improved = 0;
+  for (int round = 0; round < 120; ++round) {
+    const GroundTask t =
+        testing::random_task(rng, 8 + rng() % 5, 12 + rng() % 20, round % 2 ? 4 : 1);
+    const Cost optimum = testing::optimal_cost(t, testing::initial(t));
+    SearchOptions o = *named_configuration("lama");
+    o.time_limit = std::chrono::seconds(20);
+    const SearchResult r = search(t, o);
+    if (optimum < 0) {
+      EXPECT_EQ(r.status, SearchStatus::Unsolvable) << "round " << round;
+      continue;
+    }
+    ++solvable;
+    ASSERT_EQ(r.status, SearchStatus::Solved) << "round " << round;
+    for (std::size_t i = 0; i < r.plans.size(); ++i) {
+      EXPECT_EQ(testing::plan_cost(t, r.plans[i].plan), r.plans[i].cost) << round;
+      if (i > 0) EXPECT_LT(r.plans[i].cost, r.plans[i - 1].cost) << round;
+    }
+    EXPECT_EQ(r.cost, optimum) << "round " << round;
+    improved += r.plans.size() > 1;
+    SearchOptions w = o;
+    w.anytime = false;
+    w.algorithm = SearchAlgorithm::LamaWeightedAStar;
+    w.weight = 1.0 + round % 3;
+    w.cost_bound = optimum;
+    if (optimum > 0) EXPECT_EQ(search(t, w).status, SearchStatus::Unsolvable) << "round " << round;
+    w.cost_bound = optimum + 1;
+    const SearchResult bounded = search(t, w);
+    ASSERT_EQ(bounded.status, SearchStatus::Solved) << "round " << round;
+    EXPECT_EQ(testing::plan_cost(t, bounded.plan), optimum) << "round " << round;
+  }
+  EXPECT_GE(solvable, 40);
+  EXPECT_GE(improved, 5);  // the first plan was not optimal, and restarts improved it
 }
 
 }  // namespace

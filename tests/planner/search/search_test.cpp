@@ -379,7 +379,7 @@ TEST(Search, AlgorithmAndHeuristicListsNameEveryOptionOnce) {
     EXPECT_FALSE(a.description.empty()) << a.name;
     EXPECT_TRUE(names.insert(a.name).second) << a.name;
   }
-  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.size(), 8u);
   names.clear();
   for (const HeuristicInfo& h : heuristics()) {
     EXPECT_EQ(parse_heuristic(std::string(h.name)), h.kind);

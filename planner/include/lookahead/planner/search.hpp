@@ -40,6 +40,7 @@ enum class SearchAlgorithm {
   WeightedAStar,
   EnforcedHillClimbing,
   LamaFirst,  // LAMA's first iteration: lazy greedy on FF and landmark count (heuristic ignored)
+  LamaWeightedAStar,  // LAMA's later iterations: the same as lazy weighted A* (`weight`)
 };
 enum class HeuristicKind { Blind, GoalCount, HMax, HAdd, FF, LmCut };
 
@@ -84,7 +85,7 @@ struct SearchObserver {
 struct SearchOptions {
   SearchAlgorithm algorithm = SearchAlgorithm::LazyGreedy;
   HeuristicKind heuristic = HeuristicKind::FF;
-  double weight = 2.0;              // weighted A* only
+  double weight = 2.0;              // weighted A* and lama-wastar only
   bool preferred_operators = true;  // greedy searches and EHC, with FF (helpful actions)
   // Lazy greedy search and lama-first: also alternate with a type-based open list (random
   // picks among (h, g) buckets), which gets greedy search out of plateaus; seeded, so runs
@@ -97,11 +98,13 @@ struct SearchOptions {
   // Deterministic budget: the search stops with OutOfTime before expanding state number
   // max_expansions + 1. Unlike a time limit, runs under it repeat exactly (benchmarks use it).
   std::optional<std::uint64_t> max_expansions;
-  // Eager searches: successors with path cost >= the bound are not generated.
+  // Eager searches and LAMA's: successors with path cost >= the bound are not generated.
   std::optional<Cost> cost_bound;
-  // Anytime plan improvement (LAMA): after the first plan, restarting weighted A* with FF and
-  // weights 5, 3, 2, 1, each bounded by the best cost so far, until the time limit (or until
-  // A* with weight 1 exhausts its bounded space, which proves the last plan optimal).
+  // Anytime plan improvement: after the first plan, restarting weighted A* with weights 5, 3,
+  // 2, 1, each bounded by the best cost so far, until the time limit (or until weight 1
+  // exhausts its bounded space, which proves the last plan optimal). After lama-first (the
+  // lama configuration) the restarts are LAMA's, lama-wastar; after any other search, eager
+  // weighted A* with FF.
   bool anytime = false;
   // LAMA's landmark count: a landmark reached before one of its reasonable parents is not yet
   // accepted (Richter and Westphal 2010). Off by default: on benchmarks/ipc it gave cheaper
