@@ -149,7 +149,8 @@ void record_plan(SearchResult& result, const SearchOptions& options) {
 }
 
 // Restarting weighted A*, weights 5, 3, 2, 1, each bounded by the best cost so far: LAMA's
-// after lama-first, else eager with FF. A plan moves on to the next weight (weight 1
+// after lama-first (its landmark count with reasonable orderings, as LAMA's), else eager
+// with FF. A plan moves on to the next weight (weight 1
 // repeats); an exhausted bounded space does too (with weight 1 that proves the best plan
 // optimal, and the search ends); a limit ends it.
 SearchOptions restart_options(const SearchOptions& options, double weight) {
@@ -159,6 +160,7 @@ SearchOptions restart_options(const SearchOptions& options, double weight) {
   if (options.algorithm == SearchAlgorithm::LamaFirst ||
       options.algorithm == SearchAlgorithm::LamaWeightedAStar) {
     o.algorithm = SearchAlgorithm::LamaWeightedAStar;
+    o.reasonable_orderings = true;
     return o;
   }
   o.algorithm = weight == 1.0 ? SearchAlgorithm::AStar : SearchAlgorithm::WeightedAStar;

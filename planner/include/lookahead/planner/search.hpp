@@ -103,8 +103,8 @@ struct SearchOptions {
   // Anytime plan improvement: after the first plan, restarting weighted A* with weights 5, 3,
   // 2, 1, each bounded by the best cost so far, until the time limit (or until weight 1
   // exhausts its bounded space, which proves the last plan optimal). After lama-first (the
-  // lama configuration) the restarts are LAMA's, lama-wastar; after any other search, eager
-  // weighted A* with FF.
+  // lama configuration) the restarts are LAMA's, lama-wastar with reasonable orderings; after
+  // any other search, eager weighted A* with FF.
   bool anytime = false;
   // LAMA's landmark count: a landmark reached before one of its reasonable parents is not yet
   // accepted (Richter and Westphal 2010). Off by default: on benchmarks/ipc it gave cheaper
