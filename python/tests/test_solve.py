@@ -50,14 +50,16 @@ class SolveFiles(unittest.TestCase):
         default = lookahead.solve(problem)
         lama = lookahead.solve(problem, search="lama-first")
         self.assertEqual((default.expanded, default.plan), (lama.expanded, lama.plan))
-        # Conditional effects: lama-first named is refused, the default gives way to lazy GBF.
+        # Conditional effects: lama-first named runs, the default gives way to lazy GBF.
         briefcase = PDDL / "adl" / "briefcase"
         adl = lookahead.load_problem(str(briefcase / "domain.pddl"), str(briefcase / "p01.pddl"))
-        with self.assertRaises(lookahead.UnsupportedError):
-            lookahead.solve(adl, search="lama-first")
+        named = lookahead.solve(adl, search="lama-first")
         result = lookahead.solve(adl)
-        self.assertEqual(result.status, "solved")
-        self.assertTrue(lookahead.validate(adl, result.plan))
+        lazy = lookahead.solve(adl, search="lazy-gbf")
+        for solved in (named, result):
+            self.assertEqual(solved.status, "solved")
+            self.assertTrue(lookahead.validate(adl, solved.plan))
+        self.assertEqual((result.expanded, result.plan), (lazy.expanded, lazy.plan))
 
     def test_the_heuristic_changes_the_search(self):
         problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))

@@ -77,7 +77,8 @@ Cost LandmarkCount::value(const std::uint64_t* accepted, StateView state) const 
   for (std::uint32_t i = 0; i < graph_.size(); ++i) {
     const bool first = !is_accepted(accepted, i);
     if (!first && !required_again(accepted, i, state)) continue;
-    if (graph_.landmarks()[i].achievers.empty() && !holds(i, state)) return kDeadEnd;
+    const Landmark& lm = graph_.landmarks()[i];
+    if (lm.achievers.empty() && !lm.derived && !holds(i, state)) return kDeadEnd;
     h += first ? first_cost_[i] : again_cost_[i];
   }
   return h;

@@ -6,7 +6,8 @@
 // early still counts. An accepted landmark is
 // *required again* when it is false in the state and it is a goal or ordered greedy-
 // necessarily before a landmark that is not accepted. h = number of landmarks not accepted
-// plus number required again; a dead end when one of them has no achiever. With weights by
+// plus number required again; a dead end when one of them is false and no operator or axiom
+// can make it true. With weights by
 // cost (LAMA's later iterations, Fast Downward's landmark sum) each needed landmark counts
 // its cheapest achiever's cost plus an offset instead of 1: a first achiever's while it is
 // not accepted, any achiever's when it is required again. Preferred

@@ -5,17 +5,22 @@
 #include <iterator>
 #include <map>
 
+#include "conditional_relaxation.hpp"
+
 namespace lookahead::planner::detail {
 
 LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings,
                              LandmarkGenerator generator)
-    : task_(task),
+    : view_(task.has_conditional_effects() || task.has_axioms()
+                ? std::optional<GroundTask>(relaxed_strips_view(task, origin_))
+                : std::nullopt),
+      task_(view_ ? *view_ : task),
       simple_of_(task.num_facts(), -1),
       adders_(task.num_facts()),
       group_of_(task.num_facts(), -1),
       groups_of_(task.num_facts()) {
-  for (OperatorId o = 0; o < task.operators.size(); ++o)
-    for (FactId f : task.operators[o].add_effects) adders_[f].push_back(o);
+  for (OperatorId o = 0; o < task_.operators.size(); ++o)
+    for (FactId f : task_.operators[o].add_effects) adders_[f].push_back(o);
   index_preconditions();
   for (std::size_t g = 0; g < task.mutex_groups.size(); ++g)
     for (FactId f : task.mutex_groups[g]) group_of_[f] = static_cast<std::int64_t>(g);
@@ -32,6 +37,24 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings,
     for (std::size_t next = 0; next < queue.size(); ++next) back_chain(queue[next], queue);
   }
   if (reasonable_orderings) add_reasonable_orderings();
+  if (view_) map_to_task_operators();
+}
+
+void LandmarkGraph::map_to_task_operators() {
+  const auto map = [this](std::vector<OperatorId>& ops, bool& derived) {
+    for (OperatorId& o : ops) {
+      derived = derived || origin_[o] == kNoOrigin;
+      o = origin_[o];
+    }
+    std::sort(ops.begin(), ops.end());
+    ops.erase(std::unique(ops.begin(), ops.end()), ops.end());
+    if (!ops.empty() && ops.back() == kNoOrigin) ops.pop_back();
+  };
+  for (Landmark& lm : landmarks_) {
+    map(lm.achievers, lm.derived);
+    bool derived_first = false;
+    map(lm.first_achievers, derived_first);
+  }
 }
 
 std::size_t LandmarkGraph::num_orderings() const {

@@ -12,7 +12,10 @@
 // - when every first achiever has a precondition in one mutex group, the set of those
 //   preconditions is a disjunctive landmark (at most kMaxDisjunction facts; FD groups by
 //   predicate, the mutex groups of the task play that role here), ordered before L too.
-// Landmarks true in the initial state are not back-chained.
+// Landmarks true in the initial state are not back-chained. On a task with conditional
+// effects or axioms the graph is built on its STRIPS view (conditional_relaxation.hpp: each
+// conditional effect an operator with the effect's conditions as extra preconditions, each
+// axiom a free operator), and the achievers are then the task operators they come from.
 //
 // Reasonable orderings (Hoffmann, Porteous and Sebastia 2004, approximated as Fast Downward
 // does): q is reasonably ordered before p when achieving q would make p false again (q
@@ -24,6 +27,7 @@
 // cycle is not added.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
@@ -37,6 +41,7 @@ struct Landmark {
   bool initially_true = false;
   std::vector<OperatorId> achievers;        // add one of `facts`
   std::vector<OperatorId> first_achievers;  // possible first achievers (empty if initially true)
+  bool derived = false;                     // an axiom derives one of `facts`
   std::vector<std::uint32_t> parents;       // landmarks greedy-necessarily ordered before
   std::vector<std::uint32_t> children;      // landmarks this one is ordered before
   std::vector<std::uint32_t> reasonable_parents;   // landmarks reasonably ordered before
@@ -87,7 +92,12 @@ class LandmarkGraph {
   };
   void find_shared_effects();
 
-  const GroundTask& task_;
+  // Achievers of the view's operators become those of the task's they come from.
+  void map_to_task_operators();
+
+  std::vector<OperatorId> origin_;  // view operator -> task operator (kNoOrigin: an axiom)
+  std::optional<GroundTask> view_;  // the STRIPS view, for conditional effects and axioms
+  const GroundTask& task_;          // the view if there is one, else the task
   std::vector<Landmark> landmarks_;
   mutable std::vector<SharedEffects> shared_;        // filled on first use
   std::vector<std::int64_t> simple_of_;              // fact -> landmark id or -1

@@ -193,18 +193,14 @@ void improve(const GroundTask& task, const SearchOptions& options, SearchResult&
 }  // namespace
 
 std::string unsupported_configuration(const GroundTask& task, const SearchOptions& options) {
-  const bool lama = options.algorithm == SearchAlgorithm::LamaFirst ||
-                    options.algorithm == SearchAlgorithm::LamaWeightedAStar;
-  const bool heuristic_used = options.algorithm != SearchAlgorithm::BreadthFirst && !lama;
+  const bool heuristic_used = options.algorithm != SearchAlgorithm::BreadthFirst &&
+                              options.algorithm != SearchAlgorithm::LamaFirst &&
+                              options.algorithm != SearchAlgorithm::LamaWeightedAStar;
   if (!task.has_conditional_effects() && !task.has_axioms()) return {};
   const std::string feature = !task.has_axioms() ? "conditional effects"
                               : task.has_conditional_effects()
                                   ? "conditional effects and derived predicates"
                                   : "derived predicates";
-  if (lama) {
-    return to_string(options.algorithm) + " (its landmarks) with " + feature +
-           "; use lazy-gbf with ff";
-  }
   if (heuristic_used && options.heuristic == HeuristicKind::LmCut) {
     return "lmcut with " + feature + "; use hmax for optimal plans, or ff";
   }

@@ -66,10 +66,16 @@ class Pipeline {
     if (result.task) refuse_unsupported(lifted, problem);
   }
 
-  // A configuration for the task in place of an implied one that cannot handle it, if any.
+  // The configuration for the task in place of an implied one, if any: hmax for an implied
+  // LM-cut, which cannot handle conditional effects or derived predicates; lazy GBF with FF
+  // for an implied lama-first on such a task, where it was measured faster
+  // (benchmarks/RESULTS.md, session 13).
   std::optional<SearchOptions> replacement() const {
+    const GroundTask& task = *result.task;
+    if (!task.has_conditional_effects() && !task.has_axioms()) return std::nullopt;
     SearchOptions replaced = search_;
-    if (options_.implied_heuristic && search_.heuristic == HeuristicKind::LmCut) {
+    if (options_.implied_heuristic && search_.heuristic == HeuristicKind::LmCut &&
+        !unsupported_configuration(task, search_).empty()) {
       replaced.heuristic = HeuristicKind::HMax;
     } else if (options_.implied_search && search_.algorithm == SearchAlgorithm::LamaFirst) {
       replaced.algorithm = SearchAlgorithm::LazyGreedy;
@@ -78,29 +84,29 @@ class Pipeline {
     } else {
       return std::nullopt;
     }
-    if (!unsupported_configuration(*result.task, replaced).empty()) return std::nullopt;
+    if (!unsupported_configuration(task, replaced).empty()) return std::nullopt;
     return replaced;
   }
 
-  // The search configuration cannot handle the task: an implied LM-cut becomes hmax, an
-  // implied lama-first lazy GBF with FF, else an Unsupported error located at the first action
+  // An implied configuration replaced for the task (replacement()), said in the note; or the
+  // configuration cannot handle the task: an Unsupported error located at the first action
   // with conditional effects (or the first axiom).
   void refuse_unsupported(const LiftedTask& lifted, const PlanningProblem& problem) {
-    const std::string reason = unsupported_configuration(*result.task, search_);
-    if (reason.empty()) return;
     if (const auto replaced = replacement(); replaced) {
       const GroundTask& task = *result.task;
       const char* what = !task.has_axioms() ? "conditional effects"
                          : task.has_conditional_effects()
                              ? "conditional effects and derived predicates"
                              : "derived predicates";
-      result.configuration_note = (replaced->algorithm == search_.algorithm
-                                       ? std::string("hmax instead of lmcut")
-                                       : std::string("lazy-gbf with ff instead of lama-first")) +
-                                  ", which does not support " + what;
+      result.configuration_note =
+          replaced->algorithm == search_.algorithm
+              ? std::string("hmax instead of lmcut, which does not support ") + what
+              : std::string("lazy-gbf with ff instead of lama-first, the default with ") + what;
       search_ = *replaced;
       return;
     }
+    const std::string reason = unsupported_configuration(*result.task, search_);
+    if (reason.empty()) return;
     grammar::SourceLocation location;
     for (const auto& schema : lifted.schemas) {
       if (!schema.conditional_effects.empty()) {

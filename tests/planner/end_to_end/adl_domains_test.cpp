@@ -1,11 +1,13 @@
 // The ADL domains of pddl/adl (briefcase, miconic, keys-doors; keys-doors p02 has a
 // disjunctive goal): every problem solved by the
 // default configuration and by A* with hmax, every plan valid, optimal lengths checked
-// against breadth-first search and the known values; LM-cut and lama-first refused as
-// unsupported unless they were only implied (then hmax, or lazy greedy search, replaces them).
+// against breadth-first search and the known values; LM-cut refused as unsupported unless it
+// was only implied (then hmax replaces it); LAMA's searches, named, solve them all, an implied
+// lama-first giving way to lazy greedy search.
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
 
 #include "adl_problems.hpp"
@@ -73,17 +75,34 @@ TEST(AdlDomains, LargerProblemsSolveWithValidPlans) {
   }
 }
 
-TEST(AdlDomains, LandmarkHeuristicsAreRefusedAsUnsupported) {
+TEST(AdlDomains, LmCutIsRefusedAsUnsupported) {
   const PlanningProblem problem = load(kAdlProblems[2]);  // miconic: conditional effects
-  for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::AStar, HeuristicKind::LmCut},
-                                      std::pair{SearchAlgorithm::LamaFirst, HeuristicKind::FF}}) {
-    try {
-      solve_with(problem, algorithm, heuristic, false);
-      FAIL() << "no error";
-    } catch (const LoadError& error) {
-      EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Unsupported);
-      EXPECT_NE(error.first().message.find("conditional effects"), std::string::npos);
-      EXPECT_EQ(error.first().location.line, 13u);  // the stop action
+  try {
+    solve_with(problem, SearchAlgorithm::AStar, HeuristicKind::LmCut, false);
+    FAIL() << "no error";
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Unsupported);
+    EXPECT_NE(error.first().message.find("conditional effects"), std::string::npos);
+    EXPECT_EQ(error.first().location.line, 13u);  // the stop action
+  }
+}
+
+// LAMA's landmarks come from the STRIPS view of the conditional effects.
+TEST(AdlDomains, LamaNamedSolvesEveryProblemWithLandmarks) {
+  for (const Problem& p : kAdlProblems) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    for (const char* alias : {"lama-first", "lama"}) {
+      SolveOptions options;
+      options.search = *named_configuration(alias);
+      options.search.time_limit = std::chrono::seconds(10);
+      const PlanningProblem problem = load(p);
+      const SolveResult result = solve(problem, options);
+      ASSERT_EQ(result.status, SearchStatus::Solved) << alias;
+      const ValidationResult valid = validate(problem, result.plan.steps);
+      EXPECT_TRUE(valid.valid) << alias << ": " << valid.message;
+      EXPECT_GT(result.search_statistics.landmarks, 0u) << alias;
+      EXPECT_TRUE(result.configuration_note.empty()) << result.configuration_note;
+      EXPECT_GE(result.plan.steps.size(), p.optimal_length) << alias;
     }
   }
 }

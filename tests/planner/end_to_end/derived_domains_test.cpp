@@ -3,10 +3,12 @@
 // negating the stratum-0 `dangerous`; irrigation: `watered` a closure read by the condition of
 // a conditional effect): every problem solved by the default configuration and others, every
 // plan valid; optimal lengths from breadth-first search, A* blind and A* hmax,
-// which agree; LM-cut and lama-first refused as unsupported unless LM-cut was only implied.
+// which agree; LM-cut refused as unsupported unless it was only implied; LAMA's searches,
+// named, solve them all.
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
 
 #include "adl_problems.hpp"
@@ -99,18 +101,34 @@ TEST(DerivedDomains, APlanViolatingADerivedPreconditionIsRejected) {
   EXPECT_TRUE(result.valid) << result.message;
 }
 
-TEST(DerivedDomains, LandmarkHeuristicsAreRefusedAtTheFirstAxiom) {
+TEST(DerivedDomains, LmCutIsRefusedAtTheFirstAxiom) {
   const PlanningProblem problem = load(kDerivedProblems[2]);
-  for (auto [algorithm, heuristic] : {std::pair{SearchAlgorithm::AStar, HeuristicKind::LmCut},
-                                      std::pair{SearchAlgorithm::LamaFirst, HeuristicKind::FF}}) {
-    try {
-      solve_with(problem, algorithm, heuristic, false);
-      FAIL() << "no error";
-    } catch (const LoadError& error) {
-      EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Unsupported);
-      EXPECT_NE(error.first().message.find("derived predicates"), std::string::npos)
-          << error.first().message;
-      EXPECT_EQ(error.first().location.line, 24u);  // (:derived (fed ?l - line) ...)
+  try {
+    solve_with(problem, SearchAlgorithm::AStar, HeuristicKind::LmCut, false);
+    FAIL() << "no error";
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.kind(), grammar::DiagnosticKind::Unsupported);
+    EXPECT_NE(error.first().message.find("derived predicates"), std::string::npos)
+        << error.first().message;
+    EXPECT_EQ(error.first().location.line, 24u);  // (:derived (fed ?l - line) ...)
+  }
+}
+
+// Derived facts are landmarks too, reached by axioms rather than operators.
+TEST(DerivedDomains, LamaNamedSolvesEveryProblem) {
+  for (const Problem& p : kDerivedProblems) {
+    SCOPED_TRACE(p.domain + " " + p.problem);
+    for (const char* alias : {"lama-first", "lama"}) {
+      SolveOptions options;
+      options.search = *named_configuration(alias);
+      options.search.time_limit = std::chrono::seconds(10);
+      const PlanningProblem problem = load(p);
+      const SolveResult result = solve(problem, options);
+      ASSERT_EQ(result.status, SearchStatus::Solved) << alias;
+      const ValidationResult valid = validate(problem, result.plan.steps);
+      EXPECT_TRUE(valid.valid) << alias << ": " << valid.message;
+      EXPECT_GT(result.search_statistics.landmarks, 0u) << alias;
+      EXPECT_GE(result.plan.steps.size(), p.optimal_length) << alias;
     }
   }
 }

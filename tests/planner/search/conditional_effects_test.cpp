@@ -121,7 +121,7 @@ TEST(ConditionalEffects, SearchFindsPlansThroughConditionalEffects) {
   }
 }
 
-TEST(ConditionalEffects, LandmarkHeuristicsRefuseThem) {
+TEST(ConditionalEffects, LmCutRefusesThemLamaTakesThem) {
   const GroundTask task = light_task();
   EXPECT_THROW(make_heuristic(HeuristicKind::LmCut, task), std::invalid_argument);
   SearchOptions options;
@@ -129,13 +129,20 @@ TEST(ConditionalEffects, LandmarkHeuristicsRefuseThem) {
   options.heuristic = HeuristicKind::LmCut;
   EXPECT_NE(unsupported_configuration(task, options).find("lmcut"), std::string::npos);
   EXPECT_THROW(search(task, options), std::invalid_argument);
-  options.algorithm = SearchAlgorithm::LamaFirst;
-  EXPECT_NE(unsupported_configuration(task, options).find("lama-first"), std::string::npos);
-  EXPECT_THROW(search(task, options), std::invalid_argument);
   // Without conditional effects nothing is refused.
   GroundTask strips = task;
   strips.operators[1].conditional_effects.clear();
   EXPECT_EQ(unsupported_configuration(strips, options), "");
+  // LAMA's landmarks come from the relaxation's STRIPS view: power-on, then toggle.
+  for (auto algorithm : {SearchAlgorithm::LamaFirst, SearchAlgorithm::LamaWeightedAStar}) {
+    options.algorithm = algorithm;
+    options.weight = 1.0;
+    EXPECT_EQ(unsupported_configuration(task, options), "");
+    const SearchResult r = search(task, options);
+    ASSERT_EQ(r.status, SearchStatus::Solved);
+    EXPECT_EQ(r.plan, (std::vector<OperatorId>{0, 1})) << to_string(algorithm);
+    EXPECT_EQ(r.cost, 2);
+  }
 }
 
 }  // namespace

@@ -145,6 +145,62 @@ TEST(Landmarks, CountWeightedByCostAddsTheCheapestAchieversPlusTheOffset) {
   EXPECT_EQ(sum.value(acc.data(), s), 4 + 1);
 }
 
+// "press" adds done only when lit: in the STRIPS view lit is a precondition of the effect,
+// so lit is a landmark ordered before done, whose achiever is the task's "press".
+TEST(Landmarks, AConditionalEffectsConditionIsALandmarkBeforeItsAdd) {
+  GroundTask t = TaskBuilder()
+                     .op("light", {"dark"}, {"lit"}, {"dark"})
+                     .op("press", {}, {}, {})
+                     .init({"dark"})
+                     .goal({"done"})
+                     .build();
+  const FactId lit = 1, done = 2;
+  ASSERT_EQ(t.fact_names[lit], "lit");
+  ASSERT_EQ(t.fact_names[done], "done");
+  GroundConditionalEffect effect;
+  effect.conditions = {lit};
+  effect.add_effects = {done};
+  t.operators[1].conditional_effects.push_back(effect);
+  ASSERT_TRUE(t.has_conditional_effects());
+  const LandmarkGraph g(t);
+  const auto l = find(g, t, {"lit"}), d = find(g, t, {"done"});
+  ASSERT_GE(l, 0);
+  ASSERT_GE(d, 0);
+  EXPECT_TRUE(ordered(g, l, d));
+  EXPECT_EQ(g.landmarks()[static_cast<std::size_t>(d)].achievers, std::vector<OperatorId>{1});
+  EXPECT_EQ(g.landmarks()[static_cast<std::size_t>(l)].achievers, std::vector<OperatorId>{0});
+  for (const char* alias : {"lama-first", "lama"}) {
+    const SearchResult r = search(t, *named_configuration(alias));
+    ASSERT_EQ(r.status, SearchStatus::Solved) << alias;
+    EXPECT_EQ(r.plan, (std::vector<OperatorId>{0, 1})) << alias;
+  }
+}
+
+// An axiom derives the goal: the derived landmark has no operator achiever but is no dead end.
+TEST(Landmarks, ADerivedLandmarkWithoutOperatorAchieversIsNoDeadEnd) {
+  const GroundTask t = TaskBuilder()
+                           .op("make-a", {"s"}, {"a"}, {})
+                           .axiom("d", {"a"})
+                           .init({"s"})
+                           .goal({"d"})
+                           .build();
+  const LandmarkGraph g(t);
+  const auto d = find(g, t, {"d"}), a = find(g, t, {"a"});
+  ASSERT_GE(d, 0);
+  ASSERT_GE(a, 0);
+  EXPECT_TRUE(g.landmarks()[static_cast<std::size_t>(d)].derived);
+  EXPECT_TRUE(g.landmarks()[static_cast<std::size_t>(d)].achievers.empty());
+  EXPECT_TRUE(ordered(g, a, d));
+  const LandmarkCount count(t, g);
+  const FactState s = FactState::initial(t);
+  std::vector<std::uint64_t> acc(count.words());
+  count.initial_accepted(s, acc.data());
+  EXPECT_EQ(count.value(acc.data(), s), 2);  // a and d
+  const SearchResult r = search(t, *named_configuration("lama-first"));
+  ASSERT_EQ(r.status, SearchStatus::Solved);
+  EXPECT_EQ(r.plan, std::vector<OperatorId>{0});
+}
+
 // Three blocks on the table, goal a on b on c. Stacking b on c clears b, undoing "a on b":
 // "b on c" is reasonably ordered before "a on b", not the other way, and a tower built from
 // the top (a on b first) does not count "a on b" as accepted until "b on c" is.
@@ -380,7 +436,9 @@ TEST(Anytime, LamaEndsOnAnOptimalPlanOnRandomTasks) {
     ASSERT_EQ(r.status, SearchStatus::Solved) << "round " << round;
     for (std::size_t i = 0; i < r.plans.size(); ++i) {
       EXPECT_EQ(testing::plan_cost(t, r.plans[i].plan), r.plans[i].cost) << round;
-      if (i > 0) EXPECT_LT(r.plans[i].cost, r.plans[i - 1].cost) << round;
+      if (i > 0) {
+        EXPECT_LT(r.plans[i].cost, r.plans[i - 1].cost) << round;
+      }
     }
     EXPECT_EQ(r.cost, optimum) << "round " << round;
     improved += r.plans.size() > 1;
@@ -389,7 +447,9 @@ TEST(Anytime, LamaEndsOnAnOptimalPlanOnRandomTasks) {
     w.algorithm = SearchAlgorithm::LamaWeightedAStar;
     w.weight = 1.0 + round % 3;
     w.cost_bound = optimum;
-    if (optimum > 0) EXPECT_EQ(search(t, w).status, SearchStatus::Unsolvable) << "round " << round;
+    if (optimum > 0) {
+      EXPECT_EQ(search(t, w).status, SearchStatus::Unsolvable) << "round " << round;
+    }
     w.cost_bound = optimum + 1;
     const SearchResult bounded = search(t, w);
     ASSERT_EQ(bounded.status, SearchStatus::Solved) << "round " << round;

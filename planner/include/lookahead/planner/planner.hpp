@@ -145,9 +145,9 @@ struct SolveOptions {
   // The heuristic is a default, not asked for: when it cannot handle the task (LM-cut and
   // conditional effects) hmax, also admissible, replaces it (SolveResult::configuration_note).
   bool implied_heuristic = false;
-  // The search is a default, not asked for: when lama-first cannot handle the task (its
-  // landmarks and conditional effects or derived predicates) lazy greedy best-first search
-  // with FF and preferred operators replaces it (SolveResult::configuration_note).
+  // The search is a default, not asked for: on a task with conditional effects or derived
+  // predicates lazy greedy best-first search with FF and preferred operators replaces
+  // lama-first, being faster there (SolveResult::configuration_note).
   bool implied_search = false;
 };
 

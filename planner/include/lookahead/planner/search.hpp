@@ -129,8 +129,8 @@ struct SearchResult {
 
 SearchResult search(const GroundTask& task, const SearchOptions& options);
 
-// Why the options cannot search the task (LM-cut and LAMA's landmarks know no conditional
-// effects), or empty when they can; search() throws std::invalid_argument with the reason.
+// Why the options cannot search the task (LM-cut knows no conditional effects or derived
+// predicates), or empty when they can; search() throws std::invalid_argument with the reason.
 std::string unsupported_configuration(const GroundTask& task, const SearchOptions& options);
 
 // Names for options and statuses, as used on the command line ("astar", "lmcut", ...).
