@@ -22,7 +22,7 @@ std::string NumberedPlanFiles::write(const std::vector<planner::OperatorId>& pla
   planner::Plan rendered;
   rendered.cost = cost;
   rendered.unit_cost = !task_->has_action_costs;
-  for (const planner::OperatorId id : plan) rendered.steps.push_back(planner::plan_step(*task_, id));
+  rendered.steps = planner::plan_steps(*task_, plan);
   const std::string path = base_ + "." + std::to_string(written_ + 1);
   try {
     support::write_output_file(path, planner::to_ipc_plan(rendered));

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "command_line.hpp"
@@ -181,14 +182,19 @@ class Reporter {
     };
     observer_.on_phase_end = [this](planner::SolvePhase phase, const planner::SolveResult& so_far) {
       if (phase == planner::SolvePhase::Search) searching_ = false;
-      if (phase == planner::SolvePhase::Ground && numbered_ != nullptr) numbered_->set_task(so_far.task);
+      if (phase == planner::SolvePhase::Ground) {
+        task_ = so_far.task;
+        if (numbered_ != nullptr) numbered_->set_task(so_far.task);
+      }
       statistics_.update(so_far);
       if (!quiet_) print(phase, so_far);
     };
     if (!quiet_) report_search_progress();
-    search_.on_plan_found = [this](const std::vector<planner::OperatorId>& plan, planner::Cost cost) {
-      if (!quiet_) std::cerr << "plan found: " << plan.size() << " steps, cost " << cost << '\n';
-      statistics_.plan_found(plan.size(), cost,
+    search_.on_plan_found = [this](const std::vector<planner::OperatorId>& plan,
+                                   planner::Cost cost) {
+      const std::size_t steps = task_ ? planner::plan_steps(*task_, plan).size() : plan.size();
+      if (!quiet_) std::cerr << "plan found: " << steps << " steps, cost " << cost << '\n';
+      statistics_.plan_found(steps, cost,
                              numbered_ != nullptr ? numbered_->write(plan, cost) : std::string());
     };
   }
@@ -232,6 +238,7 @@ class Reporter {
   bool quiet_;
   RunStatistics& statistics_;
   NumberedPlanFiles* numbered_;
+  std::shared_ptr<const planner::GroundTask> task_;  // once grounded: what plans' ids name
   planner::SolveObserver observer_;
   planner::SearchObserver search_;
   std::atomic<bool> searching_{false};

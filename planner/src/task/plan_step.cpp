@@ -14,6 +14,14 @@ PlanStep plan_step(const GroundTask& task, OperatorId id) {
   return step;
 }
 
+std::vector<PlanStep> plan_steps(const GroundTask& task, const std::vector<OperatorId>& plan) {
+  std::vector<PlanStep> steps;
+  steps.reserve(plan.size());
+  for (OperatorId id : plan)
+    if (!task.operators.at(id).reaches_goal) steps.push_back(plan_step(task, id));
+  return steps;
+}
+
 NamedAtom named_atom(const GroundTask& task, FactId fact) {
   const GroundAtom& atom = task.fact_atoms.at(fact);
   NamedAtom named;

@@ -147,9 +147,7 @@ class Pipeline {
     // Operators that only reach a disjunctive goal are not steps of the plan.
     std::erase_if(result.plan_operators,
                   [&](OperatorId id) { return result.task->operators[id].reaches_goal; });
-    for (OperatorId id : result.plan_operators) {
-      result.plan.steps.push_back(plan_step(*result.task, id));
-    }
+    result.plan.steps = plan_steps(*result.task, result.plan_operators);
     end(SolvePhase::Render);
   }
 

@@ -546,6 +546,28 @@ TEST_F(Cli, AnytimeAliasWritesNumberedPlanFilesOfFallingCost) {
       << unknown.err;
 }
 
+// A disjunctive goal is reached by a goal operator that is no step of a plan: the numbered
+// plans of an anytime run leave it out too, and count their steps without it.
+TEST_F(Cli, AnytimePlansOfADisjunctiveGoalHaveOnlyRealSteps) {
+  const std::string domain = pddl("adl/keys-doors/domain.pddl");
+  const std::string problem = pddl("adl/keys-doors/p02.pddl");
+  const Outcome run = planner("solve " + domain + " " + problem +
+                              " --alias lama --time-limit 5 --stats-json stats.json");
+  ASSERT_EQ(run.code, 0) << run.err;
+  const nlohmann::json plans = stats()["plans"];
+  ASSERT_GE(plans.size(), 1u) << plans.dump();
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const std::string name = "sas_plan." + std::to_string(i + 1);
+    EXPECT_EQ(planner("validate " + domain + " " + problem + " " + name).code, 0) << name;
+    const std::string text = read(dir_ / name);
+    EXPECT_EQ(text.find("__goal"), std::string::npos) << text;
+    long steps = text.rfind('(', 0) == 0 ? 1 : 0;  // lines that begin with "("
+    for (std::size_t at = text.find("\n("); at != std::string::npos; at = text.find("\n(", at + 1))
+      ++steps;
+    EXPECT_EQ(plans[i]["length"].get<long>(), steps) << plans.dump();
+  }
+}
+
 TEST_F(Cli, ALoneProblemFindsItsDomainByFastDownwardsRules) {
   const std::string domain_text = read(kRoot / "pddl/boxes-doors/domain.pddl");
   const std::string problem_text = read(kRoot / "pddl/boxes-doors/simple.pddl");

@@ -23,6 +23,10 @@ struct PlanStep {
 // the operator's name alone).
 PlanStep plan_step(const GroundTask& task, OperatorId id);
 
+// The steps of a plan of operator ids: operators that only reach a disjunctive goal
+// (GroundOperator::reaches_goal) are no steps.
+std::vector<PlanStep> plan_steps(const GroundTask& task, const std::vector<OperatorId>& plan);
+
 // The names of fact `fact`'s predicate and objects, from the task's symbols (requires them).
 struct NamedAtom {
   std::string predicate;
