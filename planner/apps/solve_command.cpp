@@ -40,7 +40,7 @@ po::options_description solve_options() {
   options.add_options()
       ("search", po::value<std::string>(), search_help.c_str())
       ("heuristic", po::value<std::string>(), heuristic_help.c_str())
-      ("weight", po::value<std::string>()->default_value("2"), "weight of weighted A* (1 to 1e6)")
+      ("weight", po::value<std::string>()->default_value("2"), "weight of wastar and lama-wastar (1 to 1e6)")
       ("preferred", "use preferred operators (FF's helpful actions); on by default for the default search")
       ("exploration", po::value<std::string>(), "lazy-gbf and lama-first: type (default; also alternate with a type-based (h, g) open list) | none (the aliases have none)")
       ("seed", po::value<std::string>()->default_value("1"), "seed of the random choices of type-based exploration (0 to 2^32-1)")
