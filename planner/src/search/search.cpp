@@ -148,11 +148,8 @@ void record_plan(SearchResult& result, const SearchOptions& options) {
     options.observer->on_plan_found(result.plan, result.cost);
 }
 
-// Restarting weighted A*, weights 5, 3, 2, 1, each bounded by the best cost so far: LAMA's
-// after lama-first (its landmark count with reasonable orderings, as LAMA's), else eager
-// with FF. A plan moves on to the next weight (weight 1
-// repeats); an exhausted bounded space does too (with weight 1 that proves the best plan
-// optimal, and the search ends); a limit ends it.
+// The restarts' search: LAMA's lazy weighted A* after lama-first (its landmark count with
+// reasonable orderings, as LAMA's), else eager weighted A* with FF.
 SearchOptions restart_options(const SearchOptions& options, double weight) {
   SearchOptions o = options;
   o.anytime = false;
@@ -168,6 +165,9 @@ SearchOptions restart_options(const SearchOptions& options, double weight) {
   return o;
 }
 
+// Restarting weighted A*, weights 5, 3, 2, 1, each bounded by the best cost so far. A plan
+// moves on to the next weight (weight 1 repeats); an exhausted bounded space does too (with
+// weight 1 that proves the best plan optimal, and the search ends); a limit ends it.
 void improve(const GroundTask& task, const SearchOptions& options, SearchResult& result,
              std::chrono::steady_clock::time_point start) {
   for (const double weight : {5.0, 3.0, 2.0, 1.0}) {
