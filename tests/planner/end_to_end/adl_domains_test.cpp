@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
 #include "adl_problems.hpp"
@@ -89,22 +88,7 @@ TEST(AdlDomains, LmCutIsRefusedAsUnsupported) {
 
 // LAMA's landmarks come from the STRIPS view of the conditional effects.
 TEST(AdlDomains, LamaNamedSolvesEveryProblemWithLandmarks) {
-  for (const Problem& p : kAdlProblems) {
-    SCOPED_TRACE(p.domain + " " + p.problem);
-    for (const char* alias : {"lama-first", "lama"}) {
-      SolveOptions options;
-      options.search = *named_configuration(alias);
-      options.search.time_limit = std::chrono::seconds(10);
-      const PlanningProblem problem = load(p);
-      const SolveResult result = solve(problem, options);
-      ASSERT_EQ(result.status, SearchStatus::Solved) << alias;
-      const ValidationResult valid = validate(problem, result.plan.steps);
-      EXPECT_TRUE(valid.valid) << alias << ": " << valid.message;
-      EXPECT_GT(result.search_statistics.landmarks, 0u) << alias;
-      EXPECT_TRUE(result.configuration_note.empty()) << result.configuration_note;
-      EXPECT_GE(result.plan.steps.size(), p.optimal_length) << alias;
-    }
-  }
+  for (const Problem& p : kAdlProblems) expect_lama_solves(p);
 }
 
 TEST(AdlDomains, AnImpliedLmCutBecomesHmax) {

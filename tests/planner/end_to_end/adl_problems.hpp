@@ -2,6 +2,9 @@
 // those domains load and solve them.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <chrono>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -28,6 +31,24 @@ inline SolveResult solve_with(const PlanningProblem& problem, SearchAlgorithm al
   options.search.heuristic = heuristic;
   options.search.preferred_operators = preferred;
   return solve(problem, options);
+}
+
+// LAMA's named configurations solve `p` with landmarks, unreplaced, and the plans are valid.
+inline void expect_lama_solves(const Problem& p) {
+  SCOPED_TRACE(p.domain + " " + p.problem);
+  const PlanningProblem problem = load(p);
+  for (const char* alias : {"lama-first", "lama"}) {
+    SolveOptions options;
+    options.search = *named_configuration(alias);
+    options.search.time_limit = std::chrono::seconds(10);
+    const SolveResult result = solve(problem, options);
+    ASSERT_EQ(result.status, SearchStatus::Solved) << alias;
+    const ValidationResult valid = validate(problem, result.plan.steps);
+    EXPECT_TRUE(valid.valid) << alias << ": " << valid.message;
+    EXPECT_GT(result.search_statistics.landmarks, 0u) << alias;
+    EXPECT_TRUE(result.configuration_note.empty()) << result.configuration_note;
+    EXPECT_GE(result.plan.steps.size(), p.optimal_length) << alias;
+  }
 }
 
 }  // namespace lookahead::planner::adl_test

@@ -8,7 +8,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
 #include "adl_problems.hpp"
@@ -116,21 +115,7 @@ TEST(DerivedDomains, LmCutIsRefusedAtTheFirstAxiom) {
 
 // Derived facts are landmarks too, reached by axioms rather than operators.
 TEST(DerivedDomains, LamaNamedSolvesEveryProblem) {
-  for (const Problem& p : kDerivedProblems) {
-    SCOPED_TRACE(p.domain + " " + p.problem);
-    for (const char* alias : {"lama-first", "lama"}) {
-      SolveOptions options;
-      options.search = *named_configuration(alias);
-      options.search.time_limit = std::chrono::seconds(10);
-      const PlanningProblem problem = load(p);
-      const SolveResult result = solve(problem, options);
-      ASSERT_EQ(result.status, SearchStatus::Solved) << alias;
-      const ValidationResult valid = validate(problem, result.plan.steps);
-      EXPECT_TRUE(valid.valid) << alias << ": " << valid.message;
-      EXPECT_GT(result.search_statistics.landmarks, 0u) << alias;
-      EXPECT_GE(result.plan.steps.size(), p.optimal_length) << alias;
-    }
-  }
+  for (const Problem& p : kDerivedProblems) expect_lama_solves(p);
 }
 
 TEST(DerivedDomains, AnImpliedLmCutBecomesHmax) {
