@@ -47,10 +47,11 @@ from . import _lookahead
 
 SEARCHES = ("bfs", "astar", "gbf", "lazy-gbf", "wastar", "ehc", "lama-first", "lama-wastar")
 HEURISTICS = ("blind", "goalcount", "hmax", "hadd", "ff", "lmcut")
+ALIASES = ("lama-first", "lama")
 
 
 def solve(problem, *, search=None, heuristic=None, time_limit=None, memory_limit=None,
-          weight=2.0, preferred=True, exploration=True, seed=1):
+          weight=2.0, preferred=True, exploration=True, seed=1, alias=None):
     """Solves a Problem and returns a Result.
 
     search: one of SEARCHES; by default lama-first with type-based exploration (lazy greedy
@@ -60,11 +61,14 @@ def solve(problem, *, search=None, heuristic=None, time_limit=None, memory_limit
     grounding and search. memory_limit: MiB, or text
     ("512M", "2G"), on the search's own data. weight: w of wastar and lama-wastar.
     preferred: preferred operators in greedy searches and EHC. exploration, seed: type-based exploration in
-    lazy greedy search and lama-first, and its random seed.
+    lazy greedy search and lama-first, and its random seed. alias: one of ALIASES, Fast
+    Downward's configurations, in place of search, heuristic, weight, preferred, exploration
+    and seed (with search or heuristic, ValueError); "lama" improves its plan until
+    time_limit, and Result.plans lists every plan it found.
     """
     return _lookahead.solve(problem, search=search, heuristic=heuristic, time_limit=time_limit,
                             memory_limit=memory_limit, weight=weight, preferred=preferred,
-                            exploration=exploration, seed=seed)
+                            exploration=exploration, seed=seed, alias=alias)
 
 
 def solve_files(domain, problem, **options):

@@ -8,6 +8,8 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bindings.hpp"
 #include "problem.hpp"
@@ -28,6 +30,7 @@ struct Result {
   double time = 0.0;         // parse + ground + search, seconds
   double search_time = 0.0;  // the search alone
   std::size_t facts = 0, operators = 0;
+  std::vector<std::pair<planner::Cost, std::vector<std::string>>> plans;  // anytime: all found
   planner::Plan raw;
 };
 
@@ -49,10 +52,17 @@ std::string action_string(const planner::PlanStep& step) {
   return text + ")";
 }
 
+std::vector<std::string> action_strings(const planner::Plan& plan) {
+  std::vector<std::string> actions;
+  for (const auto& step : plan.steps) actions.push_back(action_string(step));
+  return actions;
+}
+
 Result to_result(const planner::SolveResult& solved) {
   Result result;
   result.status = status_name(solved.status);
-  for (const auto& step : solved.plan.steps) result.plan.push_back(action_string(step));
+  result.plan = action_strings(solved.plan);
+  for (const auto& plan : solved.plans) result.plans.emplace_back(plan.cost, action_strings(plan));
   result.cost = solved.plan.cost;
   result.unit_cost = solved.plan.unit_cost;
   result.expanded = solved.search_statistics.expanded;
@@ -115,19 +125,36 @@ planner::SearchAlgorithm search_of(const std::optional<std::string>& search,
   return planner::default_search_algorithm(heuristic.has_value());
 }
 
+// A named configuration, which no search or heuristic may accompany (as the CLI's --alias).
+planner::SearchOptions configuration_of(const std::string& alias,
+                                        const std::optional<std::string>& search,
+                                        const std::optional<std::string>& heuristic) {
+  if (search || heuristic)
+    throw py::value_error("alias chooses the search: no search or heuristic with it");
+  if (const auto named = planner::named_configuration(alias)) return *named;
+  std::string names;
+  for (const auto name : planner::configuration_names())
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  throw py::value_error("unknown alias '" + alias + "' (" + names + ")");
+}
+
 Result solve(const Problem& problem, const std::optional<std::string>& search,
              const std::optional<std::string>& heuristic, const py::object& time_limit,
              const py::object& memory_limit, double weight, bool preferred, bool exploration,
-             std::uint32_t seed) {
+             std::uint32_t seed, const std::optional<std::string>& alias) {
   planner::SolveOptions options;
-  options.search.algorithm = search_of(search, heuristic);
-  options.implied_search = !search && !heuristic;
-  options.search.heuristic = heuristic_of(heuristic, options.search.algorithm);
-  options.implied_heuristic = !heuristic.has_value();
-  options.search.weight = support::check_finite(weight, "weight", 1.0);
-  options.search.preferred_operators = preferred;
-  options.search.type_exploration = exploration;
-  options.search.random_seed = seed;
+  if (alias) {
+    options.search = configuration_of(*alias, search, heuristic);
+  } else {
+    options.search.algorithm = search_of(search, heuristic);
+    options.implied_search = !search && !heuristic;
+    options.search.heuristic = heuristic_of(heuristic, options.search.algorithm);
+    options.implied_heuristic = !heuristic.has_value();
+    options.search.weight = support::check_finite(weight, "weight", 1.0);
+    options.search.preferred_operators = preferred;
+    options.search.type_exploration = exploration;
+    options.search.random_seed = seed;
+  }
   if (!time_limit.is_none()) options.search.time_limit = std::chrono::duration<double>(seconds_of(time_limit));
   if (!memory_limit.is_none()) options.search.memory_limit_mb = megabytes_of(memory_limit);
   const planner::SolveResult solved = translate_errors(InputErrorKind::Unsupported, problem.sources, [&] {
@@ -151,9 +178,13 @@ void bind_result(py::module_& module) {
       .def_readonly("search_time", &Result::search_time)
       .def_readonly("facts", &Result::facts)
       .def_readonly("operators", &Result::operators)
+      .def_readonly("plans", &Result::plans,
+                    "an anytime search (alias 'lama'): every plan found as (cost, actions), "
+                    "each cheaper than the one before; empty otherwise")
       .def_property_readonly("solved", [](const Result& r) { return r.status == "solved"; })
-      .def("ipc_plan", [](const Result& r) { return planner::to_ipc_plan(r.raw); },
-           "the plan file text: one action a line, then '; cost = N (unit cost)'")
+      .def(
+          "ipc_plan", [](const Result& r) { return planner::to_ipc_plan(r.raw); },
+          "the plan file text: one action a line, then '; cost = N (unit cost)'")
       .def("__repr__", [](const Result& r) {
         return "<lookahead.Result " + r.status + ", " + std::to_string(r.plan.size()) +
                " steps, cost " + std::to_string(r.cost) + ">";
@@ -168,6 +199,7 @@ void bind_solve(py::module_& module) {
              py::arg("heuristic") = py::none(), py::arg("time_limit") = py::none(),
              py::arg("memory_limit") = py::none(), py::arg("weight") = 2.0,
              py::arg("preferred") = true, py::arg("exploration") = true, py::arg("seed") = 1,
+             py::arg("alias") = py::none(),
              "Grounds and searches `problem`; see lookahead.solve for the options.");
 }
 

@@ -61,6 +61,26 @@ class SolveFiles(unittest.TestCase):
             self.assertTrue(lookahead.validate(adl, solved.plan))
         self.assertEqual((result.expanded, result.plan), (lazy.expanded, lazy.plan))
 
+    def test_the_lama_alias_improves_its_plan_and_lists_every_plan(self):
+        problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))
+        result = lookahead.solve(problem, alias="lama", time_limit=20)
+        self.assertEqual(result.status, "solved")
+        self.assertGreaterEqual(len(result.plans), 1)
+        costs = [cost for cost, _ in result.plans]
+        self.assertEqual(costs, sorted(set(costs), reverse=True))  # strictly falling
+        for cost, actions in result.plans:
+            self.assertTrue(lookahead.validate(problem, actions))
+            self.assertEqual(lookahead.validate(problem, actions).cost, cost)
+        self.assertEqual(result.plans[-1], (result.cost, result.plan))
+        first = lookahead.solve(problem, alias="lama-first")
+        self.assertEqual(first.plans, [])
+        self.assertEqual(first.plan, lookahead.solve(problem, search="lama-first",
+                                                     exploration=False).plan)
+        with self.assertRaises(ValueError):
+            lookahead.solve(problem, alias="lama", search="astar")
+        with self.assertRaisesRegex(ValueError, "lama-first, lama"):
+            lookahead.solve(problem, alias="lama-2011")
+
     def test_the_heuristic_changes_the_search(self):
         problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))
         blind = lookahead.solve(problem, search="astar", heuristic="blind")

@@ -132,12 +132,14 @@ class Pipeline {
     SearchOptions search_options = search_;
     if (search_options.time_limit) search_options.time_limit = remaining();
     start(SolvePhase::Search);
+    std::vector<FoundPlan> improving;  // an anytime search's plans
     try {
       SearchResult found = planner::search(*result.task, search_options);
       result.status = found.status;
       result.search_statistics = found.statistics;
       result.plan.cost = found.cost;
       result.plan_operators = std::move(found.plan);
+      improving = std::move(found.plans);
     } catch (const std::bad_alloc&) {
       result.status = SearchStatus::OutOfMemory;
     }
@@ -148,6 +150,12 @@ class Pipeline {
     std::erase_if(result.plan_operators,
                   [&](OperatorId id) { return result.task->operators[id].reaches_goal; });
     result.plan.steps = plan_steps(*result.task, result.plan_operators);
+    for (const FoundPlan& found_plan : improving) {
+      Plan& plan = result.plans.emplace_back();
+      plan.steps = plan_steps(*result.task, found_plan.plan);
+      plan.cost = found_plan.cost;
+      plan.unit_cost = result.plan.unit_cost;
+    }
     end(SolvePhase::Render);
   }
 

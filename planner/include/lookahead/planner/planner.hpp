@@ -156,6 +156,7 @@ struct SolveResult {
   bool unsolvable_by_grounding = false;  // the goal is unreachable in the relaxation: no search
   Plan plan;
   std::vector<OperatorId> plan_operators;  // the plan as ids into task->operators
+  std::vector<Plan> plans;  // an anytime search: every plan found, strictly improving
   std::shared_ptr<const GroundTask> task;  // null: not grounded, or the goal unreachable
   SearchStatistics search_statistics;
   GroundingStatistics grounding_statistics;
