@@ -8,6 +8,8 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -92,10 +94,17 @@ std::size_t megabytes_of(const py::handle& value) {
   return static_cast<std::size_t>(support::check_finite(value.cast<double>(), "memory_limit", 1.0));
 }
 
-template <class Info>
-std::string names_of(std::span<const Info> table) {
+// "a, b, c" from a table of names or of entries with a name.
+template <class Entry>
+std::string names_of(std::span<const Entry> table) {
   std::string names;
-  for (const Info& info : table) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  for (const Entry& entry : table) {
+    if constexpr (std::is_convertible_v<Entry, std::string_view>) {
+      names += (names.empty() ? "" : ", ") + std::string(entry);
+    } else {
+      names += (names.empty() ? "" : ", ") + std::string(entry.name);
+    }
+  }
   return names;
 }
 
@@ -132,10 +141,8 @@ planner::SearchOptions configuration_of(const std::string& alias,
   if (search || heuristic)
     throw py::value_error("alias chooses the search: no search or heuristic with it");
   if (const auto named = planner::named_configuration(alias)) return *named;
-  std::string names;
-  for (const auto name : planner::configuration_names())
-    names += (names.empty() ? "" : ", ") + std::string(name);
-  throw py::value_error("unknown alias '" + alias + "' (" + names + ")");
+  throw py::value_error("unknown alias '" + alias + "' (" +
+                        names_of(planner::configuration_names()) + ")");
 }
 
 Result solve(const Problem& problem, const std::optional<std::string>& search,

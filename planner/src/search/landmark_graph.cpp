@@ -41,19 +41,18 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings,
 }
 
 void LandmarkGraph::map_to_task_operators() {
-  const auto map = [this](std::vector<OperatorId>& ops, bool& derived) {
-    for (OperatorId& o : ops) {
-      derived = derived || origin_[o] == kNoOrigin;
-      o = origin_[o];
-    }
+  // Maps `ops` in place; true when one of them was an axiom (which has no task operator).
+  const auto map = [this](std::vector<OperatorId>& ops) {
+    for (OperatorId& o : ops) o = origin_[o];
     std::sort(ops.begin(), ops.end());
     ops.erase(std::unique(ops.begin(), ops.end()), ops.end());
-    if (!ops.empty() && ops.back() == kNoOrigin) ops.pop_back();
+    const bool axiom = !ops.empty() && ops.back() == kNoOrigin;
+    if (axiom) ops.pop_back();
+    return axiom;
   };
   for (Landmark& lm : landmarks_) {
-    map(lm.achievers, lm.derived);
-    bool derived_first = false;
-    map(lm.first_achievers, derived_first);
+    lm.derived = map(lm.achievers);
+    map(lm.first_achievers);
   }
 }
 
