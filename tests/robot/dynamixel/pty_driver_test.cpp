@@ -269,6 +269,10 @@ TEST(DynamixelPtyArm, OverheatingIsFatalAndSwitchesTorqueOff) {
   dxl::ArmConfig config = thesis_config();
   config.simulation.heating_per_second =
       400;  // degrees per second at full load: seconds, not minutes
+  // The shutdown cuts the load the moment the limit is crossed, so the fingers end barely
+  // above it; with the default cooling they drop back below within milliseconds, and a poll
+  // could miss the alarm. Here they keep their heat for the test's few seconds.
+  config.simulation.cooling_time_constant = 1e6;
   config.simulation.objects = {{"finger_left", 10 * kDeg}, {"finger_right", 10 * kDeg}};
   dxl::PtySimulator sim{dxl::SimulatorConfig::from_arm(config)};
   dxl::Arm arm{config, std::make_unique<dxl::SerialPort>(sim.slave_path(), config.baud)};
