@@ -71,7 +71,8 @@ family_options=""
 case " $parts " in
   *" family "*)
     "$suite" run --suite "$work/family.suite" --out "$work/family" --planner "$planner" --jobs "$jobs"
-    "$suite" report "$work/family" --title "Thesis Fig. 5.5: the n-box family" >/dev/null
+    # The x axis is n, the number of boxes, which each problem name carries (p08: 8).
+    "$suite" report "$work/family" --title "Thesis Fig. 5.5: the n-box family" --size name >/dev/null
     ;;
   *)
     # The committed Fig. 5.5 results stand in for a run.
