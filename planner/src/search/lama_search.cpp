@@ -42,7 +42,8 @@ LandmarkGraph timed_graph(SearchContext& ctx) {
   LandmarkGraph graph(ctx.task, ctx.options.reasonable_orderings, ctx.options.landmarks);
   ctx.stats.landmark_seconds = support::seconds_since(start);
   ctx.stats.landmarks = graph.size();
-  ctx.stats.landmark_orderings = graph.num_orderings() + graph.num_reasonable_orderings();
+  ctx.stats.landmark_orderings =
+      graph.num_orderings() + graph.num_natural_orderings() + graph.num_reasonable_orderings();
   return graph;
 }
 

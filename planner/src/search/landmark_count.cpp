@@ -45,6 +45,8 @@ bool LandmarkCount::parents_accepted(const std::uint64_t* accepted, std::uint32_
     if (!is_accepted(accepted, p)) return false;
   for (std::uint32_t p : l.reasonable_parents)
     if (!is_accepted(accepted, p)) return false;
+  for (std::uint32_t p : l.natural_parents)
+    if (!is_accepted(accepted, p)) return false;
   return true;
 }
 

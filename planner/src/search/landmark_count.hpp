@@ -2,18 +2,16 @@
 // The landmark-count heuristic (LAMA, Richter and Westphal 2010), path-dependent: each state
 // carries the set of *accepted* landmarks of the path that reached it. A landmark is
 // accepted in a state when it was accepted in the parent, or it is true in the state and all
-// its parents (greedy-necessary and reasonable) were accepted in the parent: one reached too
-// early still counts. An accepted landmark is
-// *required again* when it is false in the state and it is a goal or ordered greedy-
-// necessarily before a landmark that is not accepted. h = number of landmarks not accepted
-// plus number required again; a dead end when one of them is false and no operator or axiom
-// can make it true. With weights by
-// cost (LAMA's later iterations, Fast Downward's landmark sum) each needed landmark counts
-// its cheapest achiever's cost plus an offset instead of 1: a first achiever's while it is
-// not accepted, any achiever's when it is required again. Preferred
-// operators: the applicable operators that achieve a landmark that is not accepted but has
-// all parents accepted, or one that is required again. Only greedy-necessary orderings make a
-// landmark required again.
+// its parents (greedy-necessary, natural and reasonable) were accepted in the parent: one reached
+// too early still counts. An accepted landmark is *required again* when it is false in the state
+// and it is a goal or ordered greedy- necessarily before a landmark that is not accepted. h =
+// number of landmarks not accepted plus number required again; a dead end when one of them is false
+// and no operator or axiom can make it true. With weights by cost (LAMA's later iterations, Fast
+// Downward's landmark sum) each needed landmark counts its cheapest achiever's cost plus an offset
+// instead of 1: a first achiever's while it is not accepted, any achiever's when it is required
+// again. Preferred operators: the applicable operators that achieve a landmark that is not accepted
+// but has all parents accepted, or one that is required again. Only greedy-necessary orderings make
+// a landmark required again.
 
 #include <cstdint>
 #include <vector>

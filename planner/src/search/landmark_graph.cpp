@@ -32,6 +32,7 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task, bool reasonable_orderings,
     add_h1_landmarks();
   } else {
     explore_all();  // what back-chaining's explorations start from
+    if (!view_) dominators_.emplace(task_, fired_);
     std::vector<std::uint32_t> queue;
     for (FactId f : task.goal) landmarks_[add({f}, queue)].goal = true;
     for (std::size_t next = 0; next < queue.size(); ++next) back_chain(queue[next], queue);
@@ -68,6 +69,12 @@ std::size_t LandmarkGraph::num_reasonable_orderings() const {
   return n;
 }
 
+std::size_t LandmarkGraph::num_natural_orderings() const {
+  std::size_t n = 0;
+  for (const Landmark& lm : landmarks_) n += lm.natural_parents.size();
+  return n;
+}
+
 std::int64_t LandmarkGraph::simple_landmark(FactId f) const { return simple_of_[f]; }
 
 // The landmark with exactly these facts, created (and queued for back-chaining) when new.
@@ -99,6 +106,13 @@ void LandmarkGraph::order(std::uint32_t before, std::uint32_t after) {
   if (std::find(parents.begin(), parents.end(), before) != parents.end()) return;
   parents.push_back(before);
   landmarks_[before].children.push_back(after);
+}
+
+void LandmarkGraph::order_naturally(std::uint32_t before, std::uint32_t after) {
+  auto& parents = landmarks_[after].natural_parents;
+  if (before == after || std::find(parents.begin(), parents.end(), before) != parents.end()) return;
+  parents.push_back(before);
+  landmarks_[before].natural_children.push_back(after);
 }
 
 void LandmarkGraph::index_preconditions() {
@@ -266,6 +280,9 @@ void LandmarkGraph::back_chain(std::uint32_t id, std::vector<std::uint32_t>& que
   }
   landmarks_[id].first_achievers = first;
   if (first.empty()) return;  // unreachable: the heuristic reports a dead end
+  if (dominators_ && !landmarks_[id].disjunctive())
+    for (FactId f : dominators_->on_every_path_to(landmarks_[id].facts[0]))
+      order_naturally(add({f}, queue), id);
   // Preconditions shared by every first achiever: simple landmarks.
   std::map<FactId, std::size_t> count;
   // Per mutex group, the preconditions of the first achievers in it, and how many achievers
@@ -470,7 +487,8 @@ bool LandmarkGraph::reaches(std::uint32_t from, std::uint32_t to) const {
     const std::uint32_t x = stack.back();
     stack.pop_back();
     if (x == to) return true;
-    for (const auto* next : {&landmarks_[x].children, &landmarks_[x].reasonable_children}) {
+    for (const auto* next : {&landmarks_[x].children, &landmarks_[x].reasonable_children,
+                             &landmarks_[x].natural_children}) {
       for (std::uint32_t y : *next) {
         if (seen[y]) continue;
         seen[y] = 1;

@@ -12,9 +12,12 @@
 // - when every first achiever has a precondition in one mutex group, the set of those
 //   preconditions is a disjunctive landmark (at most kMaxDisjunction facts; FD groups by
 //   predicate, the mutex groups of the task play that role here), ordered before L too.
-// Landmarks true in the initial state are not back-chained. On a task with conditional
-// effects or axioms the graph is built on its STRIPS view (conditional_relaxation.hpp: each
-// conditional effect an operator with the effect's conditions as extra preconditions, each
+// Landmarks true in the initial state are not back-chained. A simple landmark's fact also
+// has as landmarks the facts of its mutex group on every path to it from the group's initial
+// value in the group's domain transition graph (transition_dominators.hpp), ordered
+// naturally before it: true at some point before it, not necessarily just before. On a task with
+// conditional effects or axioms the graph is built on its STRIPS view (conditional_relaxation.hpp:
+// each conditional effect an operator with the effect's conditions as extra preconditions, each
 // axiom a free operator), and the achievers are then the task operators they come from.
 //
 // Reasonable orderings (Hoffmann, Porteous and Sebastia 2004, approximated as Fast Downward
@@ -32,6 +35,7 @@
 
 #include "lookahead/planner/ground_task.hpp"
 #include "lookahead/planner/search.hpp"
+#include "transition_dominators.hpp"
 
 namespace lookahead::planner::detail {
 
@@ -46,6 +50,8 @@ struct Landmark {
   std::vector<std::uint32_t> children;      // landmarks this one is ordered before
   std::vector<std::uint32_t> reasonable_parents;   // landmarks reasonably ordered before
   std::vector<std::uint32_t> reasonable_children;  // landmarks this one is reasonably before
+  std::vector<std::uint32_t> natural_parents;      // reached before on every path (DTG)
+  std::vector<std::uint32_t> natural_children;
   bool disjunctive() const { return facts.size() > 1; }
 };
 
@@ -62,12 +68,14 @@ class LandmarkGraph {
   std::size_t size() const { return landmarks_.size(); }
   std::size_t num_orderings() const;  // greedy-necessary
   std::size_t num_reasonable_orderings() const;
+  std::size_t num_natural_orderings() const;
   // The simple landmark of fact f, or -1.
   std::int64_t simple_landmark(FactId f) const;
 
  private:
   std::uint32_t add(std::vector<FactId> facts, std::vector<std::uint32_t>& queue);
   void order(std::uint32_t before, std::uint32_t after);
+  void order_naturally(std::uint32_t before, std::uint32_t after);
   void index_preconditions();
   void explore_all();
   bool mark_downstream(const Landmark& lm, std::size_t cap);
@@ -99,6 +107,7 @@ class LandmarkGraph {
   std::optional<GroundTask> view_;  // the STRIPS view, for conditional effects and axioms
   const GroundTask& task_;          // the view if there is one, else the task
   std::vector<Landmark> landmarks_;
+  std::optional<TransitionDominators> dominators_;   // RHW on a STRIPS task
   mutable std::vector<SharedEffects> shared_;        // filled on first use
   std::vector<std::int64_t> simple_of_;              // fact -> landmark id or -1
   std::vector<std::vector<OperatorId>> adders_;      // fact -> operators adding it

@@ -92,6 +92,60 @@ TEST(Landmarks, MutexGroupGivesADisjunctiveLandmark) {
   EXPECT_EQ(find(LandmarkGraph(plain), plain, {"at-x", "at-y"}), -1);
 }
 
+// The robot goes from a through m to one of five rooms, each with a door to c. c's achievers
+// share no precondition and their five rooms are too many for a disjunctive landmark, so
+// back-chaining alone stops at c; at-m lies on every path to at-c in the group's domain
+// transition graph. With `bypass` a door from a into room 1 goes round m.
+GroundTask rooms_task(bool bypass) {
+  TaskBuilder b;
+  std::vector<std::string> group{"at-a", "at-m", "at-c"};
+  b.op("a-m", {"at-a"}, {"at-m"}, {"at-a"});
+  for (int i = 1; i <= 5; ++i) {
+    const std::string room = "at-x" + std::to_string(i);
+    b.op("m-x" + std::to_string(i), {"at-m"}, {room}, {"at-m"});
+    b.op("x" + std::to_string(i) + "-c", {room}, {"at-c"}, {room});
+    group.push_back(room);
+  }
+  if (bypass) b.op("a-x1", {"at-a"}, {"at-x1"}, {"at-a"});
+  return b.mutex(group).init({"at-a"}).goal({"at-c"}).build();
+}
+
+TEST(Landmarks, AValueOnEveryTransitionPathIsALandmarkOrderedNaturally) {
+  const GroundTask t = rooms_task(false);
+  const LandmarkGraph g(t);
+  const auto m = find(g, t, {"at-m"}), c = find(g, t, {"at-c"});
+  ASSERT_GE(m, 0);
+  ASSERT_GE(c, 0);
+  EXPECT_EQ(g.size(), 3u);  // at-c, at-m and at-a (true initially, before at-m's achiever)
+  const auto& natural = g.landmarks()[static_cast<std::size_t>(c)].natural_parents;
+  EXPECT_EQ(natural, std::vector<std::uint32_t>{static_cast<std::uint32_t>(m)});
+  EXPECT_FALSE(ordered(g, m, c));  // not greedy-necessary: a room comes between
+  EXPECT_EQ(g.num_natural_orderings(), 1u);
+
+  const GroundTask round = rooms_task(true);
+  const LandmarkGraph h(round);
+  EXPECT_EQ(find(h, round, {"at-m"}), -1);
+  EXPECT_EQ(h.num_natural_orderings(), 0u);
+}
+
+TEST(Landmarks, ANaturalParentNotAcceptedKeepsItsChildFromBeingAccepted) {
+  const GroundTask t = rooms_task(false);
+  const LandmarkGraph g(t);
+  const LandmarkCount count(t, g);
+  const auto c = static_cast<std::uint32_t>(find(g, t, {"at-c"}));
+  std::vector<std::uint64_t> acc(count.words()), next(count.words());
+  const FactState init = FactState::initial(t);
+  count.initial_accepted(init, acc.data());
+  EXPECT_EQ(count.value(acc.data(), init), 2);  // at-m, at-c
+  // A state with at-c whose parent never had at-m (as a shortcut the task lacks would give).
+  FactState at_c = init;
+  at_c.clear(t.initial_state[0]);
+  at_c.set(static_cast<FactId>(std::find(t.fact_names.begin(), t.fact_names.end(), "at-c") -
+                               t.fact_names.begin()));
+  count.child_accepted(acc.data(), at_c, next.data());
+  EXPECT_FALSE((next[c >> 6] >> (c & 63)) & 1u);
+}
+
 TEST(Landmarks, CountAlongAPathAcceptsAndRequiresAgain) {
   // Goal {a, c}; reaching b deletes a, so a becomes required again until "restore".
   const GroundTask t = TaskBuilder()
