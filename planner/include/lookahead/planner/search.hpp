@@ -45,8 +45,9 @@ enum class SearchAlgorithm {
 enum class HeuristicKind { Blind, GoalCount, HMax, HAdd, FF, LmCut };
 
 // Where lama-first's landmarks come from: RHW back-chaining (Richter, Helmert and Westphal
-// 2008: fact and disjunctive landmarks), or h^m with m = 1 (Keyder, Richter and Helmert 2010;
-// every fact landmark of the delete relaxation, Zhu and Givan's label propagation).
+// 2008: fact and disjunctive landmarks, and those of the domain transition graphs), or h^m with m =
+// 1 (Keyder, Richter and Helmert 2010; every fact landmark of the delete relaxation, Zhu and
+// Givan's label propagation).
 enum class LandmarkGenerator { Rhw, Hm1 };
 
 enum class SearchStatus {
@@ -66,7 +67,7 @@ struct SearchStatistics {
   Cost initial_h = 0;
   double search_seconds = 0.0;
   std::size_t state_bytes = 0;  // bytes per stored packed state
-  // lama-first: the landmark graph (landmarks, orderings of both kinds, build time).
+  // lama-first: the landmark graph (landmarks, orderings of every kind, build time).
   std::uint64_t landmarks = 0;
   std::uint64_t landmark_orderings = 0;
   double landmark_seconds = 0.0;
