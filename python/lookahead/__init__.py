@@ -48,10 +48,11 @@ from . import _lookahead
 SEARCHES = ("bfs", "astar", "gbf", "lazy-gbf", "wastar", "ehc", "lama-first", "lama-wastar")
 HEURISTICS = ("blind", "goalcount", "hmax", "hadd", "ff", "lmcut")
 ALIASES = ("lama-first", "lama")
+LANDMARKS = ("rhw", "hm1")
 
 
 def solve(problem, *, search=None, heuristic=None, time_limit=None, memory_limit=None,
-          weight=2.0, preferred=True, exploration=True, seed=1, alias=None):
+          weight=2.0, preferred=True, exploration=True, seed=1, alias=None, landmarks=None):
     """Solves a Problem and returns a Result.
 
     search: one of SEARCHES; by default lama-first with type-based exploration (lazy greedy
@@ -63,12 +64,15 @@ def solve(problem, *, search=None, heuristic=None, time_limit=None, memory_limit
     preferred: preferred operators in greedy searches and EHC. exploration, seed: type-based exploration in
     lazy greedy search and lama-first, and its random seed. alias: one of ALIASES, Fast
     Downward's configurations, in place of search, heuristic, weight, preferred, exploration
-    and seed (with search or heuristic, ValueError); "lama" improves its plan until
-    time_limit, and Result.plans lists every plan it found.
+    and seed (with search, heuristic or landmarks, ValueError); "lama" improves its plan until
+    time_limit, and Result.plans lists every plan it found. landmarks: one of LANDMARKS, where
+    lama-first's landmarks come from, as `--landmarks`: "rhw" (the default: Richter, Helmert
+    and Westphal's, with disjunctive ones) or "hm1" (h^m with m = 1).
     """
     return _lookahead.solve(problem, search=search, heuristic=heuristic, time_limit=time_limit,
                             memory_limit=memory_limit, weight=weight, preferred=preferred,
-                            exploration=exploration, seed=seed, alias=alias)
+                            exploration=exploration, seed=seed, alias=alias,
+                            landmarks=landmarks)
 
 
 def solve_files(domain, problem, **options):

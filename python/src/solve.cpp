@@ -145,14 +145,23 @@ planner::SearchOptions configuration_of(const std::string& alias,
                         names_of(planner::configuration_names()) + ")");
 }
 
+planner::LandmarkGenerator landmarks_of(const std::string& name) {
+  if (name == "rhw") return planner::LandmarkGenerator::Rhw;
+  if (name == "hm1") return planner::LandmarkGenerator::Hm1;
+  throw py::value_error("unknown landmarks '" + name + "' (rhw, hm1)");
+}
+
 Result solve(const Problem& problem, const std::optional<std::string>& search,
              const std::optional<std::string>& heuristic, const py::object& time_limit,
              const py::object& memory_limit, double weight, bool preferred, bool exploration,
-             std::uint32_t seed, const std::optional<std::string>& alias) {
+             std::uint32_t seed, const std::optional<std::string>& alias,
+             const std::optional<std::string>& landmarks) {
   planner::SolveOptions options;
   if (alias) {
+    if (landmarks) throw py::value_error("alias chooses the search: no landmarks with it");
     options.search = configuration_of(*alias, search, heuristic);
   } else {
+    if (landmarks) options.search.landmarks = landmarks_of(*landmarks);
     options.search.algorithm = search_of(search, heuristic);
     options.implied_search = !search && !heuristic;
     options.search.heuristic = heuristic_of(heuristic, options.search.algorithm);
@@ -206,7 +215,7 @@ void bind_solve(py::module_& module) {
              py::arg("heuristic") = py::none(), py::arg("time_limit") = py::none(),
              py::arg("memory_limit") = py::none(), py::arg("weight") = 2.0,
              py::arg("preferred") = true, py::arg("exploration") = true, py::arg("seed") = 1,
-             py::arg("alias") = py::none(),
+             py::arg("alias") = py::none(), py::arg("landmarks") = py::none(),
              "Grounds and searches `problem`; see lookahead.solve for the options.");
 }
 

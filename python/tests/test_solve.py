@@ -5,7 +5,8 @@ import time
 import unittest
 
 import lookahead
-from paths import (BOXES_DOMAIN, BOXES_SIMPLE, ISLANDS_DOMAIN, PDDL, PIGEONS_DOMAIN)
+from paths import (BOXES_DOMAIN, BOXES_SIMPLE, ISLANDS_DOMAIN, PDDL, PIGEONS_DOMAIN,
+                   SOURCE_DIR)
 
 
 def pigeons(domain, count):
@@ -80,6 +81,21 @@ class SolveFiles(unittest.TestCase):
             lookahead.solve(problem, alias="lama", search="astar")
         with self.assertRaisesRegex(ValueError, "lama-first, lama"):
             lookahead.solve(problem, alias="lama-2011")
+
+    def test_the_landmarks_option_chooses_lama_firsts_landmarks(self):
+        depot = SOURCE_DIR / "benchmarks" / "ipc" / "depot"
+        problem = lookahead.load_problem(str(depot / "domain.pddl"), str(depot / "p03.pddl"))
+        rhw = lookahead.solve(problem, landmarks="rhw")
+        hm1 = lookahead.solve(problem, landmarks="hm1")
+        for result in (rhw, hm1):
+            self.assertEqual(result.status, "solved")
+            self.assertTrue(lookahead.validate(problem, result.plan))
+        self.assertEqual(rhw.expanded, lookahead.solve(problem).expanded)  # the default
+        self.assertNotEqual(rhw.expanded, hm1.expanded)  # h^1 has no disjunctive landmarks
+        with self.assertRaisesRegex(ValueError, "rhw, hm1"):
+            lookahead.solve(problem, landmarks="hm2")
+        with self.assertRaises(ValueError):
+            lookahead.solve(problem, alias="lama-first", landmarks="hm1")
 
     def test_the_heuristic_changes_the_search(self):
         problem = lookahead.load_problem(str(BOXES_DOMAIN), str(BOXES_SIMPLE))
