@@ -4,7 +4,7 @@
 // accepted in a state when it was accepted in the parent, or it is true in the state and all
 // its parents (greedy-necessary, natural and reasonable) were accepted in the parent: one reached
 // too early still counts. An accepted landmark is *required again* when it is false in the state
-// and it is a goal or ordered greedy- necessarily before a landmark that is not accepted. h =
+// and it is a goal or ordered greedy-necessarily before a landmark that is not accepted. h =
 // number of landmarks not accepted plus number required again; a dead end when one of them is false
 // and no operator or axiom can make it true. With weights by cost (LAMA's later iterations, Fast
 // Downward's landmark sum) each needed landmark counts its cheapest achiever's cost plus an offset

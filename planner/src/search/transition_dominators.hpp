@@ -7,10 +7,11 @@
 // transitions, so a value on every path from the initial value to a landmark's fact is a
 // landmark too, reached before it. The values on every path are the dominators of the fact
 // in the graph rooted at the initial value (Lengauer and Tarjan, through Boost Graph); a
-// group's tree is built when first asked about.
+// group's tree is built when first asked about a fact more than one transition away.
 
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "lookahead/planner/ground_task.hpp"
