@@ -10,7 +10,10 @@ namespace lookahead::planner::detail {
 
 namespace {
 
-using TransitionGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS>;
+// The edge list in a vector too: the default (a linked list) allocates per transition.
+using TransitionGraph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS, boost::no_property,
+                          boost::no_property, boost::no_property, boost::vecS>;
 
 }  // namespace
 
