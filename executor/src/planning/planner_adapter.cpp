@@ -51,8 +51,10 @@ std::vector<PlannedStep> predicted_steps(const planner::GroundTask& task,
   SymbolicState state = estimated;
   for (std::size_t k = 0; k < solved.plan_operators.size(); ++k) {
     const planner::GroundOperator& op = task.operators.at(solved.plan_operators[k]);
-    for (planner::FactId f : op.delete_effects) state.erase(atom_of(task, f));
-    for (planner::FactId f : op.add_effects) state.insert(atom_of(task, f));
+    for (planner::FactId f : op.delete_effects)
+      if (!task.is_negated_fact(f)) state.erase(atom_of(task, f));
+    for (planner::FactId f : op.add_effects)
+      if (!task.is_negated_fact(f)) state.insert(atom_of(task, f));
     steps.push_back(PlannedStep{solved.plan.steps.at(k), state});
   }
   return steps;

@@ -9,4 +9,8 @@ bool GroundTask::has_conditional_effects() const {
                      [](const GroundOperator& op) { return !op.conditional_effects.empty(); });
 }
 
+bool GroundTask::is_negated_fact(FactId f) const {
+  return std::binary_search(negated_facts.begin(), negated_facts.end(), f);
+}
+
 }  // namespace lookahead::planner

@@ -37,6 +37,7 @@
 #include "lookahead/planner/lifted_task.hpp"
 #include "lookahead/planner/planner.hpp"
 #include "lookahead/support/stopwatch.hpp"
+#include "negated_facts.hpp"
 
 namespace lookahead::planner {
 
@@ -874,6 +875,7 @@ GroundingResult Grounder::build() {
     return grounded;
   }
   attach_mutex_groups(result);
+  grounding::compile_negative_conditions(result);
   statistics.fluent_facts = result.num_facts();
   statistics.operators = result.operators.size();
   return grounded;

@@ -102,7 +102,7 @@ ast::Domain visit_domain() {
   return d;
 }
 
-TEST(Grounding, AlwaysTrueFactsDroppedNegativePreconditionsKept) {
+TEST(Grounding, AlwaysTrueFactsDroppedNegativePreconditionsBecomeComplements) {
   auto problem = robot_problem({"l1", "l2"}, {{"l1", "l2"}, {"l2", "l1"}}, "l1", "l1");
   problem.init.push_back(init_atom("visited", {"l1"}));
   problem.init.push_back(init_atom("at", {"r2", "l2"}));
@@ -119,18 +119,40 @@ TEST(Grounding, AlwaysTrueFactsDroppedNegativePreconditionsKept) {
   EXPECT_EQ(std::count(task.fact_names.begin(), task.fact_names.end(), "(visited l1)"), 0);
   const FactId visited_l2 = fact(task, "(visited l2)");
   const FactId r2_at_l2 = fact(task, "(at r2 l2)");
-  EXPECT_EQ(task.num_facts(), 5u);  // 4 at + (visited l2)
+  // Moves need (at r2 ?to) false: two complements.
+  EXPECT_EQ(task.num_facts(), 7u);  // 4 at + (visited l2) + (not (at r2 l1)), (not (at r2 l2))
+  const FactId not_r2_at_l2 = fact(task, "(not (at r2 l2))");
+  const FactId not_r2_at_l1 = fact(task, "(not (at r2 l1))");
+  EXPECT_EQ(task.negated_facts, (std::vector<FactId>{std::min(not_r2_at_l1, not_r2_at_l2),
+                                                     std::max(not_r2_at_l1, not_r2_at_l2)}));
+  EXPECT_TRUE(task.is_negated_fact(not_r2_at_l2));
+  EXPECT_FALSE(task.is_negated_fact(r2_at_l2));
+  // r2 stands at l2 initially: its complement is false there, true for l1.
+  EXPECT_FALSE(
+      std::binary_search(task.initial_state.begin(), task.initial_state.end(), not_r2_at_l2));
+  EXPECT_TRUE(
+      std::binary_search(task.initial_state.begin(), task.initial_state.end(), not_r2_at_l1));
   for (const auto& op : task.operators) {
     EXPECT_TRUE(sorted_unique(op.preconditions));
     EXPECT_TRUE(sorted_unique(op.add_effects));
+    EXPECT_TRUE(sorted_unique(op.delete_effects));
+    EXPECT_TRUE(op.negative_preconditions.empty());
     if (op.name == "move r l1 l2") {
-      EXPECT_EQ(op.negative_preconditions, (std::vector<FactId>{r2_at_l2}));
-      EXPECT_EQ(op.preconditions.size(), 1u);  // (at r l1); (visited l1) always true
+      // (at r l1) and (not (at r2 l2)); (visited l1) always true
+      EXPECT_EQ(op.preconditions.size(), 2u);
+      EXPECT_TRUE(
+          std::binary_search(op.preconditions.begin(), op.preconditions.end(), not_r2_at_l2));
     }
     if (op.name == "move r l2 l1") {
-      EXPECT_EQ(op.preconditions.size(), 2u);  // (at r l2) (visited l2)
+      EXPECT_EQ(op.preconditions.size(), 3u);  // (at r l2) (visited l2) (not (at r2 l1))
       // (visited l1) is always true, adding it is dropped.
       EXPECT_EQ(op.add_effects.size(), 1u);
+    }
+    if (op.name == "move r2 l1 l2") {
+      // Its effects on (at r2 ?) carry over to their complements, the other way round.
+      EXPECT_TRUE(std::binary_search(op.add_effects.begin(), op.add_effects.end(), not_r2_at_l1));
+      EXPECT_TRUE(
+          std::binary_search(op.delete_effects.begin(), op.delete_effects.end(), not_r2_at_l2));
     }
   }
   EXPECT_EQ(task.goal.size(), 2u);
@@ -151,7 +173,8 @@ TEST(Grounding, ParametersWithoutPositivePreconditionComeFromTheirType) {
   // teleport r l1 needs (at r l1) false, but nothing ever deletes it: dropped. move has no
   // adjacent atom to join with: never instantiated.
   EXPECT_EQ(operator_names(task), (std::vector<std::string>{"teleport r l2", "teleport r l3"}));
-  EXPECT_EQ(task.fact_names, (std::vector<std::string>{"(at r l2)", "(at r l3)"}));
+  EXPECT_EQ(task.fact_names, (std::vector<std::string>{"(at r l2)", "(at r l3)", "(not (at r l2))",
+                                                       "(not (at r l3))"}));
   EXPECT_TRUE(stats.goal_relaxed_reachable);
   // teleport adds without deleting: (at r ?) is no longer a mutex group.
   EXPECT_TRUE(task.mutex_groups.empty());

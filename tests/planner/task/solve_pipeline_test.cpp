@@ -132,5 +132,34 @@ TEST(SolvePipeline, TranslationErrorsKeepTheSourceTexts) {
   }
 }
 
+// Twelve lamps, on at first, that can be switched off and on again (a negative
+// precondition), and a goal of negative atoms alone. The heuristics see the goal through the
+// complement facts; without them FF is 0 everywhere and the search blind (3,684 expansions and a
+// plan of 58 steps before the complements).
+TEST(SolvePipeline, NegativeGoalsAndPreconditionsGuideTheHeuristics) {
+  std::string objects, init, goal;
+  for (int i = 0; i < 12; ++i) {
+    const std::string lamp = "l" + std::to_string(i);
+    objects += " " + lamp;
+    init += " (on " + lamp + ")";
+    goal += " (not (on " + lamp + "))";
+  }
+  const PlanningProblem problem = load_strings(
+      "(define (domain lamps) (:requirements :strips :negative-preconditions)\n"
+      "  (:predicates (on ?l))\n"
+      "  (:action off :parameters (?l) :precondition (on ?l) :effect (not (on ?l)))\n"
+      "  (:action on :parameters (?l) :precondition (not (on ?l)) :effect (on ?l)))",
+      "(define (problem p) (:domain lamps) (:objects" + objects + ") (:init" + init +
+          ") (:goal (and" + goal + ")))");
+  const SolveResult result = solve(problem);
+  ASSERT_EQ(result.status, SearchStatus::Solved);
+  EXPECT_EQ(result.plan.steps.size(), 12u);
+  EXPECT_GT(result.search_statistics.initial_h, 0);
+  EXPECT_LE(result.search_statistics.expanded, 40u);
+  ASSERT_TRUE(result.task);
+  EXPECT_EQ(result.task->negated_facts.size(), 12u);  // (on l) needed false by on and the goal
+  EXPECT_TRUE(result.task->negative_goal.empty());
+}
+
 }  // namespace
 }  // namespace lookahead::planner

@@ -99,10 +99,16 @@ struct GroundTask {
   // and the ground axioms, sorted by stratum. Both empty for a task without `:derived`.
   std::vector<FactId> derived_facts;
   std::vector<GroundAxiom> axioms;
+  // Complements of facts that operators or the goal need false (sorted): each true exactly
+  // when its fact is false, so negative conditions become positive ones that the relaxation
+  // heuristics see. Named "(not ATOM)"; fact_atoms holds the atom it negates. Empty for a task
+  // built by hand and for tasks with conditional effects or derived predicates.
+  std::vector<FactId> negated_facts;
 
   std::size_t num_facts() const { return fact_names.size(); }
   bool has_conditional_effects() const;  // some operator has conditional effects
   bool has_axioms() const { return !derived_facts.empty(); }
+  bool is_negated_fact(FactId f) const;  // one of negated_facts
 };
 
 }  // namespace lookahead::planner
