@@ -112,11 +112,9 @@ planner::SearchOptions search_options(const po::variables_map& vm) {
       support::parse_integer(vm["seed"].as<std::string>(), "--seed", 0, UINT32_MAX));
   if (vm.count("landmarks")) {
     const std::string landmarks = vm["landmarks"].as<std::string>();
-    if (landmarks != "rhw" && landmarks != "hm1") {
-      throw UsageError("unknown landmarks '" + landmarks + "' (rhw | hm1)");
-    }
-    search.landmarks =
-        landmarks == "hm1" ? planner::LandmarkGenerator::Hm1 : planner::LandmarkGenerator::Rhw;
+    const auto generator = planner::parse_landmark_generator(landmarks);
+    if (!generator) throw UsageError("unknown landmarks '" + landmarks + "' (rhw | hm1)");
+    search.landmarks = *generator;
   }
   return search;
 }

@@ -146,9 +146,9 @@ planner::SearchOptions configuration_of(const std::string& alias,
 }
 
 planner::LandmarkGenerator landmarks_of(const std::string& name) {
-  if (name == "rhw") return planner::LandmarkGenerator::Rhw;
-  if (name == "hm1") return planner::LandmarkGenerator::Hm1;
-  throw py::value_error("unknown landmarks '" + name + "' (rhw, hm1)");
+  if (const auto generator = planner::parse_landmark_generator(name)) return *generator;
+  throw py::value_error("unknown landmarks '" + name + "' (" +
+                        names_of(planner::landmark_generator_names()) + ")");
 }
 
 Result solve(const Problem& problem, const std::optional<std::string>& search,

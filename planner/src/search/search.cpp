@@ -278,6 +278,18 @@ std::optional<SearchAlgorithm> parse_search_algorithm(const std::string& name) {
   return std::nullopt;
 }
 
+constexpr std::string_view kLandmarkGenerators[] = {"rhw", "hm1"};  // LandmarkGenerator's order
+
+std::span<const std::string_view> landmark_generator_names() {
+  return kLandmarkGenerators;
+}
+
+std::optional<LandmarkGenerator> parse_landmark_generator(const std::string& name) {
+  if (name == kLandmarkGenerators[0]) return LandmarkGenerator::Rhw;
+  if (name == kLandmarkGenerators[1]) return LandmarkGenerator::Hm1;
+  return std::nullopt;
+}
+
 std::optional<HeuristicKind> parse_heuristic(const std::string& name) {
   for (const auto& h : kHeuristics)
     if (name == h.name) return h.kind;

@@ -16,8 +16,8 @@
 // Exceptions: search() throws std::invalid_argument for a malformed task or options (a weighted
 //  A* weight below 1, fact ids out of range) and std::length_error or std::overflow_error
 //  beyond its id and cost ranges; running out of memory or time is a status (OutOfMemory,
-//  OutOfTime), not an exception. parse_search_algorithm and parse_heuristic return nullopt for
-//  unknown names; to_string() throws nothing.
+//  OutOfTime), not an exception. parse_search_algorithm, parse_heuristic and
+//  parse_landmark_generator return nullopt for unknown names; to_string() throws nothing.
 
 #include <chrono>
 #include <cstdint>
@@ -45,9 +45,9 @@ enum class SearchAlgorithm {
 enum class HeuristicKind { Blind, GoalCount, HMax, HAdd, FF, LmCut };
 
 // Where lama-first's landmarks come from: RHW back-chaining (Richter, Helmert and Westphal
-// 2008: fact and disjunctive landmarks, and those of the domain transition graphs), or h^m with m =
-// 1 (Keyder, Richter and Helmert 2010; every fact landmark of the delete relaxation, Zhu and
-// Givan's label propagation).
+// 2008: fact and disjunctive landmarks, and those of the domain transition graphs), or h^m
+// with m = 1 (Keyder, Richter and Helmert 2010; every fact landmark of the delete relaxation,
+// Zhu and Givan's label propagation).
 enum class LandmarkGenerator { Rhw, Hm1 };
 
 enum class SearchStatus {
@@ -159,6 +159,9 @@ std::span<const std::string_view> configuration_names();
 SearchAlgorithm default_search_algorithm(bool heuristic_named);
 std::optional<SearchAlgorithm> parse_search_algorithm(const std::string& name);
 std::optional<HeuristicKind> parse_heuristic(const std::string& name);
+// "rhw" and "hm1", the front ends' names of the landmark generators.
+std::span<const std::string_view> landmark_generator_names();
+std::optional<LandmarkGenerator> parse_landmark_generator(const std::string& name);
 std::string to_string(SearchAlgorithm algorithm);
 std::string to_string(HeuristicKind heuristic);
 std::string to_string(SearchStatus status);
